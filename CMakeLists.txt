@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(sbs LANGUAGES CXX VERSION 0.1.0)
+
+# One project, four libraries, one executable:
+#   sbs_lang <- sbs_runtime <- sbs_sim, sbs_robot <- sbs (cli)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SBS_FUZZ "build the libFuzzer targets (needs clang)" OFF)
+
+# Debian's packages; pegtl installs its config under /usr/share/pegtl/cmake.
+find_package(pegtl 3.2 REQUIRED CONFIG PATHS /usr/share/pegtl/cmake)
+find_package(fmt 9 REQUIRED)
+find_package(doctest REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(lang)
+add_subdirectory(runtime)
+add_subdirectory(sim)
+add_subdirectory(robot)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,51 @@
+// The `sbs` command: dispatches to the subcommands that registered themselves.
+#include <algorithm>
+#include <csignal>
+#include <exception>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+
+namespace sbs::cli {
+namespace {
+std::vector<std::pair<std::string, command_setup>>& registry() {
+  static std::vector<std::pair<std::string, command_setup>> r;
+  return r;
+}
+}  // namespace
+
+command_registration::command_registration(std::string name, command_setup setup) {
+  registry().emplace_back(std::move(name), std::move(setup));
+}
+
+}  // namespace sbs::cli
+
+int main(int argc, char** argv) {
+  using namespace sbs::cli;
+  CLI::App app{"sbs: situated behavior sets for adaptive multirobot box-pushing "
+               "(after Yamada and Saito, 2001)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sbs 0.1.0");
+  int result = exit_ok;
+  auto& r = registry();
+  std::sort(r.begin(), r.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  for (auto& [name, setup] : r) setup(app, result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return exit_usage;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs: error: {}\n", e.what());
+    return exit_failure;
+  }
+  return result;
+}

@@ -1,0 +1,6 @@
+# sbs_lang: .sbs text -> AST -> checked model -> decision tables; diagnostics; lint.
+# Needs nothing of ours.
+file(GLOB sbs_lang_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sbs_lang STATIC ${sbs_lang_sources})
+target_include_directories(sbs_lang PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sbs_lang PUBLIC taocpp::pegtl fmt::fmt nlohmann_json::nlohmann_json)

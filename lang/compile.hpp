@@ -1,0 +1,32 @@
+#pragma once
+// The pipeline's front door: .sbs text -> parse -> check -> model -> decision tables.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "diagnostic.hpp"
+#include "model.hpp"
+#include "table.hpp"
+
+namespace sbs {
+
+/// A checked file and one compiled table per set (tables[i] is model.sets[i]).
+struct compiled_rules {
+  sbs::model model;
+  std::vector<decision_table> tables;
+};
+
+/// What compiling a file gives: the rules when there were no errors, and every diagnostic.
+struct compile_output {
+  std::optional<compiled_rules> rules;
+  sbs::diagnostics diagnostics;
+};
+
+/// Compiles .sbs source text; `file_name` is used in diagnostics.
+compile_output compile_source(std::string_view text, const std::string& file_name);
+
+/// Reads and compiles a .sbs file. A file that cannot be read is an error diagnostic.
+compile_output compile_file(const std::string& path);
+
+}  // namespace sbs

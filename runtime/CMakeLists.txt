@@ -1,0 +1,11 @@
+# sbs_runtime: robot interface, recognizer, decision, actions, trace. Knows no Box2D, no serial port.
+file(GLOB sbs_runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(sbs_runtime_sources)
+  add_library(sbs_runtime STATIC ${sbs_runtime_sources})
+  set(scope PUBLIC)
+else()  # a stage not written yet: headers only
+  add_library(sbs_runtime INTERFACE)
+  set(scope INTERFACE)
+endif()
+target_include_directories(sbs_runtime ${scope} ${PROJECT_SOURCE_DIR})
+target_link_libraries(sbs_runtime ${scope} sbs_lang fmt::fmt)

@@ -1,0 +1,24 @@
+# doctest suites, one per stage, run by ctest. Each area keeps its suites in its own fragment
+# (tests/<area>.cmake) so that areas can grow without touching each other.
+
+add_library(sbs_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(sbs_doctest_main PUBLIC doctest::doctest)
+
+# sbs_add_test(NAME SOURCES... LIBS... [TIMEOUT s]): one doctest executable (main included),
+# registered with ctest; it runs in build/ with SBS_SOURCE_DIR and SBS_BINARY_DIR defined.
+function(sbs_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sbs_doctest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    SBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SBS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  if(T_TIMEOUT)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
+
+file(GLOB sbs_test_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(fragment ${sbs_test_fragments})
+  include(${fragment})
+endforeach()

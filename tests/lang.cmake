@@ -1,0 +1,1 @@
+sbs_add_test(lang_reference_test SOURCES lang_reference_test.cpp LIBS sbs_lang)
