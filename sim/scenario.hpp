@@ -1,0 +1,163 @@
+#pragma once
+// A scenario: the arena, the lamp, robots and boxes, physical constants and timed events, as
+// read from a TOML file (sim/scenarios/*.toml). Every constant has a default here; this header
+// is the one documented place for them (docs/simulator.md repeats the table with reasons).
+// Lengths are mm, angles degrees, times s, masses g, forces N in the file and in these structs;
+// the world converts to its own scale (1 Box2D unit = 1 cm) in one place (sim/units.hpp).
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sbs::sim {
+
+/// A bad scenario file. what() reads "FILE:LINE:COL: key 'robots[2].x_mm': message".
+class scenario_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Which kind of box: a light one moves under one robot, a heavy one needs two.
+enum class box_kind { light, heavy };
+
+/// Physical constants. Defaults chosen so that one robot pushes a light box, stalls against a
+/// heavy one, and two robots side by side move the heavy one (tests/sim_physics_test.cpp).
+struct physics_params {
+  /// Control cycle, s: the runner calls world::step() once per cycle (paper: 100 ms).
+  double control_cycle_s = 0.1;
+  /// Physics substeps per control cycle (4 -> 25 ms steps). More is finer and slower.
+  int substeps = 4;
+  /// Box2D solver iterations per substep (velocity, position).
+  int velocity_iterations = 4;
+  int position_iterations = 2;
+  /// Gravity used to turn friction coefficients into forces, m/s^2.
+  double gravity_m_s2 = 9.81;
+
+  // --- the Khepera ---
+  double robot_diameter_mm = 55;   ///< body, a circle
+  double robot_mass_g = 70;        ///< whole robot
+  double wheel_base_mm = 53;       ///< distance between the two wheel contact points
+  double wheel_force_max_n = 0.15; ///< traction limit of ONE wheel's servo, N
+  /// Servo response per substep, 0..1: the share of the velocity error the servo removes in
+  /// one substep when unobstructed (1 = deadbeat). Tied to the step so it stays stable.
+  double wheel_servo_response = 0.6;
+  /// Sideways friction coefficient of the wheels (no sideways slip below mu * weight).
+  double wheel_lateral_friction = 1.0;
+  double max_wheel_speed_mm_s = 1016;  ///< commands are clamped to +-this (127 * 8 mm/s)
+  double encoder_mm_per_pulse = 0.08;
+  /// Speed commands are quantized to this step, mm/s (a Khepera's unit); 0 = not quantized.
+  double speed_quantum_mm_s = 8;
+  double robot_restitution = 0.0;
+  double robot_friction = 0.3;     ///< body-to-body contact friction (robot vs box/wall/robot)
+
+  // --- boxes (axis sizes: x = along the table's length, toward the goal) ---
+  double light_box_size_x_mm = 70, light_box_size_y_mm = 70;
+  double light_box_mass_g = 50;
+  double heavy_box_size_x_mm = 90, heavy_box_size_y_mm = 170;
+  double heavy_box_mass_g = 115;
+  /// Box-on-table sliding friction coefficient: max friction force = mu * m * g.
+  /// Light: 0.4*0.05*9.81 = 0.20 N < one robot (0.30 N). Heavy: 0.45 N, between one and two.
+  double box_table_friction = 0.4;
+  /// Rotational friction of a box on the table: max torque = mu * m * g * this radius, mm.
+  double box_torque_radius_mm = 25;
+  double box_friction = 0.3;       ///< box contact friction (box vs robot/wall/box)
+  /// A box is at the goal when its nearest point is within this of the goal (right) wall.
+  double goal_tolerance_mm = 1.0;
+
+  // --- proximity sensors: response vs distance, piecewise linear through these points ---
+  /// Distances, mm, increasing (khepera.md, Khepera II against a white wall).
+  std::vector<double> proximity_distance_mm{0, 8, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120};
+  /// Readings at those distances, 0..1023. Beyond the last distance: 0 (nothing sensed).
+  std::vector<double> proximity_reading{1023, 1023, 1000, 450, 275, 190, 150, 125, 110, 100, 90, 80, 0};
+  /// Half-angle of the three rays per sensor (-a, 0, +a), deg (Enki casts 3 at 15 deg).
+  double proximity_ray_half_angle_deg = 15;
+  double proximity_noise_sd = 10;  ///< Gaussian noise, counts
+
+  // --- ambient light sensors ---
+  /// Readings facing the lamp vs distance to it, piecewise linear (khepera.md, 50 W lamp).
+  std::vector<double> light_distance_mm{0, 75, 100, 200, 400, 550, 750, 900, 1500};
+  std::vector<double> light_reading{20, 75, 100, 250, 375, 400, 425, 450, 500};
+  double light_dark_reading = 500;     ///< facing away or occluded
+  double light_noise_relative = 0.03;  ///< Gaussian noise sd as a share of the reading
+};
+
+/// Where the lamp stands (a point; the walls are low and do not hide it).
+struct lamp_spec {
+  double x_mm = 1250, y_mm = 450;  ///< default: 150 mm past the right wall, centred
+};
+
+/// The table: a rectangle with walls; the goal is the right wall (x = width_mm).
+struct arena_spec {
+  double width_mm = 1100, height_mm = 900;
+};
+
+/// A robot to place. Any coordinate left out is drawn at random (seeded) with clearances.
+struct robot_spec {
+  std::string name;  ///< unique; default "r1", "r2", ... in file order
+  std::optional<double> x_mm, y_mm, heading_deg;
+  int line = 0;      ///< where it was declared (for messages)
+};
+
+/// A box to place. Any coordinate left out is drawn at random (seeded) with clearances.
+struct box_spec {
+  std::string name;  ///< unique; default "b1", "b2", ...
+  box_kind kind = box_kind::light;
+  std::optional<double> x_mm, y_mm, angle_deg;
+  int line = 0;
+};
+
+/// What a timed event does.
+enum class event_action { add_robot, remove_robot, break_robot, add_box, remove_box };
+
+/// A change of the environment at a given time. add_* carry a spec (random parts are drawn
+/// when the event fires, among the bodies present then); remove/break name their target.
+struct event_spec {
+  double time_s = 0;
+  event_action action = event_action::add_robot;
+  std::string target;  ///< robot or box name (for add_*: the new body's name)
+  robot_spec robot;    ///< add_robot
+  box_spec box;        ///< add_box
+  int line = 0;
+};
+
+/// Random placement rules.
+struct placement_spec {
+  double clearance_mm = 30;       ///< min gap between any two bodies placed at random
+  double wall_clearance_mm = 40;  ///< min gap between a body and a wall
+  /// Boxes are not placed closer than this to the goal wall (so a run is not won at t=0).
+  double box_goal_clearance_mm = 150;
+  int max_attempts = 10000;       ///< then the load fails with a message
+};
+
+/// A whole scenario file.
+struct scenario {
+  std::string name;         ///< "name" key, default the file's stem
+  std::string path;         ///< the file it came from ("" for parse_scenario text)
+  std::string description;
+  double time_limit_s = 600;
+  std::uint64_t seed = 1;   ///< default seed when the caller does not give one
+  arena_spec arena;
+  lamp_spec lamp;
+  physics_params physics;
+  placement_spec placement;
+  std::vector<robot_spec> robots;
+  std::vector<box_spec> boxes;
+  std::vector<event_spec> events;  ///< sorted by time (stable: file order within a time)
+};
+
+/// Reads and checks a scenario file. A key `include = "base.toml"` (path relative to the
+/// file) reads that file first; this file's keys then override its keys table by table
+/// (arrays of robots/boxes/events are appended). Throws scenario_error naming file, line, key.
+scenario load_scenario(const std::string& path);
+
+/// The same, from text; `name` is used as the file name in messages. `include` is resolved
+/// relative to `base_dir` (default: the current directory).
+scenario parse_scenario(const std::string& text, const std::string& name,
+                        const std::string& base_dir = ".");
+
+/// "add_robot", "heavy", ... (for traces and messages).
+const char* to_string(event_action a);
+const char* to_string(box_kind k);
+
+}  // namespace sbs::sim
