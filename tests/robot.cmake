@@ -1,0 +1,2 @@
+# robot/: the Khepera protocol codec, serial port, emulator, driver, and end-to-end runs.
+sbs_add_test(robot_protocol_test SOURCES robot_protocol_test.cpp LIBS sbs_robot TIMEOUT 30)
