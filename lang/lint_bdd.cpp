@@ -1,0 +1,200 @@
+#include "lint_bdd.hpp"
+
+#include <stdexcept>
+
+namespace sbs::lint_bdd {
+
+namespace {
+std::uint64_t pair_key(node a, node b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
+}  // namespace
+
+manager::manager(int vars) : vars_(vars) {
+  if (vars < 0 || vars > 64) throw std::invalid_argument("lint_bdd: 0..64 variables");
+  auto term = static_cast<std::uint32_t>(vars);
+  nodes_.push_back({term, 0, 0});
+  nodes_.push_back({term, 1, 1});
+  unique_.resize(static_cast<std::size_t>(vars));
+}
+
+node manager::make(std::uint32_t v, node lo, node hi) {
+  if (lo == hi) return lo;
+  auto& table = unique_[v];
+  auto [it, fresh] = table.try_emplace(pair_key(lo, hi), 0);
+  if (fresh) {
+    it->second = static_cast<node>(nodes_.size());
+    nodes_.push_back({v, lo, hi});
+  }
+  return it->second;
+}
+
+node manager::var(int v) { return make(static_cast<std::uint32_t>(v), zero, one); }
+
+node manager::lnot(node a) {
+  if (a <= 1) return a ^ 1u;
+  if (auto it = not_cache_.find(a); it != not_cache_.end()) return it->second;
+  auto e = nodes_[a];
+  node lo = lnot(e.lo);
+  node hi = lnot(e.hi);
+  node r = make(e.var, lo, hi);
+  not_cache_.emplace(a, r);
+  return r;
+}
+
+// op 0 = and, 1 = or. Operands are ordered so that the caches see each pair once.
+node manager::apply(int op, node a, node b) {
+  if (op == 0) {
+    if (a == zero || b == zero) return zero;
+    if (a == one) return b;
+    if (b == one || a == b) return a;
+  } else {
+    if (a == one || b == one) return one;
+    if (a == zero) return b;
+    if (b == zero || a == b) return a;
+  }
+  if (a > b) std::swap(a, b);
+  auto& cache = op == 0 ? and_cache_ : or_cache_;
+  auto k = pair_key(a, b);
+  if (auto it = cache.find(k); it != cache.end()) return it->second;
+  auto ea = nodes_[a], eb = nodes_[b];
+  std::uint32_t v = std::min(ea.var, eb.var);
+  node a0 = ea.var == v ? ea.lo : a, a1 = ea.var == v ? ea.hi : a;
+  node b0 = eb.var == v ? eb.lo : b, b1 = eb.var == v ? eb.hi : b;
+  node lo = apply(op, a0, b0);
+  node hi = apply(op, a1, b1);
+  node r = make(v, lo, hi);
+  cache.emplace(k, r);
+  return r;
+}
+
+node manager::land(node a, node b) { return apply(0, a, b); }
+node manager::lor(node a, node b) { return apply(1, a, b); }
+
+bool manager::intersects(node a, node b) {
+  if (a == zero || b == zero) return false;
+  if (a == one || b == one || a == b) return true;
+  if (a > b) std::swap(a, b);
+  auto k = pair_key(a, b);
+  if (auto it = meet_cache_.find(k); it != meet_cache_.end()) return it->second;
+  auto ea = nodes_[a], eb = nodes_[b];
+  std::uint32_t v = std::min(ea.var, eb.var);
+  node a0 = ea.var == v ? ea.lo : a, a1 = ea.var == v ? ea.hi : a;
+  node b0 = eb.var == v ? eb.lo : b, b1 = eb.var == v ? eb.hi : b;
+  bool r = intersects(a0, b0) || intersects(a1, b1);
+  meet_cache_.emplace(k, r);
+  return r;
+}
+
+node manager::from_expr(const expr& e) {
+  if (e.root < 0) return zero;
+  std::vector<node> val(e.nodes.size(), zero);
+  // Children come before parents in the node array (expr.hpp), so one forward pass will do;
+  // fall back to recursion order anyway by evaluating only what the root reaches.
+  std::vector<char> done(e.nodes.size(), 0);
+  auto rec = [&](auto&& self, int i) -> node {
+    auto ui = static_cast<std::size_t>(i);
+    if (done[ui]) return val[ui];
+    const auto& n = e.nodes[ui];
+    node r = zero;
+    switch (n.kind) {
+      case expr::op::var:
+        if (n.var < 0 || n.var >= vars_) throw std::out_of_range("lint_bdd: variable out of range");
+        r = var(n.var);
+        break;
+      case expr::op::not_: r = lnot(self(self, n.lhs)); break;
+      case expr::op::and_: r = land(self(self, n.lhs), self(self, n.rhs)); break;
+      case expr::op::or_: r = lor(self(self, n.lhs), self(self, n.rhs)); break;
+    }
+    done[ui] = 1;
+    return val[ui] = r;
+  };
+  return rec(rec, e.root);
+}
+
+node manager::from_cube(const cube& c) {
+  node r = one;
+  for (int v = vars_ - 1; v >= 0; --v)
+    if ((c.care >> v) & 1u) {
+      auto uv = static_cast<std::uint32_t>(v);
+      r = ((c.value >> v) & 1u) ? make(uv, zero, r) : make(uv, r, zero);
+    }
+  return r;
+}
+
+count_t manager::count(node f) {
+  // c(n) = satisfying assignments of the variables level(n)..vars-1.
+  auto rec = [&](auto&& self, node n) -> count_t {
+    if (n == zero) return 0;
+    if (n == one) return 1;
+    if (auto it = count_cache_.find(n); it != count_cache_.end()) return it->second;
+    auto e = nodes_[n];
+    count_t lo = self(self, e.lo) << (level(e.lo) - e.var - 1);
+    count_t hi = self(self, e.hi) << (level(e.hi) - e.var - 1);
+    count_t r = lo + hi;
+    count_cache_.emplace(n, r);
+    return r;
+  };
+  return rec(rec, f) << level(f);
+}
+
+bool manager::eval(node f, state_vector s) const {
+  while (f > 1) {
+    auto& e = nodes_[f];
+    f = ((s >> e.var) & 1u) ? e.hi : e.lo;
+  }
+  return f == one;
+}
+
+manager::isop_result manager::isop_rec(
+    node lower, node upper, std::size_t limit, bool& ok,
+    std::unordered_map<std::uint64_t, isop_result, key_hash>& memo) {
+  if (!ok || lower == zero) return {zero, {}};
+  if (upper == one) return {one, {cube{}}};
+  auto k = pair_key(lower, upper);
+  if (auto it = memo.find(k); it != memo.end()) return it->second;
+  std::uint32_t v = std::min(level(lower), level(upper));
+  auto cof = [&](node n, bool hi) { return level(n) == v ? (hi ? nodes_[n].hi : nodes_[n].lo) : n; };
+  node l0 = cof(lower, false), l1 = cof(lower, true);
+  node u0 = cof(upper, false), u1 = cof(upper, true);
+  auto r0 = isop_rec(diff(l0, u1), u0, limit, ok, memo);
+  auto r1 = isop_rec(diff(l1, u0), u1, limit, ok, memo);
+  node rest = lor(diff(l0, r0.f), diff(l1, r1.f));
+  auto rs = isop_rec(rest, land(u0, u1), limit, ok, memo);
+  isop_result r;
+  if (!ok) return r;
+  std::uint64_t bit = std::uint64_t{1} << v;
+  for (auto c : r0.cubes) r.cubes.push_back({c.care | bit, c.value});
+  for (auto c : r1.cubes) r.cubes.push_back({c.care | bit, c.value | bit});
+  for (auto c : rs.cubes) r.cubes.push_back(c);
+  if (r.cubes.size() > limit) {
+    ok = false;
+    return {};
+  }
+  r.f = lor(lor(make(v, r0.f, zero), make(v, zero, r1.f)), rs.f);
+  memo.emplace(k, r);
+  return r;
+}
+
+bool manager::isop(node lower, node upper, std::size_t limit, std::vector<cube>& out) {
+  std::unordered_map<std::uint64_t, isop_result, key_hash> memo;
+  bool ok = true;
+  auto r = isop_rec(lower, upper, limit, ok, memo);
+  if (ok) out = std::move(r.cubes);
+  return ok;
+}
+
+void manager::paths(node f, std::size_t limit, std::vector<cube>& out) {
+  auto rec = [&](auto&& self, node n, cube c) -> void {
+    if (out.size() >= limit || n == zero) return;
+    if (n == one) {
+      out.push_back(c);
+      return;
+    }
+    auto e = nodes_[n];
+    std::uint64_t bit = std::uint64_t{1} << e.var;
+    self(self, e.lo, cube{c.care | bit, c.value});
+    self(self, e.hi, cube{c.care | bit, c.value | bit});
+  };
+  rec(rec, f, cube{});
+}
+
+}  // namespace sbs::lint_bdd
