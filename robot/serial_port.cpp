@@ -1,0 +1,172 @@
+#include "serial_port.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "runtime/robot.hpp"
+
+namespace sbs {
+
+namespace {
+
+speed_t speed_constant(int baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    default: return 0;
+  }
+}
+
+double now_s() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+int poll_ms(double s) { return s <= 0 ? 0 : static_cast<int>(std::ceil(s * 1000.0)); }
+
+}  // namespace
+
+bool supported_baud(int baud) { return speed_constant(baud) != 0; }
+
+bool make_raw(int fd, int baud) {
+  termios t{};
+  if (tcgetattr(fd, &t) != 0) return false;
+  cfmakeraw(&t);
+  t.c_cflag &= ~(PARENB | CSIZE | CRTSCTS);
+  t.c_cflag |= CS8 | CSTOPB | CLOCAL | CREAD;  // 8N2, ignore modem lines
+  t.c_iflag &= ~(IXON | IXOFF | IXANY);
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;
+  if (baud != 0) {
+    speed_t s = speed_constant(baud);
+    if (s == 0) {
+      errno = EINVAL;
+      return false;
+    }
+    cfsetispeed(&t, s);
+    cfsetospeed(&t, s);
+  }
+  return tcsetattr(fd, TCSANOW, &t) == 0;
+}
+
+serial_port serial_port::open(const std::string& path, int baud) {
+  if (!supported_baud(baud))
+    throw robot_error(fmt::format("{}: {} baud is not a Khepera rate (9600, 19200 or 38400)",
+                                  path, baud));
+  int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw robot_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+  if (!isatty(fd)) {
+    ::close(fd);
+    throw robot_error(fmt::format("{}: not a serial port or terminal", path));
+  }
+  if (!make_raw(fd, baud)) {
+    int e = errno;
+    ::close(fd);
+    throw robot_error(fmt::format("{}: cannot set raw 8N2 at {} baud: {}", path, baud,
+                                  std::strerror(e)));
+  }
+  ioctl(fd, TIOCEXCL);  // one driver per robot; failure is harmless (a pty may refuse)
+  tcflush(fd, TCIOFLUSH);
+  return serial_port(fd, path, baud);
+}
+
+serial_port::serial_port(int fd, std::string name, int baud)
+    : fd_(fd), name_(std::move(name)), baud_(baud) {
+  int fl = fcntl(fd_, F_GETFL);
+  if (fl >= 0) fcntl(fd_, F_SETFL, fl | O_NONBLOCK);
+}
+
+serial_port::serial_port(serial_port&& o) noexcept
+    : fd_(o.fd_), name_(std::move(o.name_)), baud_(o.baud_) {
+  o.fd_ = -1;
+}
+
+serial_port& serial_port::operator=(serial_port&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    name_ = std::move(o.name_);
+    baud_ = o.baud_;
+    o.fd_ = -1;
+  }
+  return *this;
+}
+
+serial_port::~serial_port() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+serial_port::read_result serial_port::read_some(char* buf, std::size_t cap, double timeout_s) {
+  double deadline = now_s() + timeout_s;
+  for (;;) {
+    pollfd p{fd_, POLLIN, 0};
+    int r = ::poll(&p, 1, poll_ms(deadline - now_s()));
+    if (r < 0) {
+      if (errno == EINTR) {
+        // A signal (Ctrl-C) wakes us: let the caller look at its stop flag.
+        return {};
+      }
+      throw robot_error(fmt::format("{}: poll failed: {}", name_, std::strerror(errno)));
+    }
+    if (r == 0) return {};
+    if (p.revents & POLLIN) {
+      ssize_t n = ::read(fd_, buf, cap);
+      if (n > 0) return {static_cast<std::size_t>(n), false};
+      if (n == 0) return {0, true};
+      if (errno == EAGAIN || errno == EINTR) continue;
+      if (errno == EIO) return {0, true};  // a pty whose master closed
+      throw robot_error(fmt::format("{}: read failed: {}", name_, std::strerror(errno)));
+    }
+    if (p.revents & (POLLHUP | POLLERR | POLLNVAL)) return {0, true};
+  }
+}
+
+void serial_port::write_all(std::string_view bytes, double timeout_s) {
+  double deadline = now_s() + timeout_s;
+  while (!bytes.empty()) {
+    ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+    if (n > 0) {
+      bytes.remove_prefix(static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno != EAGAIN)
+      throw robot_error(fmt::format("{}: write failed ({}): the line hung up?", name_,
+                                    std::strerror(errno)));
+    double left = deadline - now_s();
+    if (left <= 0)
+      throw robot_error(fmt::format("{}: write timed out after {:.0f} ms with {} bytes unsent",
+                                    name_, timeout_s * 1000, bytes.size()));
+    pollfd p{fd_, POLLOUT, 0};
+    int r = ::poll(&p, 1, poll_ms(left));
+    if (r > 0 && (p.revents & (POLLHUP | POLLERR)) && !(p.revents & POLLOUT))
+      throw robot_error(fmt::format("{}: the line hung up while writing", name_));
+  }
+}
+
+std::string serial_port::drain(double quiet_s, double max_s) {
+  std::string dropped;
+  double end = now_s() + max_s;
+  char buf[256];
+  while (now_s() < end) {
+    auto r = read_some(buf, sizeof buf, quiet_s);
+    if (r.hangup) throw robot_error(fmt::format("{}: the line hung up", name_));
+    if (r.n == 0) break;
+    if (dropped.size() < 4096) dropped.append(buf, r.n);
+  }
+  return dropped;
+}
+
+}  // namespace sbs

@@ -1,0 +1,57 @@
+#pragma once
+// A serial line (or the slave side of a pseudo-terminal) in raw 8N2 mode, read and written
+// with timeouts through poll(2). Knows bytes only; the protocol is khepera_protocol.hpp's.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace sbs {
+
+/// True for the Khepera's rates: 9600, 19200, 38400 baud.
+bool supported_baud(int baud);
+
+/// Puts a terminal fd in raw mode, 8 data bits, no parity, 2 stop bits, no flow control, at
+/// `baud` (0 = leave the rate). A pseudo-terminal accepts the rate and ignores it.
+/// Returns false with errno set if tcgetattr/tcsetattr fail.
+bool make_raw(int fd, int baud);
+
+/// An open serial port. Move-only; closes its fd. Errors are thrown as sbs::robot_error with
+/// the device, what was attempted and the system's message.
+class serial_port {
+ public:
+  /// Opens `path` (e.g. /dev/ttyUSB0 or a pty's /dev/pts/N) in raw 8N2 at `baud`.
+  static serial_port open(const std::string& path, int baud);
+  /// Adopts an already open fd (tests); it is made non-blocking, not reconfigured.
+  serial_port(int fd, std::string name, int baud);
+  serial_port(serial_port&&) noexcept;
+  serial_port& operator=(serial_port&&) noexcept;
+  serial_port(const serial_port&) = delete;
+  serial_port& operator=(const serial_port&) = delete;
+  ~serial_port();
+
+  /// What a read gave: `n` bytes (0 on a timeout), or a hang-up (the other end is gone).
+  struct read_result {
+    std::size_t n = 0;
+    bool hangup = false;
+  };
+  /// Waits up to `timeout_s` seconds for bytes and reads what is there (up to `cap`).
+  read_result read_some(char* buf, std::size_t cap, double timeout_s);
+  /// Writes every byte, waiting up to `timeout_s` seconds in all; throws on a timeout or a
+  /// hang-up.
+  void write_all(std::string_view bytes, double timeout_s);
+  /// Reads and discards input until the line has been quiet for `quiet_s` (or `max_s` passed);
+  /// returns what was discarded. Throws on a hang-up.
+  std::string drain(double quiet_s, double max_s);
+
+  int fd() const { return fd_; }
+  const std::string& name() const { return name_; }
+  /// The configured rate, baud (a pty ignores it).
+  int baud() const { return baud_; }
+
+ private:
+  int fd_ = -1;
+  std::string name_;
+  int baud_ = 0;
+};
+
+}  // namespace sbs

@@ -1,0 +1,141 @@
+// The emulator's protocol state machine on a fake robot, then the same over a real pty.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "robot/pty_server.hpp"
+#include "robot/serial_port.hpp"
+#include "robot_fake.hpp"
+
+using namespace sbs;
+using sbs::test::fake_robot;
+
+namespace {
+fake_robot make_robot() {
+  fake_robot r;
+  r.frame.proximity = {0, 10, 20, 30, 1023, 2000, -5, 7};
+  r.frame.light = {500, 480, 20, 50, 450, 400, 499, 498};
+  r.frame.encoders = {-12, 345678};
+  return r;
+}
+}  // namespace
+
+TEST_CASE("the emulator answers each command as a Khepera does") {
+  auto r = make_robot();
+  khepera_emulator e(r);
+  CHECK(e.receive("B\n") == "b,sbs-emulator,1\r\n");
+  CHECK(e.receive("N\n") == "n,0,10,20,30,1023,1023,0,7\r\n");  // clamped to 0..1023
+  CHECK(e.receive("O\n") == "o,500,480,20,50,450,400,499,498\r\n");
+  CHECK(e.receive("H\n") == "h,-12,345678\r\n");
+  CHECK(e.receive("D,10,-5\n") == "d\r\n");
+  CHECK(r.left == 80.0);
+  CHECK(r.right == -40.0);
+  CHECK(e.receive("E\n") == "e,10,-5\r\n");
+  CHECK(e.receive("A,3800,800,100\n") == "a\r\n");
+  CHECK(e.receive("K\n") == "k,0,0,0,0,0,0\r\n");
+  CHECK(e.receive("L,1,1\n") == "l\r\n");
+  CHECK(e.leds()[1]);
+  CHECK(e.receive("L,1,2\n") == "l\r\n");
+  CHECK_FALSE(e.leds()[1]);
+  CHECK(e.receive("G,0,100\n") == "g\r\n");
+  CHECK(e.receive("H\n") == "h,0,100\r\n");  // counters are set, movement adds on
+  r.frame.encoders = {-2, 345688};
+  e.world_advanced();
+  CHECK(e.receive("H\n") == "h,10,110\r\n");
+  CHECK(e.protocol_errors() == 0);
+}
+
+TEST_CASE("one sensor frame per world step") {
+  auto r = make_robot();
+  khepera_emulator e(r);
+  (void)e.receive("N\nO\nH\n");
+  CHECK(r.reads == 1);
+  e.world_advanced();
+  (void)e.receive("N\n");
+  CHECK(r.reads == 2);
+}
+
+TEST_CASE("malformed or unknown commands get z,Protocol error") {
+  auto r = make_robot();
+  khepera_emulator e(r);
+  const char* bad[] = {"Q\n", "D,1\n", "D,200,0\n", "D,1,2,3\n", "d,1,2\n", "N,1\n", "D,a,b\n",
+                       "D,,1\n", "L,2,1\n", "L,0,3\n", "C,10,10\n", "P,10,10\n", " N\n"};
+  for (auto* b : bad) {
+    CAPTURE(b);
+    CHECK(e.receive(b) == "z,Protocol error\r\n");
+  }
+  CHECK(e.protocol_errors() == long(std::size(bad)));
+  CHECK(r.left == 0.0);  // no bad D reached the robot
+  CHECK(e.receive(std::string(300, 'N') + "\nB\n") == "z,Protocol error\r\nb,sbs-emulator,1\r\n");
+}
+
+TEST_CASE("commands end at CR, LF or CRLF, may arrive in pieces, empty lines are ignored") {
+  auto r = make_robot();
+  khepera_emulator e(r);
+  CHECK(e.receive("\r\n\r\n") == "");
+  CHECK(e.receive("B\r") == "b,sbs-emulator,1\r\n");
+  CHECK(e.receive("\nB\r\n") == "b,sbs-emulator,1\r\n");
+  CHECK(e.receive("D,1") == "");
+  CHECK(e.receive("2,3\r") == "d\r\n");
+  CHECK(r.left == 96.0);
+  CHECK(e.receive("\nE\nE\r\nE\r") == "e,12,3\r\ne,12,3\r\ne,12,3\r\n");
+}
+
+TEST_CASE("the emulator serves a driver over a real pseudo-terminal, paced to the baud rate") {
+  auto r = make_robot();
+  khepera_emulator e(r);
+  auto p = pty::open();
+  CHECK(p.slave_path().rfind("/dev/pts/", 0) == 0);
+  std::atomic<bool> stop{false};
+  std::atomic<long> ticks{0};
+  pty_server_options o;
+  o.tick_s = 0.01;
+  o.tick = [&] { ++ticks; };
+  o.should_stop = [&] { return stop.load(); };
+  o.pace_baud = 9600;
+  std::thread server([&] { serve_ptys({{&p, &e}}, o); });
+
+  auto port = serial_port::open(p.slave_path(), 9600);
+  port.write_all("N\r", 1.0);
+  auto t0 = std::chrono::steady_clock::now();
+  std::string got;
+  char buf[128];
+  while (got.find("\r\n") == std::string::npos) {
+    auto rr = port.read_some(buf, sizeof buf, 1.0);
+    REQUIRE_FALSE(rr.hangup);
+    REQUIRE(rr.n > 0);
+    got.append(buf, rr.n);
+  }
+  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(got == "n,0,10,20,30,1023,1023,0,7\r\n");
+  // 2 + 28 characters at 11 bits and 9600 baud: 34 ms of line time.
+  CHECK(waited >= 0.030);
+  CHECK(waited < 0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  stop = true;
+  server.join();
+  CHECK(ticks > 2);
+}
+
+TEST_CASE("the serial port refuses what is not a Khepera line") {
+  CHECK_THROWS_AS(serial_port::open("/nonexistent/tty", 38400), robot_error);
+  CHECK_THROWS_AS(serial_port::open("/dev/null", 38400), robot_error);  // not a terminal
+  auto p = pty::open();
+  CHECK_THROWS_WITH_AS(serial_port::open(p.slave_path(), 12345), doctest::Contains("baud"),
+                       robot_error);
+  CHECK(supported_baud(9600));
+  CHECK(supported_baud(19200));
+  CHECK(supported_baud(38400));
+  CHECK_FALSE(supported_baud(115200));
+}
+
+TEST_CASE("a closed master is a hang-up on the serial port") {
+  auto p = pty::open();
+  auto port = serial_port::open(p.slave_path(), 38400);
+  p.close();
+  char buf[16];
+  auto r = port.read_some(buf, sizeof buf, 0.5);
+  CHECK(r.hangup);
+}
