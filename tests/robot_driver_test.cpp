@@ -1,0 +1,174 @@
+// The Khepera driver over real pseudo-terminals: against the emulator, and against a
+// misbehaving Khepera that garbles, answers the wrong command, goes silent or hangs up.
+#include <doctest/doctest.h>
+
+#include <chrono>
+
+#include "robot/khepera_robot.hpp"
+#include "robot_fake.hpp"
+
+using namespace sbs;
+using sbs::test::scripted_khepera;
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+khepera_robot connect(const scripted_khepera& k, khepera_options o = {}) {
+  return khepera_robot(serial_port::open(k.path(), 38400), o);
+}
+}  // namespace
+
+TEST_CASE("handshake, sensors and speeds against a well-behaved Khepera") {
+  scripted_khepera k;
+  auto r = connect(k);
+  r.handshake();
+  CHECK(r.version().bios == "sbs-emulator");
+  auto f = r.read_sensors();
+  CHECK(f.proximity == k.robot().frame.proximity);
+  CHECK(f.light == k.robot().frame.light);
+  CHECK(f.encoders == k.robot().frame.encoders);
+  r.set_wheel_speeds(100, -1000);  // 12.5 -> 13 units; -125 units
+  CHECK(k.last_d() == "D,13,-125");
+  r.set_wheel_speeds(5000, 0);
+  CHECK(k.last_d() == "D,127,0");
+  CHECK_FALSE(r.stop_checked());
+  CHECK(k.last_d() == "D,0,0");
+  CHECK(r.stats().retries == 0);
+  CHECK(r.stats().exchanges == 7);
+  auto cmds = k.commands();
+  REQUIRE(cmds.size() >= 4);
+  CHECK(cmds[0] == "B");
+  CHECK(cmds[1] == "N");
+  CHECK(cmds[2] == "O");
+  CHECK(cmds[3] == "H");
+}
+
+TEST_CASE("junk on the line before the handshake is flushed") {
+  scripted_khepera k({}, -1, "garbage\r\nn,1,2\r\n\x01\x02");
+  auto r = connect(k);
+  r.handshake();
+  CHECK(r.read_sensors().encoders == k.robot().frame.encoders);
+}
+
+TEST_CASE("light every other cycle when asked") {
+  scripted_khepera k;
+  khepera_options o;
+  o.light_every = 2;
+  auto r = connect(k, o);
+  for (int i = 0; i < 4; ++i) CHECK(r.read_sensors().light == k.robot().frame.light);
+  int lights = 0;
+  for (auto& c : k.commands()) lights += c == "O";
+  CHECK(lights == 2);
+  CHECK(recommended_light_every(38400, 0.1) == 1);
+  CHECK(recommended_light_every(19200, 0.1) == 1);
+  CHECK(recommended_light_every(9600, 0.1) == 2);
+}
+
+TEST_CASE("a reply to another command is resynchronised and the command resent") {
+  // The first N gets an H reply (as if a late reply were still on the line).
+  scripted_khepera k([](const std::string& line, int) -> std::optional<std::string> {
+    static bool done = false;
+    if (line == "N" && !done) {
+      done = true;
+      return "h,1,2\r\n";
+    }
+    return std::nullopt;
+  });
+  auto r = connect(k);
+  auto f = r.read_sensors();
+  CHECK(f.proximity == k.robot().frame.proximity);
+  CHECK(r.stats().resyncs == 1);
+  CHECK(r.stats().retries == 1);
+}
+
+TEST_CASE("garbled replies: a clear error after the retries, then the motors stop") {
+  scripted_khepera k([](const std::string& line, int) -> std::optional<std::string> {
+    if (line == "N") return "n,1,2,3\x7f,4\r\n";
+    return std::nullopt;
+  });
+  auto r = connect(k);
+  r.set_wheel_speeds(80, 80);
+  CHECK(k.last_d() == "D,10,10");
+  std::string msg;
+  try {
+    r.read_sensors();
+  } catch (const robot_error& e) {
+    msg = e.what();
+  }
+  CAPTURE(msg);
+  CHECK(msg.find("command N") != std::string::npos);
+  CHECK(msg.find("4 attempts") != std::string::npos);
+  CHECK(msg.find("n,1,2,3\\x7f,4") != std::string::npos);  // what came back
+  CHECK(msg.find("expected 8 values") != std::string::npos);
+  CHECK(msg.find(" ms") != std::string::npos);                // how long it waited
+  CHECK_FALSE(r.stop_checked());
+  CHECK(k.last_d() == "D,0,0");
+}
+
+TEST_CASE("a reply that never comes is reported within a second, and D,0,0 is still sent") {
+  scripted_khepera k([](const std::string& line, int) -> std::optional<std::string> {
+    if (line == "H" || line == "D,0,0") return std::string();  // silence
+    return std::nullopt;
+  });
+  auto r = connect(k);
+  r.set_wheel_speeds(40, 40);
+  auto t0 = std::chrono::steady_clock::now();
+  std::string msg;
+  try {
+    r.read_sensors();
+  } catch (const robot_error& e) {
+    msg = e.what();
+  }
+  double waited = seconds_since(t0);
+  CAPTURE(msg);
+  CHECK(msg.find("command H") != std::string::npos);
+  CHECK(msg.find("no reply") != std::string::npos);
+  CHECK(waited < 1.0);
+  CHECK(waited > 3 * r.timeout_s());
+  auto stop_error = r.stop_checked();  // the robot is silent: D,0,0 unacknowledged
+  REQUIRE(stop_error);
+  CHECK(stop_error->find("command D,0,0") != std::string::npos);
+  CHECK(k.last_d() == "D,0,0");  // but it went out on the line
+}
+
+TEST_CASE("a hang-up mid-run is an error naming the line, with no crash") {
+  scripted_khepera k({}, 5);  // closes after 5 commands: N O H D N
+  auto r = connect(k);
+  r.read_sensors();
+  r.set_wheel_speeds(80, 80);
+  std::string msg;
+  try {
+    for (int i = 0; i < 3; ++i) r.read_sensors();
+  } catch (const robot_error& e) {
+    msg = e.what();
+  }
+  CAPTURE(msg);
+  CHECK(msg.find("hung up") != std::string::npos);
+  CHECK(r.hung_up());
+  CHECK(r.stop_checked());  // nothing can be sent; reported, not thrown
+  CHECK_THROWS_AS(r.set_wheel_speeds(0, 0), robot_error);
+}
+
+TEST_CASE("no Khepera on the line: the handshake says so") {
+  scripted_khepera k([](const std::string&, int) -> std::optional<std::string> {
+    return std::string();
+  });
+  auto r = connect(k);
+  auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH_AS(r.handshake(), doctest::Contains("no Khepera answers"), robot_error);
+  CHECK(seconds_since(t0) < 2.0);
+  auto cmds = k.commands();
+  REQUIRE(!cmds.empty());
+  CHECK(cmds.front() == "B");
+  CHECK(cmds.back() == "E");
+}
+
+TEST_CASE("the destructor stops a moving robot") {
+  scripted_khepera k;
+  {
+    auto r = connect(k);
+    r.set_wheel_speeds(80, -80);
+  }
+  CHECK(k.last_d() == "D,0,0");
+}
