@@ -72,6 +72,15 @@ struct recognizer_params {
   double stall_threshold = 2;       ///< encoder pulses per cycle under which a wheel is still
   int leaving_window = 10;          ///< cycles robot-leaving stays true
   int push_cycles = 5;              ///< cycles of forward contact with turning wheels for T
+  /// Wheel travel, mm, during one unbroken forward contact beyond which the object must have
+  /// moved with the robot (it was within ~20 mm when the contact began): with push_cycles it
+  /// tells a pushed box from a wall being approached. Typical 20-30 mm.
+  double push_travel_mm = 25;
+  /// The recognizer's own pause (docs/runtime.md): every `pause_every_s` of driving, at an
+  /// action boundary, the robot stands still `pause_s` so that M can be checked (M is only
+  /// checked while the wheels are still). 0 = never (the paper's robots as written).
+  double pause_every_s = 0;         ///< s between pauses; typical 5-20 s; 0 = off
+  double pause_s = 0.5;             ///< s a pause lasts; typical 0.3-1 s
 };
 
 /// A situation: an expression over M and T (variables var_M, var_T) and the set it activates.

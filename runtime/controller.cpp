@@ -1,0 +1,116 @@
+#include "controller.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sbs {
+namespace {
+
+// Mean facing of a group's sensors (a circular mean: back = 6 7 faces 180, not 0).
+double group_facing_deg(const model& m, int group, const robot_geometry& g) {
+  if (group < 0 || static_cast<size_t>(group) >= m.groups.size()) return 0;
+  double x = 0, y = 0;
+  for (int i : m.groups[static_cast<size_t>(group)].sensors) {
+    if (i < 0 || i >= 8) continue;
+    double a = g.sensor_facing_deg[static_cast<size_t>(i)] * std::numbers::pi / 180.0;
+    x += std::cos(a), y += std::sin(a);
+  }
+  if (std::abs(x) < 1e-9 && std::abs(y) < 1e-9) return 0;
+  return std::atan2(y, x) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+controller::controller(std::shared_ptr<const compiled_rules> rules, robot_geometry g)
+    : rules_(std::move(rules)), geometry_(g) {
+  if (!rules_) throw std::invalid_argument("controller: no rules");
+}
+
+void controller::set_rules(std::shared_ptr<const compiled_rules> rules) {
+  if (!rules) return;
+  percepts_.rebind(rules_->model, rules->model);
+  // The running action carries on (action_runner holds its steps); the trace names it by the
+  // new rules' indices when they still have it.
+  const model& o = rules_->model;
+  const model& n = rules->model;
+  if (behavior_ >= 0) behavior_ = n.find_behavior(o.behaviors[static_cast<size_t>(behavior_)].id);
+  if (action_index_ >= 0) action_index_ = n.find_action(o.actions[static_cast<size_t>(action_index_)].name);
+  rules_ = std::move(rules);
+}
+
+cycle_record controller::step(const sensor_frame& f) {
+  const model& m = rules_->model;
+  const auto& p = m.params;
+  if (!started_) {
+    recognizer_.reset(m, f.time_s);
+    last_pause_end_s_ = f.time_s;
+    started_ = true;
+  }
+  cycle_record rec;
+  rec.time_s = f.time_s;
+  auto pr = percepts_.update(m, f, last_command_.left_mm_s, last_command_.right_mm_s);
+  rec.states = pr.states;
+  rec.events = recognizer_.update(p, pr, f.time_s, geometry_.mm_per_pulse);
+  rec.M = recognizer_.M();
+  rec.T = recognizer_.T();
+  rec.situation = m.situation_of(rec.M, rec.T);
+
+  double toward = group_facing_deg(m, percepts_.last_robot_group(), geometry_);
+  wheel_command cmd;
+  bool have = false;
+  if (pause_left_ > 0) {
+    --pause_left_;
+    if (pause_left_ == 0) last_pause_end_s_ = f.time_s;
+    rec.pause = true;
+    have = true;
+  } else {
+    have = action_.next(f, geometry_, p.cycle_s, toward, cmd);
+    if (!have) {
+      // A selection boundary: the recognizer may take its pause here, else the active set decides.
+      if (p.pause_every_s > 0 && f.time_s - last_pause_end_s_ >= p.pause_every_s - 1e-9) {
+        pause_left_ = std::max(1, static_cast<int>(std::lround(p.pause_s / p.cycle_s))) - 1;
+        if (pause_left_ == 0) last_pause_end_s_ = f.time_s;
+        rec.pause = true;
+        have = true;
+        behavior_ = -1, action_index_ = -1;
+      } else {
+        int set = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].set : -1;
+        behavior_ = -1;
+        if (set >= 0 && static_cast<size_t>(set) < rules_->tables.size())
+          behavior_ = rules_->tables[static_cast<size_t>(set)].decide(rec.states);
+        action_index_ = behavior_ >= 0 ? m.behaviors[static_cast<size_t>(behavior_)].action : m.default_action;
+        rec.selected = true;
+        if (action_index_ >= 0) {
+          action_.start(m.actions[static_cast<size_t>(action_index_)]);
+          have = action_.next(f, geometry_, p.cycle_s, toward, cmd);
+        }
+        // An action that commands nothing now (a turn toward a robot never seen) stands still
+        // for this cycle; the next cycle selects again.
+      }
+    }
+  }
+  if (!have || rec.pause) cmd = {};
+  rec.behavior = rec.pause ? -1 : behavior_;
+  rec.action = rec.pause ? -1 : action_index_;
+  rec.command = cmd;
+  last_command_ = cmd;
+  return rec;
+}
+
+cycle_record run_cycle(robot& r, controller& c) {
+  try {
+    auto f = r.read_sensors();
+    auto rec = c.step(f);
+    r.set_wheel_speeds(rec.command.left_mm_s, rec.command.right_mm_s);
+    return rec;
+  } catch (...) {
+    try {
+      r.stop();
+    } catch (...) {
+    }
+    throw;
+  }
+}
+
+}  // namespace sbs

@@ -1,0 +1,3 @@
+# The runtime: percepts, recognizer, actions, controller, trace, hot reload (docs/runtime.md).
+sbs_add_test(runtime_recognizer_test SOURCES runtime_recognizer_test.cpp LIBS sbs_runtime TIMEOUT 60)
+sbs_add_test(runtime_actions_test SOURCES runtime_actions_test.cpp LIBS sbs_runtime TIMEOUT 60)
