@@ -19,11 +19,16 @@ double now_s() {
 constexpr std::size_t longest_exchange_chars = 45;
 // N+O+H+D of one cycle with typical values (spec: about 110 characters).
 constexpr std::size_t cycle_chars = 110;
+// Of which the O exchange: "O\n" and "o,480,...,497\r\n" (3-digit readings).
+constexpr std::size_t light_chars = 37;
 
 }  // namespace
 
 int recommended_light_every(int baud, double cycle_s) {
-  return line_time_s(cycle_chars, baud) <= 0.9 * cycle_s ? 1 : 2;
+  const double full = line_time_s(cycle_chars, baud), light = line_time_s(light_chars, baud);
+  for (int n = 1; n < 4; ++n)
+    if (full - light * (n - 1) / n <= cycle_s) return n;
+  return 4;
 }
 
 khepera_robot::khepera_robot(serial_port port, khepera_options options)

@@ -23,7 +23,7 @@ struct khepera_options {
   /// A drain ends after this much silence on the line, s.
   double drain_quiet_s = 0.02;
   /// Read ambient light every N-th read_sensors (reusing the last reading between): 1 = every
-  /// cycle; 2 halves its line time (what 9600 baud needs to keep a 100 ms cycle).
+  /// cycle; see recommended_light_every (9600 baud needs 3 to keep a 100 ms cycle).
   int light_every = 1;
 };
 
@@ -37,8 +37,10 @@ struct khepera_stats {
   long bytes_in = 0;    ///< characters received
 };
 
-/// The light-reading period to keep `cycle_s` at `baud`: 1 when a full N+O+H+D exchange
-/// (about 110 characters) fits in 90% of the cycle, else 2.
+/// The light-reading period to keep `cycle_s` at `baud`: the smallest n (1..4) for which the
+/// average line time of a cycle (N+O+H+D, about 110 characters, the O exchange about 37)
+/// fits in the cycle: 1 at 38400 and 19200 baud, 3 at 9600 for a 100 ms cycle (the cycles
+/// that do read light then take about 120 ms; the others about 76 ms).
 int recommended_light_every(int baud, double cycle_s);
 
 class khepera_robot : public robot {

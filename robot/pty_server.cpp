@@ -90,8 +90,10 @@ pty_server_stats serve_ptys(const std::vector<pty_channel>& channels,
     fds.clear();
     for (auto& c : channels) fds.push_back({c.port->master(), POLLIN, 0});
     if (o.eof_fd >= 0) fds.push_back({o.eof_fd, POLLIN, 0});
-    int timeout_ms = static_cast<int>(std::ceil(std::max(0.0, wake - now_s()) * 1000.0));
-    int r = ::poll(fds.data(), fds.size(), timeout_ms);
+    // ppoll: pacing needs better than poll's millisecond (a reply at 38400 baud is ~4 ms).
+    double wait = std::max(0.0, wake - now_s());
+    timespec ts{static_cast<time_t>(wait), static_cast<long>((wait - std::floor(wait)) * 1e9)};
+    int r = ::ppoll(fds.data(), fds.size(), &ts, nullptr);
     if (r < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(fmt::format("emulator: poll failed: {}", std::strerror(errno)));

@@ -62,7 +62,7 @@ TEST_CASE("light every other cycle when asked") {
   CHECK(lights == 2);
   CHECK(recommended_light_every(38400, 0.1) == 1);
   CHECK(recommended_light_every(19200, 0.1) == 1);
-  CHECK(recommended_light_every(9600, 0.1) == 2);
+  CHECK(recommended_light_every(9600, 0.1) == 3);
 }
 
 TEST_CASE("a reply to another command is resynchronised and the command resent") {
