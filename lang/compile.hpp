@@ -29,4 +29,11 @@ compile_output compile_source(std::string_view text, const std::string& file_nam
 /// Reads and compiles a .sbs file. A file that cannot be read is an error diagnostic.
 compile_output compile_file(const std::string& path);
 
+/// Reads a whole file (binary-safe); nullopt and the reason in `error` when it cannot, or
+/// when it is larger than parse_limits::max_bytes (such a file is refused without reading).
+std::optional<std::string> read_source_file(const std::string& path, std::string& error);
+
+/// compile_file that also hands back the text it read (for printing source lines).
+compile_output compile_file(const std::string& path, std::string& text);
+
 }  // namespace sbs

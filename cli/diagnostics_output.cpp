@@ -1,0 +1,21 @@
+#include "diagnostics_output.hpp"
+
+#include <cstdio>
+
+#include "lang/diagnostic_printer.hpp"
+
+namespace sbs::cli {
+
+void report(const diagnostics& ds, const std::string& text) {
+  auto s = format_diagnostics(ds, text);
+  std::fwrite(s.data(), 1, s.size(), stderr);
+}
+
+std::optional<compiled_rules> compile_and_report(const std::string& path) {
+  std::string text;
+  auto out = compile_file(path, text);
+  report(out.diagnostics, text);
+  return std::move(out.rules);
+}
+
+}  // namespace sbs::cli

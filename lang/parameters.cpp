@@ -1,0 +1,117 @@
+#include "parameters.hpp"
+
+#include <array>
+#include <cmath>
+
+#include <fmt/core.h>
+
+namespace sbs {
+
+namespace {
+using P = recognizer_params;
+// clang-format off
+const std::array<parameter_info, 10> table{{
+  {"cycle", unit_class::duration, &P::cycle_s,
+   "control cycle: one selection per cycle (paper: 100 ms)"},
+  {"t_M", unit_class::seconds, &P::t_M_s,
+   "not-M after this long without sensing another robot (paper: 300 s)"},
+  {"t_T", unit_class::count, &P::t_T,
+   "not-T after this many collisions in a row with objects that did not move (paper: 10)"},
+  {"object-threshold", unit_class::raw, &P::object_threshold,
+   "IR proximity reading at or above which an object is sensed (450 ~ 20 mm)"},
+  {"presence-threshold", unit_class::raw, &P::presence_threshold,
+   "IR reading above which a sensed robot is still there (typical 150-300)"},
+  {"change-threshold", unit_class::raw, &P::change_threshold,
+   "IR change in one cycle, wheels still, that reveals another robot (typical 40-100)"},
+  {"light-tolerance", unit_class::raw_or_percent, &P::light_tolerance,
+   "ambient-light spread under which no direction is brighter (raw, or % of the darkest)",
+   &P::light_tolerance_is_percent},
+  {"stall-threshold", unit_class::pulses, &P::stall_threshold,
+   "encoder pulses per cycle under which a wheel counts as still (typical 1-3)"},
+  {"leaving-window", unit_class::cycles, &P::leaving_window,
+   "cycles robot-leaving(g) stays true after robot(g) turns false (typical 10)"},
+  {"push-cycles", unit_class::cycles, &P::push_cycles,
+   "cycles of forward contact with turning wheels before T is recognized (typical 5)"},
+}};
+// clang-format on
+
+bool whole(unit_class u) { return u == unit_class::count || u == unit_class::cycles; }
+}  // namespace
+
+std::string_view units_text(unit_class u) {
+  switch (u) {
+    case unit_class::duration: return "a duration in ms or s";
+    case unit_class::seconds: return "a time in s";
+    case unit_class::count: return "a bare whole number (a count)";
+    case unit_class::raw: return "a bare raw sensor reading";
+    case unit_class::raw_or_percent: return "a bare raw reading or a percentage (%)";
+    case unit_class::pulses: return "a bare number of encoder pulses";
+    case unit_class::cycles: return "a bare whole number of cycles";
+    case unit_class::length: return "a length in mm";
+  }
+  return "";
+}
+
+std::span<const parameter_info> recognizer_parameters() { return table; }
+
+const parameter_info* find_parameter(std::string_view name) {
+  for (auto& row : table)
+    if (row.name == name) return &row;
+  return nullptr;
+}
+
+std::string parameter_text(const parameter_info& info, const recognizer_params& p) {
+  double v = std::visit(
+      [&](auto field) { return static_cast<double>(p.*field); }, info.field);
+  switch (info.units) {
+    case unit_class::duration:
+      return v < 1 ? fmt::format("{:g} ms", v * 1000) : fmt::format("{:g} s", v);
+    case unit_class::seconds: return fmt::format("{:g} s", v);
+    case unit_class::length: return fmt::format("{:g} mm", v);
+    case unit_class::raw_or_percent:
+      return fmt::format("{:g}{}", v, info.percent_flag && p.*info.percent_flag ? " %" : "");
+    default: return fmt::format("{:g}", v);
+  }
+}
+
+std::optional<std::string> assign_parameter(const parameter_info& info, recognizer_params& p,
+                                            double value, std::string_view unit) {
+  auto wrong = [&] {
+    return fmt::format("`{}` takes {}, not {}", info.name, units_text(info.units),
+                       unit.empty() ? std::string("a bare number") : fmt::format("`{}`", unit));
+  };
+  double base = value;
+  switch (info.units) {
+    case unit_class::duration:
+      if (unit == "ms") base = value / 1000;
+      else if (unit != "s") return wrong();
+      break;
+    case unit_class::seconds:
+      if (unit != "s") return wrong();
+      break;
+    case unit_class::length:
+      if (unit != "mm") return wrong();
+      break;
+    case unit_class::raw_or_percent:
+      if (unit != "" && unit != "%") return wrong();
+      break;
+    default:
+      if (!unit.empty()) return wrong();
+  }
+  if (!(base >= 0) || !std::isfinite(base))
+    return fmt::format("`{}` must not be negative", info.name);
+  if (whole(info.units) && (base != std::floor(base) || base > 1e9))
+    return fmt::format("`{}` takes a whole number, not {:g}", info.name, value);
+  if (info.units == unit_class::duration && base <= 0)
+    return fmt::format("`{}` must be longer than 0", info.name);
+  std::visit(
+      [&](auto field) {
+        using T = std::remove_reference_t<decltype(p.*field)>;
+        p.*field = static_cast<T>(base);
+      },
+      info.field);
+  if (info.percent_flag) p.*info.percent_flag = unit == "%";
+  return std::nullopt;
+}
+
+}  // namespace sbs
