@@ -28,6 +28,10 @@ struct physics_params {
   double control_cycle_s = 0.1;
   /// Physics substeps per control cycle (4 -> 25 ms steps). More is finer and slower.
   int substeps = 4;
+  /// A cycle gets more substeps when a robot would move more than this in one, mm (fast
+  /// bodies sink into what they hit before the contact is seen). 5 mm: up to 200 mm/s the
+  /// 4 default substeps do; at 1 m/s a cycle takes 21. 0 = always `substeps`.
+  double max_substep_travel_mm = 5;
   /// Box2D solver iterations per substep (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;
@@ -42,6 +46,9 @@ struct physics_params {
   /// Servo response per substep, 0..1: the share of the velocity error the servo removes in
   /// one substep when unobstructed (1 = deadbeat). Tied to the step so it stays stable.
   double wheel_servo_response = 0.6;
+  /// Servo integral gain: force per mm of a wheel's lag behind its commanded travel, N/mm.
+  /// 0.03: a stalled wheel reaches wheel_force_max_n after 5 mm of lag (50 ms at 100 mm/s).
+  double wheel_servo_ki_n_per_mm = 0.03;
   /// Sideways friction coefficient of the wheels (no sideways slip below mu * weight).
   double wheel_lateral_friction = 1.0;
   double max_wheel_speed_mm_s = 1016;  ///< commands are clamped to +-this (127 * 8 mm/s)

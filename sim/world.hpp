@@ -97,8 +97,9 @@ class world {
   /// The scenario as loaded (arena size, lamp position, constants) for plots and traces.
   const scenario& scene() const;
 
+  struct impl;  ///< implementation detail (sim/world.cpp)
+
  private:
-  struct impl;
   std::unique_ptr<impl> impl_;
 };
 

@@ -1,0 +1,483 @@
+// Scenario files: TOML -> sbs::sim::scenario, with every error naming file, line and key.
+// An `include` is applied first and the including file's keys then override it, so files are
+// read into one struct in order (toml++ does not keep source regions on copied nodes, so the
+// trees are never merged).
+#include "sim/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace sbs::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reads one file's tables into a scenario, throwing with place and key.
+class reader {
+ public:
+  reader(std::string file, scenario& s) : file_(std::move(file)), s_(s) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
+    int line = 0, col = 0;
+    if (n) {
+      line = static_cast<int>(n->source().begin.line);
+      col = static_cast<int>(n->source().begin.column);
+    }
+    if (line > 0)
+      throw scenario_error(fmt::format("{}:{}:{}: key '{}': {}", file_, line, col, key, msg));
+    throw scenario_error(fmt::format("{}: key '{}': {}", file_, key, msg));
+  }
+
+  static std::string join(const std::string& prefix, std::string_view k) {
+    return prefix.empty() ? std::string(k) : prefix + "." + std::string(k);
+  }
+
+  /// Every key of t must be in `allowed`; catches misspelt keys that would silently default.
+  void only(const toml::table& t, const std::string& prefix,
+            std::initializer_list<std::string_view> allowed) const {
+    for (auto&& [k, v] : t) {
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
+        fail(&v, join(prefix, k.str()), "unknown key");
+    }
+  }
+  void only(const toml::table& t, const std::string& prefix, const std::set<std::string>& allowed) const {
+    for (auto&& [k, v] : t)
+      if (!allowed.count(std::string(k.str()))) fail(&v, join(prefix, k.str()), "unknown key");
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto i = n.as_integer()) return static_cast<double>(i->get());
+    if (auto f = n.as_floating_point()) {
+      double v = f->get();
+      if (!std::isfinite(v)) fail(&n, key, "must be a finite number");
+      return v;
+    }
+    fail(&n, key, fmt::format("expected a number, found {}", type_name(n)));
+  }
+
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::table: return "a table";
+      case toml::node_type::array: return "an array";
+      default: return "a date/time";
+    }
+  }
+
+  /// Reads key `k` of `t` into `out` when present, checking lo <= v <= hi.
+  bool num(const toml::table& t, const std::string& prefix, std::string_view k, double& out,
+           double lo = -1e300, double hi = 1e300) const {
+    auto* n = t.get(k);
+    if (!n) return false;
+    std::string key = join(prefix, k);
+    double v = number(*n, key);
+    if (v < lo || v > hi) fail(n, key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+    out = v;
+    return true;
+  }
+  bool opt_num(const toml::table& t, const std::string& prefix, std::string_view k,
+               std::optional<double>& out, double lo = -1e300, double hi = 1e300) const {
+    double v = 0;
+    if (!num(t, prefix, k, v, lo, hi)) return false;
+    out = v;
+    return true;
+  }
+  bool integer(const toml::table& t, const std::string& prefix, std::string_view k, int& out,
+               int lo, int hi) const {
+    auto* n = t.get(k);
+    if (!n) return false;
+    std::string key = join(prefix, k);
+    auto i = n->as_integer();
+    if (!i) fail(n, key, fmt::format("expected an integer, found {}", type_name(*n)));
+    if (i->get() < lo || i->get() > hi)
+      fail(n, key, fmt::format("{} is out of range [{}, {}]", i->get(), lo, hi));
+    out = static_cast<int>(i->get());
+    return true;
+  }
+  bool str(const toml::table& t, const std::string& prefix, std::string_view k, std::string& out) const {
+    auto* n = t.get(k);
+    if (!n) return false;
+    auto s = n->as_string();
+    if (!s) fail(n, join(prefix, k), fmt::format("expected a string, found {}", type_name(*n)));
+    out = s->get();
+    return true;
+  }
+  bool numbers(const toml::table& t, const std::string& prefix, std::string_view k,
+               std::vector<double>& out) const {
+    auto* n = t.get(k);
+    if (!n) return false;
+    std::string key = join(prefix, k);
+    auto a = n->as_array();
+    if (!a) fail(n, key, fmt::format("expected an array of numbers, found {}", type_name(*n)));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < a->size(); ++i) v.push_back(number((*a)[i], fmt::format("{}[{}]", key, i)));
+    out = std::move(v);
+    return true;
+  }
+  const toml::table& table(const toml::node& n, const std::string& key) const {
+    auto t = n.as_table();
+    if (!t) fail(&n, key, fmt::format("expected a table, found {}", type_name(n)));
+    return *t;
+  }
+
+  box_kind kind(const toml::table& t, const std::string& prefix) const {
+    std::string k = "light";
+    str(t, prefix, "kind", k);
+    if (k == "light") return box_kind::light;
+    if (k == "heavy") return box_kind::heavy;
+    fail(t.get("kind"), join(prefix, "kind"), fmt::format("'{}' is not 'light' or 'heavy'", k));
+  }
+
+  /// Reads x_mm, y_mm, and the angle key into a spec's optionals.
+  template <class Spec>
+  void place(const toml::table& t, const std::string& prefix, Spec& sp, std::optional<double>& angle,
+             std::string_view angle_key) const {
+    opt_num(t, prefix, "x_mm", sp.x_mm, 0, 1e7);
+    opt_num(t, prefix, "y_mm", sp.y_mm, 0, 1e7);
+    opt_num(t, prefix, angle_key, angle, -1e4, 1e4);
+  }
+
+  void robots(const toml::node& n) {
+    auto a = n.as_array();
+    if (!a) fail(&n, "robots", "expected an array of tables ([[robots]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      std::string prefix = fmt::format("robots[{}]", i);
+      auto& t = table((*a)[i], prefix);
+      only(t, prefix, {"name", "count", "x_mm", "y_mm", "heading_deg"});
+      int count = 1;
+      integer(t, prefix, "count", count, 1, 100000);
+      robot_spec r;
+      r.line = static_cast<int>(t.source().begin.line);
+      str(t, prefix, "name", r.name);
+      place(t, prefix, r, r.heading_deg, "heading_deg");
+      if (count > 1 && (r.x_mm || r.y_mm || !r.name.empty()))
+        fail(t.get("count"), prefix + ".count", "a group (count > 1) takes no name or position");
+      for (int c = 0; c < count; ++c) s_.robots.push_back(r);
+    }
+  }
+
+  void boxes(const toml::node& n) {
+    auto a = n.as_array();
+    if (!a) fail(&n, "boxes", "expected an array of tables ([[boxes]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      std::string prefix = fmt::format("boxes[{}]", i);
+      auto& t = table((*a)[i], prefix);
+      only(t, prefix, {"name", "count", "kind", "x_mm", "y_mm", "angle_deg"});
+      int count = 1;
+      integer(t, prefix, "count", count, 1, 100000);
+      box_spec b;
+      b.line = static_cast<int>(t.source().begin.line);
+      str(t, prefix, "name", b.name);
+      b.kind = kind(t, prefix);
+      place(t, prefix, b, b.angle_deg, "angle_deg");
+      if (count > 1 && (b.x_mm || b.y_mm || !b.name.empty()))
+        fail(t.get("count"), prefix + ".count", "a group (count > 1) takes no name or position");
+      for (int c = 0; c < count; ++c) s_.boxes.push_back(b);
+    }
+  }
+
+  void events(const toml::node& n) {
+    auto a = n.as_array();
+    if (!a) fail(&n, "events", "expected an array of tables ([[events]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      std::string prefix = fmt::format("events[{}]", i);
+      auto& t = table((*a)[i], prefix);
+      event_spec e;
+      e.line = static_cast<int>(t.source().begin.line);
+      if (!num(t, prefix, "time_s", e.time_s, 0, 1e9)) fail(&t, prefix + ".time_s", "missing");
+      std::string act;
+      if (!str(t, prefix, "action", act)) fail(&t, prefix + ".action", "missing");
+      static const std::map<std::string, event_action> acts{
+          {"add_robot", event_action::add_robot},     {"remove_robot", event_action::remove_robot},
+          {"break_robot", event_action::break_robot}, {"add_box", event_action::add_box},
+          {"remove_box", event_action::remove_box}};
+      auto it = acts.find(act);
+      if (it == acts.end())
+        fail(t.get("action"), prefix + ".action",
+             fmt::format("'{}' is not one of add_robot, remove_robot, break_robot, add_box, remove_box", act));
+      e.action = it->second;
+      switch (e.action) {
+        case event_action::add_robot:
+          only(t, prefix, {"time_s", "action", "robot", "x_mm", "y_mm", "heading_deg"});
+          str(t, prefix, "robot", e.target);
+          e.robot.line = e.line;
+          place(t, prefix, e.robot, e.robot.heading_deg, "heading_deg");
+          break;
+        case event_action::remove_robot:
+        case event_action::break_robot:
+          only(t, prefix, {"time_s", "action", "robot"});
+          if (!str(t, prefix, "robot", e.target)) fail(&t, prefix + ".robot", "missing: which robot");
+          break;
+        case event_action::add_box:
+          only(t, prefix, {"time_s", "action", "box", "kind", "x_mm", "y_mm", "angle_deg"});
+          str(t, prefix, "box", e.target);
+          e.box.line = e.line;
+          e.box.kind = kind(t, prefix);
+          place(t, prefix, e.box, e.box.angle_deg, "angle_deg");
+          break;
+        case event_action::remove_box:
+          only(t, prefix, {"time_s", "action", "box"});
+          if (!str(t, prefix, "box", e.target)) fail(&t, prefix + ".box", "missing: which box");
+          break;
+      }
+      s_.events.push_back(std::move(e));
+    }
+  }
+
+  void physics(const toml::table& t) {
+    auto& p = s_.physics;
+    const std::string pre = "physics";
+    // One list of the numeric keys: name, member, range.
+    struct key { std::string_view name; double physics_params::*m; double lo, hi; };
+    static const key keys[] = {
+        {"control_cycle_s", &physics_params::control_cycle_s, 1e-3, 10},
+        {"max_substep_travel_mm", &physics_params::max_substep_travel_mm, 0, 1000},
+        {"gravity_m_s2", &physics_params::gravity_m_s2, 0.01, 100},
+        {"robot_diameter_mm", &physics_params::robot_diameter_mm, 5, 1000},
+        {"robot_mass_g", &physics_params::robot_mass_g, 1, 1e5},
+        {"wheel_base_mm", &physics_params::wheel_base_mm, 1, 1000},
+        {"wheel_force_max_n", &physics_params::wheel_force_max_n, 0, 1000},
+        {"wheel_servo_response", &physics_params::wheel_servo_response, 0.01, 1},
+        {"wheel_servo_ki_n_per_mm", &physics_params::wheel_servo_ki_n_per_mm, 0, 100},
+        {"wheel_lateral_friction", &physics_params::wheel_lateral_friction, 0, 100},
+        {"max_wheel_speed_mm_s", &physics_params::max_wheel_speed_mm_s, 1, 1e4},
+        {"encoder_mm_per_pulse", &physics_params::encoder_mm_per_pulse, 1e-4, 100},
+        {"speed_quantum_mm_s", &physics_params::speed_quantum_mm_s, 0, 1000},
+        {"robot_restitution", &physics_params::robot_restitution, 0, 1},
+        {"robot_friction", &physics_params::robot_friction, 0, 10},
+        {"light_box_size_x_mm", &physics_params::light_box_size_x_mm, 5, 1e4},
+        {"light_box_size_y_mm", &physics_params::light_box_size_y_mm, 5, 1e4},
+        {"light_box_mass_g", &physics_params::light_box_mass_g, 0.1, 1e6},
+        {"heavy_box_size_x_mm", &physics_params::heavy_box_size_x_mm, 5, 1e4},
+        {"heavy_box_size_y_mm", &physics_params::heavy_box_size_y_mm, 5, 1e4},
+        {"heavy_box_mass_g", &physics_params::heavy_box_mass_g, 0.1, 1e6},
+        {"box_table_friction", &physics_params::box_table_friction, 0, 100},
+        {"box_torque_radius_mm", &physics_params::box_torque_radius_mm, 0, 1e4},
+        {"box_friction", &physics_params::box_friction, 0, 10},
+        {"goal_tolerance_mm", &physics_params::goal_tolerance_mm, 0, 1000},
+        {"proximity_ray_half_angle_deg", &physics_params::proximity_ray_half_angle_deg, 0, 89},
+        {"proximity_noise_sd", &physics_params::proximity_noise_sd, 0, 1023},
+        {"light_dark_reading", &physics_params::light_dark_reading, 0, 10000},
+        {"light_noise_relative", &physics_params::light_noise_relative, 0, 1},
+    };
+    std::set<std::string> allowed{"substeps", "velocity_iterations", "position_iterations",
+                                  "proximity_distance_mm", "proximity_reading",
+                                  "light_distance_mm", "light_reading"};
+    for (auto& k : keys) allowed.insert(std::string(k.name));
+    only(t, pre, allowed);
+    for (auto& k : keys) num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
+    integer(t, pre, "substeps", p.substeps, 1, 1000);
+    integer(t, pre, "velocity_iterations", p.velocity_iterations, 1, 100);
+    integer(t, pre, "position_iterations", p.position_iterations, 0, 100);
+    curve(t, "proximity_distance_mm", "proximity_reading", p.proximity_distance_mm, p.proximity_reading);
+    curve(t, "light_distance_mm", "light_reading", p.light_distance_mm, p.light_reading);
+    if (p.wheel_base_mm > p.robot_diameter_mm)
+      fail(t.get("wheel_base_mm") ? t.get("wheel_base_mm") : &t, "physics.wheel_base_mm",
+           "wider than the robot");
+  }
+
+  void curve(const toml::table& t, std::string_view xk, std::string_view yk, std::vector<double>& xs,
+             std::vector<double>& ys) const {
+    bool hx = numbers(t, "physics", xk, xs), hy = numbers(t, "physics", yk, ys);
+    if (!hx && !hy) return;
+    const toml::node* n = t.get(hx ? xk : yk);
+    std::string key = std::string("physics.") + std::string(hx ? xk : yk);
+    if (xs.size() != ys.size())
+      fail(n, key, fmt::format("{} and {} differ in length ({} vs {})", xk, yk, xs.size(), ys.size()));
+    if (xs.size() < 2) fail(n, key, "needs at least 2 points");
+    for (std::size_t i = 1; i < xs.size(); ++i)
+      if (!(xs[i] > xs[i - 1])) fail(t.get(xk), fmt::format("physics.{}[{}]", xk, i), "distances must increase");
+    for (std::size_t i = 0; i < ys.size(); ++i)
+      if (ys[i] < 0 || ys[i] > 1023) fail(t.get(yk), fmt::format("physics.{}[{}]", yk, i), "reading outside 0..1023");
+  }
+
+  void read(const toml::table& root, int depth, const fs::path& dir);
+
+ private:
+  std::string file_;
+  scenario& s_;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw scenario_error(fmt::format("{}: cannot open the scenario file", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void apply(const std::string& text, const std::string& file, const fs::path& dir, scenario& s, int depth);
+
+void reader::read(const toml::table& root, int depth, const fs::path& dir) {
+  only(root, "", {"include", "name", "description", "time_limit_s", "seed", "arena", "lamp",
+                  "physics", "placement", "robots", "boxes", "events"});
+  std::string inc;
+  if (str(root, "", "include", inc)) {
+    if (depth >= 8) fail(root.get("include"), "include", "includes nested too deep (a cycle?)");
+    fs::path p = fs::path(inc).is_absolute() ? fs::path(inc) : dir / inc;
+    std::string text;
+    try {
+      text = read_text(p.string());
+    } catch (const scenario_error&) {
+      fail(root.get("include"), "include", fmt::format("cannot open '{}'", p.string()));
+    }
+    apply(text, p.string(), p.parent_path(), s_, depth + 1);
+  }
+  str(root, "", "name", s_.name);
+  str(root, "", "description", s_.description);
+  num(root, "", "time_limit_s", s_.time_limit_s, 0.001, 1e9);
+  if (auto* n = root.get("seed")) {
+    auto i = n->as_integer();
+    if (!i || i->get() < 0) fail(n, "seed", "expected a non-negative integer");
+    s_.seed = static_cast<std::uint64_t>(i->get());
+  }
+  if (auto* n = root.get("arena")) {
+    auto& t = table(*n, "arena");
+    only(t, "arena", {"width_mm", "height_mm"});
+    num(t, "arena", "width_mm", s_.arena.width_mm, 100, 1e6);
+    num(t, "arena", "height_mm", s_.arena.height_mm, 100, 1e6);
+  }
+  if (auto* n = root.get("lamp")) {
+    auto& t = table(*n, "lamp");
+    only(t, "lamp", {"x_mm", "y_mm"});
+    num(t, "lamp", "x_mm", s_.lamp.x_mm, -1e7, 1e7);
+    num(t, "lamp", "y_mm", s_.lamp.y_mm, -1e7, 1e7);
+  }
+  if (auto* n = root.get("physics")) physics(table(*n, "physics"));
+  if (auto* n = root.get("placement")) {
+    auto& t = table(*n, "placement");
+    only(t, "placement", {"clearance_mm", "wall_clearance_mm", "box_goal_clearance_mm", "max_attempts"});
+    num(t, "placement", "clearance_mm", s_.placement.clearance_mm, 0, 1e5);
+    num(t, "placement", "wall_clearance_mm", s_.placement.wall_clearance_mm, 0, 1e5);
+    num(t, "placement", "box_goal_clearance_mm", s_.placement.box_goal_clearance_mm, 0, 1e6);
+    integer(t, "placement", "max_attempts", s_.placement.max_attempts, 1, 100000000);
+  }
+  if (auto* n = root.get("robots")) robots(*n);
+  if (auto* n = root.get("boxes")) boxes(*n);
+  if (auto* n = root.get("events")) events(*n);
+}
+
+void apply(const std::string& text, const std::string& file, const fs::path& dir, scenario& s, int depth) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw scenario_error(fmt::format("{}:{}:{}: {}", file, e.source().begin.line,
+                                     e.source().begin.column, e.description()));
+  }
+  reader r(file, s);
+  r.read(root, depth, dir);
+}
+
+/// Checks that cut across keys: names unique, events name bodies that exist then, fixed
+/// poses inside the table. Done once all files are read, on the final scenario.
+void check(scenario& s, const std::string& file) {
+  auto where = [&](int line) { return line > 0 ? fmt::format("{}:{}", file, line) : file; };
+  int rn = 0, bn = 0;
+  std::set<std::string> robots, boxes;
+  for (auto& r : s.robots) {
+    ++rn;
+    if (r.name.empty()) r.name = fmt::format("r{}", rn);
+    if (!robots.insert(r.name).second)
+      throw scenario_error(fmt::format("{}: key 'robots': duplicate robot name '{}'", where(r.line), r.name));
+  }
+  for (auto& b : s.boxes) {
+    ++bn;
+    if (b.name.empty()) b.name = fmt::format("b{}", bn);
+    if (!boxes.insert(b.name).second)
+      throw scenario_error(fmt::format("{}: key 'boxes': duplicate box name '{}'", where(b.line), b.name));
+  }
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const event_spec& a, const event_spec& b) { return a.time_s < b.time_s; });
+  std::set<std::string> live_r = robots, live_b = boxes;
+  for (auto& e : s.events) {
+    switch (e.action) {
+      case event_action::add_robot:
+        if (e.target.empty()) e.target = fmt::format("r{}", ++rn);
+        e.robot.name = e.target;
+        if (!robots.insert(e.target).second)
+          throw scenario_error(fmt::format("{}: key 'events.robot': robot '{}' already exists", where(e.line), e.target));
+        live_r.insert(e.target);
+        break;
+      case event_action::add_box:
+        if (e.target.empty()) e.target = fmt::format("b{}", ++bn);
+        e.box.name = e.target;
+        if (!boxes.insert(e.target).second)
+          throw scenario_error(fmt::format("{}: key 'events.box': box '{}' already exists", where(e.line), e.target));
+        live_b.insert(e.target);
+        break;
+      case event_action::remove_robot:
+      case event_action::break_robot:
+        if (!live_r.count(e.target))
+          throw scenario_error(fmt::format("{}: key 'events.robot': no robot '{}' on the table at {} s",
+                                           where(e.line), e.target, e.time_s));
+        if (e.action == event_action::remove_robot) live_r.erase(e.target);
+        break;
+      case event_action::remove_box:
+        if (!live_b.count(e.target))
+          throw scenario_error(fmt::format("{}: key 'events.box': no box '{}' on the table at {} s",
+                                           where(e.line), e.target, e.time_s));
+        live_b.erase(e.target);
+        break;
+    }
+  }
+  const double r = s.physics.robot_diameter_mm / 2;
+  auto inside = [&](const std::optional<double>& x, const std::optional<double>& y, double margin,
+                    int line, const std::string& what) {
+    if ((x && (*x < margin || *x > s.arena.width_mm - margin)) ||
+        (y && (*y < margin || *y > s.arena.height_mm - margin)))
+      throw scenario_error(fmt::format("{}: key '{}': position outside the {} x {} mm table",
+                                       where(line), what, s.arena.width_mm, s.arena.height_mm));
+  };
+  for (auto& rb : s.robots) inside(rb.x_mm, rb.y_mm, r, rb.line, "robots." + rb.name);
+  for (auto& e : s.events)
+    if (e.action == event_action::add_robot) inside(e.robot.x_mm, e.robot.y_mm, r, e.line, "events.x_mm");
+  for (auto& b : s.boxes) inside(b.x_mm, b.y_mm, 1, b.line, "boxes." + b.name);
+  if (s.time_limit_s < s.physics.control_cycle_s)
+    throw scenario_error(fmt::format("{}: key 'time_limit_s': shorter than one control cycle", file));
+}
+
+}  // namespace
+
+scenario parse_scenario(const std::string& text, const std::string& name, const std::string& base_dir) {
+  scenario s;
+  apply(text, name, fs::path(base_dir), s, 0);
+  s.path = "";
+  if (s.name.empty()) s.name = fs::path(name).stem().string();
+  check(s, name);
+  return s;
+}
+
+scenario load_scenario(const std::string& path) {
+  std::string text = read_text(path);
+  scenario s = parse_scenario(text, path, fs::path(path).parent_path().string());
+  s.path = path;
+  return s;
+}
+
+const char* to_string(event_action a) {
+  switch (a) {
+    case event_action::add_robot: return "add_robot";
+    case event_action::remove_robot: return "remove_robot";
+    case event_action::break_robot: return "break_robot";
+    case event_action::add_box: return "add_box";
+    case event_action::remove_box: return "remove_box";
+  }
+  return "?";
+}
+
+const char* to_string(box_kind k) { return k == box_kind::heavy ? "heavy" : "light"; }
+
+}  // namespace sbs::sim

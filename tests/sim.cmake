@@ -1,0 +1,4 @@
+# The simulator's suites (sim/): physical facts, sensors, determinism, scenario files.
+sbs_add_test(sim_physics_test SOURCES sim_physics_test.cpp LIBS sbs_sim TIMEOUT 120)
+sbs_add_test(sim_sensor_test SOURCES sim_sensor_test.cpp LIBS sbs_sim TIMEOUT 60)
+sbs_add_test(sim_scenario_test SOURCES sim_scenario_test.cpp LIBS sbs_sim TIMEOUT 60)

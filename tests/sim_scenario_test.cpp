@@ -1,0 +1,97 @@
+// Scenario files: the shipped ones load and place their bodies; bad ones get file, line, key.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "sim/world.hpp"
+
+using namespace sbs::sim;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.toml");
+  } catch (const scenario_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("every shipped scenario loads and builds a world") {
+  int n = 0;
+  for (auto& e : std::filesystem::directory_iterator(SBS_SOURCE_DIR "/sim/scenarios")) {
+    if (e.path().extension() != ".toml" || e.path().stem() == "base") continue;
+    CAPTURE(e.path().string());
+    ++n;
+    scenario s = load_scenario(e.path().string());
+    CHECK(!s.name.empty());
+    if (s.name == "swarm-400") {
+      CHECK(s.robots.size() == 400);
+      continue;  // built by the benchmark
+    }
+    world w(s, 1);
+    CHECK(w.robot_count() >= 1);
+    for (std::size_t i = 0; i < w.robot_count(); ++i) {
+      auto p = w.robot_pose(i);
+      CHECK(p.x_mm > 27.5);
+      CHECK(p.x_mm < s.arena.width_mm - 27.5);
+    }
+  }
+  CHECK(n == 17);  // s1..s4, the 12 changes, swarm-400
+}
+
+TEST_CASE("the paper's situations have the paper's robots and boxes") {
+  auto s3 = load_scenario(SBS_SOURCE_DIR "/sim/scenarios/s3.toml");
+  CHECK(s3.robots.size() == 4);
+  REQUIRE(s3.boxes.size() == 1);
+  CHECK(s3.boxes[0].kind == box_kind::heavy);
+  CHECK(s3.arena.width_mm == 1100);  // from base.toml
+  auto ch = load_scenario(SBS_SOURCE_DIR "/sim/scenarios/s1-to-s3.toml");
+  world w(ch, 2);
+  while (w.time_s() < 121) w.step();
+  int robots = 0, heavy = 0, light = 0;
+  for (std::size_t i = 0; i < w.robot_count(); ++i) robots += w.state(i) == robot_state::active;
+  for (std::size_t j = 0; j < w.box_count(); ++j)
+    if (w.box_present(j)) (w.kind(j) == box_kind::heavy ? heavy : light)++;
+  CHECK(robots == 4);
+  CHECK(heavy == 1);
+  CHECK(light == 0);
+}
+
+TEST_CASE("random placement is seeded and keeps its clearances") {
+  auto s = parse_scenario("[[robots]]\ncount = 4\n[[boxes]]\nkind = \"heavy\"\n", "t.toml");
+  world a(s, 11), b(s, 11), c(s, 12);
+  CHECK(a.robot_pose(0).x_mm == b.robot_pose(0).x_mm);
+  CHECK(a.robot_pose(0).x_mm != c.robot_pose(0).x_mm);
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t k = i + 1; k < 4; ++k) {
+      auto p = a.robot_pose(i), q = a.robot_pose(k);
+      CHECK(std::hypot(p.x_mm - q.x_mm, p.y_mm - q.y_mm) >= 55 + 30 - 1e-9);
+    }
+  // Too many bodies for the table: a message, not a hang or a crash.
+  auto crowded = parse_scenario("[[robots]]\ncount = 500\n", "crowded.toml");
+  CHECK_THROWS_WITH_AS(world(crowded, 1), doctest::Contains("could not place"), scenario_error);
+}
+
+TEST_CASE("bad scenario files: an error naming file, line and key") {
+  CHECK(error_of("[arena]\nwidth_mm = \"wide\"\n") == "bad.toml:2:12: key 'arena.width_mm': expected a number, found a string");
+  CHECK(error_of("[[robots]]\n[[robots]]\nx_mm = 100\nheadin_deg = 3\n") ==
+        "bad.toml:4:14: key 'robots[1].headin_deg': unknown key");
+  CHECK(error_of("[physics]\nsubsteps = 0\n") == "bad.toml:2:12: key 'physics.substeps': 0 is out of range [1, 1000]");
+  CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
+  CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
+        "bad.toml:1: key 'events.robot': no robot 'ghost' on the table at 3 s");
+  CHECK(error_of("[[events]]\ntime_s = 3\naction = \"explode\"\n").find("bad.toml:3:10: key 'events[0].action'") == 0);
+  CHECK(error_of("[arena\nwidth_mm = 3\n").find("bad.toml:1:") == 0);  // TOML syntax, toml++'s message
+  CHECK(error_of("[physics]\nproximity_distance_mm = [0, 10, 5]\nproximity_reading = [1023, 500, 0]\n")
+            .find("key 'physics.proximity_distance_mm[2]': distances must increase") != std::string::npos);
+  CHECK(error_of("[[robots]]\nx_mm = 5000\ny_mm = 100\n").find("position outside the 1100 x 900 mm table") != std::string::npos);
+  CHECK(error_of("include = \"nowhere.toml\"\n").find("bad.toml:1:11: key 'include': cannot open") == 0);
+  CHECK_THROWS_WITH_AS(load_scenario("/nonexistent/x.toml"), doctest::Contains("/nonexistent/x.toml: cannot open"),
+                       scenario_error);
+}
