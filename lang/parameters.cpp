@@ -1,6 +1,5 @@
 #include "parameters.hpp"
 
-#include <array>
 #include <cmath>
 
 #include <fmt/core.h>
@@ -10,9 +9,9 @@ namespace sbs {
 namespace {
 using P = recognizer_params;
 // clang-format off
-const std::array<parameter_info, 10> table{{
+const parameter_info table[] = {
   {"cycle", unit_class::duration, &P::cycle_s,
-   "control cycle: one selection per cycle (paper: 100 ms)"},
+   "control cycle: one selection per cycle (paper: 100 ms)", nullptr, true},
   {"t_M", unit_class::seconds, &P::t_M_s,
    "not-M after this long without sensing another robot (paper: 300 s)"},
   {"t_T", unit_class::count, &P::t_T,
@@ -32,7 +31,7 @@ const std::array<parameter_info, 10> table{{
    "cycles robot-leaving(g) stays true after robot(g) turns false (typical 10)"},
   {"push-cycles", unit_class::cycles, &P::push_cycles,
    "cycles of forward contact with turning wheels before T is recognized (typical 5)"},
-}};
+};
 // clang-format on
 
 bool whole(unit_class u) { return u == unit_class::count || u == unit_class::cycles; }
@@ -102,7 +101,7 @@ std::optional<std::string> assign_parameter(const parameter_info& info, recogniz
     return fmt::format("`{}` must not be negative", info.name);
   if (whole(info.units) && (base != std::floor(base) || base > 1e9))
     return fmt::format("`{}` takes a whole number, not {:g}", info.name, value);
-  if (info.units == unit_class::duration && base <= 0)
+  if (info.positive && base <= 0)
     return fmt::format("`{}` must be longer than 0", info.name);
   std::visit(
       [&](auto field) {

@@ -34,6 +34,7 @@ struct parameter_info {
   std::variant<double recognizer_params::*, int recognizer_params::*> field;
   std::string_view doc;                               ///< one line, with typical values
   bool recognizer_params::*percent_flag = nullptr;    ///< raw_or_percent: set when given in %
+  bool positive = false;  ///< 0 is not allowed (e.g. the cycle); negatives never are
 };
 
 /// Every parameter, in documentation order.

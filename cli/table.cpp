@@ -1,0 +1,168 @@
+// `sbs table FILE [--set NAME] [--format text|csv|json]`: the compiled decision tables, read
+// back: each set's members in precedence order, then its rows "conditions -> behavior ->
+// action" (the feasible states where each behavior wins, as cubes; see rules/README.md).
+#include <bit>
+#include <cmath>
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "diagnostics_output.hpp"
+#include "lang/disassembly.hpp"
+#include "lang/suggest.hpp"
+
+namespace {
+using namespace sbs;
+
+std::string action_name(const model& m, int a) {
+  return a >= 0 ? m.actions[static_cast<size_t>(a)].name : "?";
+}
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string r = "\"";
+  for (char c : s) r += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return r + "\"";
+}
+
+void print_text(const compiled_rules& r, int set) {
+  auto& m = r.model;
+  auto& bs = m.sets[static_cast<size_t>(set)];
+  auto& t = r.tables[static_cast<size_t>(set)];
+  auto names = state_names(m);
+  fmt::print("sbs {}{}{}\n", bs.name, bs.description.empty() ? "" : " \"" + bs.description + "\"",
+             bs.extends >= 0 ? " extends " + m.sets[static_cast<size_t>(bs.extends)].name : "");
+  fmt::print("  compiled: {} table, {} {} over {} of {} states\n", t.form(), t.size(),
+             std::string(t.form()) == "flat" ? "entries" : "cube tests",
+             std::popcount(t.relevant()), m.states.size());
+  fmt::print("  members in precedence order (more propositions first, then smaller number):\n");
+  int rank = 0;
+  for (int b : bs.members) {
+    auto& bd = m.behaviors[static_cast<size_t>(b)];
+    fmt::print("    {:>3}. {:<6} {} prop.  if {} then {}\n", ++rank, bd.id, bd.propositions.size(),
+               expr_text(bd.condition, names), action_name(m, bd.action));
+  }
+  bool truncated = false;
+  auto regions = winning_regions(m, set, truncated);
+  fmt::print("  rows: conditions -> behavior -> action (feasible states in the row):\n");
+  for (auto& rg : regions) {
+    std::string who = rg.behavior < 0 ? "default" : m.behaviors[static_cast<size_t>(rg.behavior)].id;
+    std::string act = action_name(m, rg.behavior < 0 ? m.default_action
+                                                     : m.behaviors[static_cast<size_t>(rg.behavior)].action);
+    if (rg.cubes.empty()) {
+      fmt::print("    (never wins) -> {}\n", who);
+      continue;
+    }
+    for (size_t k = 0; k < rg.cubes.size(); ++k) {
+      auto lits = cube_literals(rg.cubes[k], names);
+      fmt::print("    {} -> {} -> {}   ({:g} states)\n",
+                 lits.empty() ? "otherwise" : fmt::format("{}", fmt::join(lits, " and ")), who, act,
+                 rg.feasible[k]);
+    }
+  }
+  if (truncated) fmt::print("  (rows truncated: too many cubes)\n");
+}
+
+void print_csv_rows(const compiled_rules& r, int set) {
+  auto& m = r.model;
+  auto names = state_names(m);
+  bool truncated = false;
+  for (auto& rg : winning_regions(m, set, truncated))
+    for (auto& c : rg.cubes) {
+      auto lits = cube_literals(c, names);
+      int a = rg.behavior < 0 ? m.default_action : m.behaviors[static_cast<size_t>(rg.behavior)].action;
+      fmt::print("{},{},{},{}\n", csv_field(m.sets[static_cast<size_t>(set)].name),
+                 rg.behavior < 0 ? "default" : m.behaviors[static_cast<size_t>(rg.behavior)].id,
+                 csv_field(action_name(m, a)), csv_field(fmt::format("{}", fmt::join(lits, " and "))));
+    }
+}
+
+nlohmann::json set_json(const compiled_rules& r, int set) {
+  auto& m = r.model;
+  auto& bs = m.sets[static_cast<size_t>(set)];
+  auto& t = r.tables[static_cast<size_t>(set)];
+  auto names = state_names(m);
+  nlohmann::json j;
+  j["name"] = bs.name;
+  j["description"] = bs.description;
+  j["extends"] = bs.extends >= 0 ? nlohmann::json(m.sets[static_cast<size_t>(bs.extends)].name) : nlohmann::json();
+  j["form"] = t.form();
+  j["size"] = t.size();
+  j["members"] = nlohmann::json::array();
+  for (int b : bs.members) {
+    auto& bd = m.behaviors[static_cast<size_t>(b)];
+    j["members"].push_back({{"id", bd.id},
+                            {"propositions", bd.propositions.size()},
+                            {"condition", expr_text(bd.condition, names)},
+                            {"action", action_name(m, bd.action)}});
+  }
+  bool truncated = false;
+  j["rows"] = nlohmann::json::array();
+  for (auto& rg : winning_regions(m, set, truncated))
+    for (size_t k = 0; k < rg.cubes.size(); ++k) {
+      int a = rg.behavior < 0 ? m.default_action : m.behaviors[static_cast<size_t>(rg.behavior)].action;
+      j["rows"].push_back(
+          {{"conditions", cube_literals(rg.cubes[k], names)},
+           {"behavior", rg.behavior < 0 ? nlohmann::json() : nlohmann::json(m.behaviors[static_cast<size_t>(rg.behavior)].id)},
+           {"action", action_name(m, a)},
+           {"states", rg.feasible[k]}});
+    }
+  if (truncated) j["truncated"] = true;
+  return j;
+}
+
+struct table_options {
+  std::string file, set, format = "text";
+};
+
+const sbs::cli::command_registration table_command{"table", [](CLI::App& app, int& result) {
+  auto* cmd = app.add_subcommand("table", "print the compiled decision table of one set or of all");
+  auto o = std::make_shared<table_options>();
+  cmd->add_option("FILE", o->file, ".sbs file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--set", o->set, "only this behavior set");
+  cmd->add_option("--format", o->format, "text, csv or json")
+      ->check(CLI::IsMember({"text", "csv", "json"}));
+  cmd->callback([&result, o] {
+    auto rules = sbs::cli::compile_and_report(o->file);
+    if (!rules) {
+      result = sbs::cli::exit_failure;
+      return;
+    }
+    std::vector<int> sets;
+    if (!o->set.empty()) {
+      int s = rules->model.find_set(o->set);
+      if (s < 0) {
+        std::vector<std::string> known;
+        for (auto& x : rules->model.sets) known.push_back(x.name);
+        fmt::print(stderr, "sbs table: error: no behavior set `{}` in {}{}\n", o->set, o->file,
+                   sbs::did_you_mean(o->set, known));
+        result = sbs::cli::exit_usage;
+        return;
+      }
+      sets.push_back(s);
+    } else {
+      for (size_t i = 0; i < rules->model.sets.size(); ++i) sets.push_back(static_cast<int>(i));
+    }
+    if (o->format == "json") {
+      nlohmann::json j;
+      j["file"] = o->file;
+      j["states"] = sbs::state_names(rules->model);
+      j["default"] = action_name(rules->model, rules->model.default_action);
+      j["sets"] = nlohmann::json::array();
+      for (int s : sets) j["sets"].push_back(set_json(*rules, s));
+      fmt::print("{}\n", j.dump(2));
+    } else if (o->format == "csv") {
+      fmt::print("set,behavior,action,conditions\n");
+      for (int s : sets) print_csv_rows(*rules, s);
+    } else {
+      for (size_t i = 0; i < sets.size(); ++i) {
+        if (i) fmt::print("\n");
+        print_text(*rules, sets[i]);
+      }
+    }
+    result = sbs::cli::exit_ok;
+  });
+}};
+}  // namespace
