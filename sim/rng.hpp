@@ -1,5 +1,5 @@
 #pragma once
-// The world's own random numbers: xoshiro256** seeded by splitmix64, and a Box-Muller normal
+// The world's own random numbers: xoshiro256** seeded by splitmix64, and a polar-method normal
 // sampler. std::random_device, global state and std:: distributions are never used, because
 // the latter differ between standard libraries and a run must repeat bit for bit.
 #include <cmath>
@@ -36,20 +36,23 @@ class rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal (mean 0, sd 1), Box-Muller; the second value is kept for the next call.
+  /// Standard normal (mean 0, sd 1), Marsaglia's polar method (no trigonometry); the second
+  /// value is kept for the next call.
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    double u1 = uniform();
-    while (u1 <= 0) u1 = uniform();
-    const double u2 = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    const double a = 6.283185307179586 * u2;
-    spare_ = r * std::sin(a);
+    double u, v, q;
+    do {
+      u = 2 * uniform() - 1;
+      v = 2 * uniform() - 1;
+      q = u * u + v * v;
+    } while (q >= 1 || q == 0);
+    const double f = std::sqrt(-2.0 * std::log(q) / q);
+    spare_ = v * f;
     has_spare_ = true;
-    return r * std::cos(a);
+    return u * f;
   }
   /// Mixes the state into h (for world::state_hash).
   std::uint64_t state_word() const { return s_[0] ^ rotl(s_[1], 16) ^ rotl(s_[2], 32) ^ rotl(s_[3], 48) ^ has_spare_; }

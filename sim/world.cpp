@@ -36,6 +36,23 @@ void mix(std::uint64_t& h, double d) {
   mix(h, v);
 }
 
+/// Collects fixtures whose AABB overlaps a region, except one body's.
+struct near_query final : b2QueryCallback {
+  std::vector<b2Fixture*>* out;
+  const b2Body* self;
+  bool ReportFixture(b2Fixture* f) override {
+    if (f->GetBody() != self) out->push_back(f);
+    return true;
+  }
+};
+
+/// A sensor's mount in the robot frame, Box2D units, with its three ray directions.
+struct mount {
+  b2Vec2 pos, axis;
+  b2Vec2 ray[3];
+  double ray_cos[3];
+};
+
 }  // namespace
 
 class sim_robot;
@@ -72,6 +89,9 @@ struct world::impl {
     std::size_t index;
   };
   std::vector<bearing> bearings;
+  std::array<mount, 8> mounts;          ///< the 8 sensors, from khepera_geometry.hpp
+  b2Vec2 lamp_u;                        ///< lamp position, units
+  std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
   double rho_min = 0;
@@ -234,8 +254,7 @@ class sim_robot final : public sbs::robot {
   }
 
   void compute_frame();
-  double ray_distance_mm(const b2Vec2& origin, const b2Vec2& dir, double max_u,
-                         const std::vector<b2Fixture*>& near) const;
+  void gather_near(double reach_u) const;
 
   world::impl& w_;
   std::size_t index_;
@@ -249,35 +268,80 @@ class sim_robot final : public sbs::robot {
   pose last_{};
   sensor_frame frame_{};
   std::int64_t cache_cycle_ = -1;
-  mutable std::vector<b2Fixture*> near_;  ///< reused: no allocation per read
+  /// What the proximity rays can hit, gathered once per read from the broad-phase.
+  struct near_body {
+    b2Transform xf;
+    bool disc = false;
+    double r = 0;      ///< disc radius, units
+    b2Vec2 lo, hi;     ///< rectangle in its body's frame, units
+  };
+  mutable std::vector<near_body> near_;  ///< reused: no allocation per read
 };
 
 namespace {
 
-/// Collects fixtures whose AABB overlaps a region, except one body's.
-struct near_query final : b2QueryCallback {
-  std::vector<b2Fixture*>* out;
-  const b2Body* self;
-  bool ReportFixture(b2Fixture* f) override {
-    if (f->GetBody() != self) out->push_back(f);
-    return true;
+/// Distance along a ray (origin o, unit direction d) to a disc; -1 if missed within max.
+inline double ray_disc(b2Vec2 o, b2Vec2 d, b2Vec2 c, double r, double max) {
+  const double fx = c.x - o.x, fy = c.y - o.y;
+  const double tc = fx * d.x + fy * d.y;
+  const double dist2 = fx * fx + fy * fy - tc * tc;
+  if (dist2 > r * r || tc < -r) return -1;
+  const double t = tc - std::sqrt(r * r - dist2);
+  if (t > max) return -1;
+  return t < 0 ? 0 : t;
+}
+
+/// Distance along a ray to an oriented rectangle (centre c, rotation q, half sizes hx, hy).
+inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2Vec2 hi, double max) {
+  const b2Vec2 ol = b2MulT(xf, o);
+  const b2Vec2 dl = b2MulT(xf.q, d);
+  double t0 = 0, t1 = max;
+  const double oc[2] = {ol.x, ol.y}, dc[2] = {dl.x, dl.y}, lc[2] = {lo.x, lo.y}, hc[2] = {hi.x, hi.y};
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(dc[k]) < 1e-12) {
+      if (oc[k] < lc[k] || oc[k] > hc[k]) return -1;
+      continue;
+    }
+    double ta = (lc[k] - oc[k]) / dc[k], tb = (hc[k] - oc[k]) / dc[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return -1;
   }
-};
+  return t0;
+}
 
 }  // namespace
 
-double sim_robot::ray_distance_mm(const b2Vec2& origin, const b2Vec2& dir, double max_u,
-                                  const std::vector<b2Fixture*>& near) const {
-  b2RayCastInput in;
-  in.p1 = origin;
-  in.p2 = origin + static_cast<float>(max_u) * dir;
-  in.maxFraction = 1;
-  double best = 1;
-  for (b2Fixture* f : near) {
-    b2RayCastOutput out;
-    if (f->RayCast(&out, in, 0) && out.fraction < best) best = out.fraction;
+void sim_robot::gather_near(double reach) const {
+  near_.clear();
+  near_query q;
+  q.out = &w_.fixtures_scratch;
+  q.self = body_;
+  w_.fixtures_scratch.clear();
+  const b2Vec2 c = body_->GetPosition();
+  const float rf = static_cast<float>(reach);
+  b2AABB box;
+  box.lowerBound = c - b2Vec2(rf, rf);
+  box.upperBound = c + b2Vec2(rf, rf);
+  w_.w.QueryAABB(&q, box);
+  for (b2Fixture* f : w_.fixtures_scratch) {
+    near_body n;
+    const b2Shape* s = f->GetShape();
+    n.xf = f->GetBody()->GetTransform();
+    if (s->GetType() == b2Shape::e_circle) {
+      n.disc = true;
+      n.r = static_cast<const b2CircleShape*>(s)->m_radius;
+    } else {
+      const auto* poly = static_cast<const b2PolygonShape*>(s);
+      n.lo = n.hi = poly->m_vertices[0];
+      for (int i = 1; i < poly->m_count; ++i) {
+        n.lo = b2Min(n.lo, poly->m_vertices[i]);
+        n.hi = b2Max(n.hi, poly->m_vertices[i]);
+      }
+    }
+    near_.push_back(n);
   }
-  return best >= 1 ? -1 : units::mm(best * max_u);
 }
 
 void sim_robot::compute_frame() {
@@ -294,22 +358,12 @@ void sim_robot::compute_frame() {
   // Rays start this far inside the body so an object touching the sensor is still hit.
   constexpr double back_mm = 6;
   const double max_u = units::len(range_mm + back_mm);
-  const float reach = static_cast<float>(w_.radius_u + max_u);
-  near_.clear();
-  near_query q;
-  q.out = &near_;
-  q.self = body_;
-  const b2Vec2 c = xf.p;
-  b2AABB box;
-  box.lowerBound = c - b2Vec2(reach, reach);
-  box.upperBound = c + b2Vec2(reach, reach);
-  w_.w.QueryAABB(&q, box);
+  gather_near(w_.radius_u + max_u);
+  const double back_u = units::len(back_mm);
 
-  const double half = units::rad(p.proximity_ray_half_angle_deg);
-  const double cos_half = std::cos(half);
   w_.build_bearings();
-  const b2Vec2 lamp(static_cast<float>(units::len(w_.sc.lamp.x_mm)),
-                    static_cast<float>(units::len(w_.sc.lamp.y_mm)));
+  const b2Vec2 lamp = w_.lamp_u;
+  const b2Vec2 c = xf.p;
   const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
   const double my_rho = (c - lamp).Length();
   // Occluder candidates: robots nearer the lamp whose bearing is close to ours.
@@ -319,41 +373,49 @@ void sim_robot::compute_frame() {
              std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
   auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), my_phi - window,
                              [](const world::impl::bearing& b, double v) { return b.phi < v; });
+  auto hi = std::upper_bound(lo, w_.bearings.end(), my_phi + window,
+                             [](double v, const world::impl::bearing& b) { return v < b.phi; });
+  const double r2 = w_.radius_u * w_.radius_u;
 
   for (std::size_t s = 0; s < 8; ++s) {
-    const auto& m = khepera_sensors[s];
-    const b2Vec2 pos = b2Mul(xf, b2Vec2(static_cast<float>(units::len(m.x_mm)),
-                                        static_cast<float>(units::len(m.y_mm))));
-    const double a = body_->GetAngle() + units::rad(m.dir_deg);
-    // Proximity: the best of three rays.
+    const auto& m = w_.mounts[s];
+    const b2Vec2 pos = b2Mul(xf, m.pos);
+    // Proximity: the best of three rays; a ray's hit counts at its distance along the axis.
     double best = 0;
-    for (int k = -1; k <= 1; ++k) {
-      const double ak = a + k * half;
-      const b2Vec2 dir(static_cast<float>(std::cos(ak)), static_cast<float>(std::sin(ak)));
-      const b2Vec2 origin = pos - static_cast<float>(units::len(back_mm)) * dir;
-      const double d = ray_distance_mm(origin, dir, max_u, near_);
-      if (d < 0) continue;
-      const double along = std::max(0.0, d - back_mm) * (k == 0 ? 1.0 : cos_half);
-      best = std::max(best, proximity_response(p.proximity_distance_mm, p.proximity_reading, along));
+    if (!near_.empty()) {
+      for (int k = 0; k < 3; ++k) {
+        const b2Vec2 dir = b2Mul(xf.q, m.ray[k]);
+        const b2Vec2 origin = pos - static_cast<float>(back_u) * dir;
+        double t = -1;
+        for (const auto& n : near_) {
+          const double tk = n.disc ? ray_disc(origin, dir, n.xf.p, n.r, max_u)
+                                   : ray_rect(origin, dir, n.xf, n.lo, n.hi, max_u);
+          if (tk >= 0 && (t < 0 || tk < t)) t = tk;
+        }
+        if (t < 0) continue;
+        const double along = std::max(0.0, units::mm(t) - back_mm) * m.ray_cos[k];
+        best = std::max(best, proximity_response(p.proximity_distance_mm, p.proximity_reading, along));
+      }
     }
     const double prox = best + p.proximity_noise_sd * noise_.normal();
     frame_.proximity[s] = static_cast<int>(std::clamp(std::lround(prox), 0L, 1023L));
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
-    const b2Vec2 to_lamp = lamp - pos;
-    const double dist_u = to_lamp.Length();
-    const double cosang = (std::cos(a) * to_lamp.x + std::sin(a) * to_lamp.y) / std::max(dist_u, 1e-9);
+    const b2Vec2 axis = b2Mul(xf.q, m.axis);
+    const b2Vec2 d = lamp - pos;
+    const double dd = b2Dot(d, d);
+    const double dist_u = std::sqrt(dd);
+    const double cosang = b2Dot(axis, d) / std::max(dist_u, 1e-9);
     double light = p.light_dark_reading;
     if (cosang > 0) {
       bool occluded = false;
-      for (auto it = lo; it != w_.bearings.end() && it->phi <= my_phi + window && !occluded; ++it) {
+      for (auto it = lo; it != hi && !occluded; ++it) {
         if (it->index == index_ || it->rho > my_rho + w_.radius_u) continue;
         // Segment pos -> lamp against the other robot's disc.
-        const b2Vec2 d = lamp - pos;
-        const b2Vec2 f = it->c - pos;
-        const double t = std::clamp(static_cast<double>(b2Dot(f, d)) / b2Dot(d, d), 0.0, 1.0);
-        const double ex = f.x - t * d.x, ey = f.y - t * d.y;
-        if (ex * ex + ey * ey < w_.radius_u * w_.radius_u) occluded = true;
+        const double fx = it->c.x - pos.x, fy = it->c.y - pos.y;
+        const double t = std::clamp((fx * d.x + fy * d.y) / dd, 0.0, 1.0);
+        const double ex = fx - t * d.x, ey = fy - t * d.y;
+        occluded = ex * ex + ey * ey < r2;
       }
       if (!occluded)
         light = light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading,
@@ -549,6 +611,20 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.radius_u = units::len(m.p.robot_diameter_mm / 2);
   m.half_base_u = units::len(m.p.wheel_base_mm / 2);
   m.build_table();
+  m.lamp_u.Set(static_cast<float>(units::len(m.sc.lamp.x_mm)), static_cast<float>(units::len(m.sc.lamp.y_mm)));
+  const double half = units::rad(m.p.proximity_ray_half_angle_deg);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto& src = khepera_sensors[k];
+    auto& mt = m.mounts[k];
+    mt.pos.Set(static_cast<float>(units::len(src.x_mm)), static_cast<float>(units::len(src.y_mm)));
+    const double a = units::rad(src.dir_deg);
+    mt.axis.Set(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
+    for (int j = 0; j < 3; ++j) {
+      const double aj = a + (j - 1) * half;
+      mt.ray[j].Set(static_cast<float>(std::cos(aj)), static_cast<float>(std::sin(aj)));
+      mt.ray_cos[j] = std::cos((j - 1) * half);
+    }
+  }
   // Random poses keep clear of the fixed ones, whatever the file order.
   auto reserve = [&](const auto& spec, double half) {
     if (spec.x_mm && spec.y_mm) m.reserved.push_back({*spec.x_mm, *spec.y_mm, half});
