@@ -1,0 +1,273 @@
+#include "experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace sbs::sim {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string join_dir(const std::string& dir, const std::string& file) {
+  if (dir.empty()) return file;
+  return dir.back() == '/' ? dir + file : dir + "/" + file;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> all_transitions() {
+  std::vector<std::pair<std::string, std::string>> out;
+  const char* s[] = {"S1", "S2", "S3", "S4"};
+  for (auto* a : s)
+    for (auto* b : s)
+      if (std::string(a) != b) out.emplace_back(a, b);
+  return out;
+}
+
+std::uint64_t derive_seed(std::uint64_t base, const std::string& name, int index) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a
+  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ull;
+  return splitmix64(splitmix64(base) ^ h ^ splitmix64(static_cast<std::uint64_t>(index) + 1));
+}
+
+std::pair<double, double> wilson_interval(int k, int n) {
+  if (n <= 0) return {0, 1};
+  const double z = 1.959963984540054, p = double(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+std::vector<experiment_task> batch_tasks(const experiment_config& c) {
+  std::vector<experiment_task> out;
+  for (const auto& s : c.situations)
+    for (int i = 0; i < c.trials; ++i) {
+      experiment_task t;
+      t.situation = s;
+      t.index = i;
+      t.global = out.size();
+      out.push_back(t);
+    }
+  if (c.transitions)
+    for (auto& [a, b] : all_transitions()) {
+      experiment_task t;
+      t.is_transition = true;
+      t.from = a;
+      t.to = b;
+      t.situation = a + "-to-" + b;
+      t.global = out.size();
+      out.push_back(t);
+    }
+  return out;
+}
+
+std::vector<experiment_task> shard_tasks(const experiment_config& c) {
+  std::vector<experiment_task> out;
+  const std::size_t n = static_cast<std::size_t>(std::max(1, c.shard_count));
+  const std::size_t k = static_cast<std::size_t>(std::max(0, c.shard_index));
+  for (auto& t : batch_tasks(c))
+    if (t.global % n == k) out.push_back(t);
+  return out;
+}
+
+void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& job,
+                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(count, 1)));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::size_t done = 0;
+  std::mutex m;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      if (failed.load()) return;
+      std::size_t i = next.fetch_add(1);
+      if (i >= count) return;
+      try {
+        job(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        return;
+      }
+      std::lock_guard<std::mutex> lock(m);
+      ++done;
+      if (progress) progress(done, count);
+    }
+  };
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+trial_result summarize_trial(const run_result& r, const std::string& situation, int index,
+                             std::uint64_t seed) {
+  trial_result t;
+  t.situation = situation;
+  t.index = index;
+  t.seed = seed;
+  t.success = r.success;
+  t.success_s = r.success && r.success_s ? *r.success_s : -1;
+  t.end_s = r.end_s;
+  for (const auto& rb : r.robots) {
+    t.robot_s += rb.active_s;
+    auto it = rb.situation_s.find(situation);
+    if (it != rb.situation_s.end()) t.true_s += it->second;
+    for (const auto& [id, n] : rb.behavior_fired) t.fired[id] += n;
+  }
+  return t;
+}
+
+trial_result run_trial(const compiled_rules& rules, const scenario& scen,
+                       const std::string& situation, int index, std::uint64_t base_seed,
+                       double time_limit_s, const run_options& extra) {
+  const std::uint64_t seed = derive_seed(base_seed, situation, index);
+  run_options o = extra;
+  o.time_limit_s = time_limit_s;
+  o.stop_at_success = true;
+  return summarize_trial(run_scenario(rules, scen, seed, o), situation, index, seed);
+}
+
+transition_result run_transition(const compiled_rules& rules, const scenario& scen,
+                                 const std::string& from, const std::string& to,
+                                 std::uint64_t base_seed) {
+  transition_result t;
+  t.from = from;
+  t.to = to;
+  t.scenario = lower(from) + "-to-" + lower(to);
+  t.seed = derive_seed(base_seed, from + "-to-" + to, 0);
+  t.change_s = scen.events.empty() ? 0 : scen.events.front().time_s;
+  const int target = rules.model.find_situation(to);
+
+  // Per robot index: seen on the table after the change, and when it first was in `to`.
+  std::vector<char> present;
+  std::vector<double> when;
+  std::vector<std::string> names;
+  double last_cycle_s = -1;
+  run_options o;
+  o.stop_at_success = false;
+  o.on_cycle = [&](const cycle_view& v) {
+    if (v.record.time_s + 1e-9 < t.change_s) return;
+    if (v.robot >= present.size()) {
+      present.resize(v.robot + 1, 0);
+      when.resize(v.robot + 1, -1);
+      names.resize(v.robot + 1);
+    }
+    present[v.robot] = 1;
+    names[v.robot] = v.name;
+    last_cycle_s = v.record.time_s;
+    if (when[v.robot] < 0 && v.record.situation == target && target >= 0)
+      when[v.robot] = v.record.time_s - t.change_s;
+  };
+  // A robot removed at the change runs no cycle after it: only cycles at or after the change
+  // mark robots present. Stop one cycle after everyone present recognized `to`.
+  o.after_step = [&](double now) {
+    if (last_cycle_s < t.change_s || now < t.change_s + 2 * scen.physics.control_cycle_s)
+      return true;
+    for (std::size_t i = 0; i < present.size(); ++i)
+      if (present[i] && when[i] < 0) return true;
+    return false;
+  };
+  run_scenario(rules, scen, t.seed, o);
+  bool any = false, all = true;
+  double worst = 0;
+  for (std::size_t i = 0; i < present.size(); ++i) {
+    if (!present[i]) continue;
+    any = true;
+    t.robot_seconds[names[i]] = when[i];
+    if (when[i] < 0) all = false;
+    else worst = std::max(worst, when[i]);
+  }
+  t.recognized = any && all;
+  t.seconds = t.recognized ? worst : -1;
+  return t;
+}
+
+std::string situation_scenario_path(const std::string& dir, const std::string& situation) {
+  return join_dir(dir, lower(situation) + ".toml");
+}
+
+std::string transition_scenario_path(const std::string& dir, const std::string& from,
+                                     const std::string& to) {
+  return join_dir(dir, lower(from) + "-to-" + lower(to) + ".toml");
+}
+
+std::map<std::string, std::vector<behavior_ref>> behaviors_by_situation(const compiled_rules& r) {
+  std::map<std::string, std::vector<behavior_ref>> out;
+  for (const auto& s : r.model.situations) {
+    auto& v = out[s.name];
+    if (s.set < 0) continue;
+    std::vector<int> members = r.model.sets[static_cast<std::size_t>(s.set)].members;
+    std::sort(members.begin(), members.end(), [&](int a, int b) {
+      return r.model.behaviors[static_cast<std::size_t>(a)].number <
+             r.model.behaviors[static_cast<std::size_t>(b)].number;
+    });
+    for (int b : members) {
+      const auto& d = r.model.behaviors[static_cast<std::size_t>(b)];
+      v.push_back({d.id, d.pos.line});
+    }
+  }
+  return out;
+}
+
+experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
+                               const experiment_config& c, unsigned threads,
+                               const std::function<void(std::size_t, std::size_t)>& progress) {
+  experiment_data d;
+  d.config = c;
+  d.set_behaviors = behaviors_by_situation(*rules);
+  if (c.shard_count > 1) d.shards = {c.shard_index};
+  const auto tasks = shard_tasks(c);
+
+  // Scenarios are loaded once, before any thread starts (a bad file fails the whole batch).
+  std::map<std::string, scenario> scenarios;
+  for (const auto& t : tasks) {
+    if (scenarios.count(t.situation)) continue;
+    scenarios[t.situation] = load_scenario(
+        t.is_transition ? transition_scenario_path(c.scenario_dir, t.from, t.to)
+                        : situation_scenario_path(c.scenario_dir, t.situation));
+  }
+
+  std::vector<trial_result> trials(tasks.size());
+  std::vector<transition_result> changes(tasks.size());
+  parallel_for(
+      tasks.size(), threads,
+      [&](std::size_t i) {
+        const auto& t = tasks[i];
+        const auto& scen = scenarios.at(t.situation);
+        if (t.is_transition)
+          changes[i] = run_transition(*rules, scen, t.from, t.to, c.seed);
+        else
+          trials[i] = run_trial(*rules, scen, t.situation, t.index, c.seed, c.time_limit_s);
+      },
+      progress);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    if (tasks[i].is_transition) d.transitions.push_back(std::move(changes[i]));
+    else d.trials.push_back(std::move(trials[i]));
+  }
+  return d;
+}
+
+}  // namespace sbs::sim

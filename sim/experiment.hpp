@@ -1,0 +1,138 @@
+#pragma once
+// The paper's experiments (section IV) as a batch: N random initial positions per static
+// situation (S1..S4) and the 12 ordered situation changes, each one full simulated run.
+// The batch is a flat list of tasks; a task's seed derives from (base seed, its name, its
+// index) only, so any split of the list (threads, --shard K/N over a cluster) runs the same
+// trials and gives the same numbers. Raw per-trial results are kept so that shards can be
+// merged and the statistics recomputed exactly (sim/experiment_report.hpp).
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lang/compile.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+
+namespace sbs::sim {
+
+/// One static trial: one random initial placement of one situation's scenario.
+struct trial_result {
+  std::string situation;     ///< "S1".."S4": the scenario and the true situation
+  int index = 0;             ///< trial number within its situation, 0-based
+  std::uint64_t seed = 0;    ///< the world's seed (derive_seed(base, situation, index))
+  bool success = false;      ///< every box touched the goal within the time limit
+  double success_s = -1;     ///< when, simulated s; -1 without success
+  double end_s = 0;          ///< simulated s when the run ended
+  double robot_s = 0;        ///< robot-time: sum over robots of their active time, s
+  double true_s = 0;         ///< of that, time spent recognizing the true situation, s
+  std::map<std::string, long> fired;  ///< selections per behavior ID ("default" too)
+};
+
+/// One ordered situation change (paper IV-B), run once from its own seed.
+struct transition_result {
+  std::string from, to;      ///< "S1" -> "S3"
+  std::string scenario;      ///< scenario file stem, "s1-to-s3"
+  std::uint64_t seed = 0;
+  double change_s = 0;       ///< simulated time of the change (the scenario's first event), s
+  /// Every robot on the table after the change came to recognize `to`.
+  bool recognized = false;
+  /// Slowest robot's delay from the change to its first cycle in `to`, s; -1 if not recognized.
+  double seconds = -1;
+  /// Per robot present after the change: its delay, s, or -1 if it never recognized `to`.
+  std::map<std::string, double> robot_seconds;
+};
+
+/// Where a behavior is written, for "never fired" reports.
+struct behavior_ref {
+  std::string id;   ///< "B-12"
+  int line = 0;     ///< line in the .sbs file
+  bool operator==(const behavior_ref&) const = default;
+};
+
+/// What a batch is. Same config => same tasks and seeds.
+struct experiment_config {
+  std::string rules_file;                 ///< the .sbs file, as given
+  std::uint64_t seed = 1;                 ///< base seed (--seed)
+  int trials = 30;                        ///< trials per situation (paper: 30)
+  std::vector<std::string> situations{"S1", "S2", "S3", "S4"};  ///< static situations to run
+  bool transitions = true;                ///< also the 12 changes
+  /// Simulated time limit per static trial, s; 0 = the scenario's (base.toml: 600 s).
+  double time_limit_s = 0;
+  std::string scenario_dir;               ///< folder with s1.toml .. s4-to-s3.toml
+  int shard_index = 0, shard_count = 1;   ///< run tasks j with j % count == index
+};
+
+/// A batch's results (one shard's, or merged). Tasks are kept in task order.
+struct experiment_data {
+  experiment_config config;
+  /// Per situation name, the behaviors of the set it activates (for never-fired reports).
+  std::map<std::string, std::vector<behavior_ref>> set_behaviors;
+  std::vector<trial_result> trials;
+  std::vector<transition_result> transitions;
+  /// Shards this data holds (sorted); {0..count-1} or empty when complete.
+  std::vector<int> shards;
+};
+
+/// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
+std::vector<std::pair<std::string, std::string>> all_transitions();
+
+/// Trial seed from (base, name, index) only: a SplitMix64 of the base mixed with an FNV-1a
+/// hash of the name and the index. Independent of thread count and shard.
+std::uint64_t derive_seed(std::uint64_t base, const std::string& name, int index);
+
+/// Wilson score interval for `k` successes out of `n` at 95% (z = 1.96); {0, 1} for n = 0.
+std::pair<double, double> wilson_interval(int k, int n);
+
+/// One task of a batch: a static trial or a change.
+struct experiment_task {
+  bool is_transition = false;
+  std::string situation;   ///< static: "S1"; change: "S1-to-S3" as a name for the seed
+  std::string from, to;    ///< change only
+  int index = 0;           ///< static: trial number; change: 0
+  std::size_t global = 0;  ///< position in the whole batch's task list (shard key)
+};
+
+/// The whole batch's task list (every shard's), in order: situations' trials, then changes.
+std::vector<experiment_task> batch_tasks(const experiment_config& c);
+/// The tasks of the config's shard.
+std::vector<experiment_task> shard_tasks(const experiment_config& c);
+
+/// Runs `count` jobs on `threads` workers (0 = hardware concurrency). job(i) must write only
+/// its own result slot. `progress(done, count)` is called (serialized) after each job. The
+/// first exception thrown by a job is rethrown after every worker stopped.
+void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& job,
+                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Runs one static trial (scenario of its situation) and condenses the run.
+trial_result run_trial(const compiled_rules& rules, const scenario& scen,
+                       const std::string& situation, int index, std::uint64_t base_seed,
+                       double time_limit_s, const run_options& extra = {});
+
+/// Runs one change scenario; the run ends once every robot present after the change
+/// recognized `to`, or at the scenario's time limit.
+transition_result run_transition(const compiled_rules& rules, const scenario& scen,
+                                 const std::string& from, const std::string& to,
+                                 std::uint64_t base_seed);
+
+/// Condenses a finished run into a trial result (true situation = `situation`).
+trial_result summarize_trial(const run_result& r, const std::string& situation, int index,
+                             std::uint64_t seed);
+
+/// Scenario file of a static situation ("S1" -> DIR/s1.toml) and of a change.
+std::string situation_scenario_path(const std::string& dir, const std::string& situation);
+std::string transition_scenario_path(const std::string& dir, const std::string& from,
+                                     const std::string& to);
+
+/// Runs the config's shard of the batch on `threads` workers with `progress` as above.
+/// Throws scenario_error for a missing or bad scenario file.
+experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
+                               const experiment_config& c, unsigned threads,
+                               const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Per situation, the behaviors of its set with their lines (from the compiled model).
+std::map<std::string, std::vector<behavior_ref>> behaviors_by_situation(const compiled_rules& r);
+
+}  // namespace sbs::sim

@@ -1,0 +1,322 @@
+#include "experiment_report.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+namespace sbs::sim {
+namespace {
+
+using nlohmann::json;
+
+std::string pct(double x) { return fmt::format("{:.1f}%", 100 * x); }
+
+int situation_rank(const experiment_config& c, const std::string& s) {
+  auto it = std::find(c.situations.begin(), c.situations.end(), s);
+  return it == c.situations.end() ? 1 << 20 : static_cast<int>(it - c.situations.begin());
+}
+
+int transition_rank(const transition_result& t) {
+  auto all = all_transitions();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].first == t.from && all[i].second == t.to) return static_cast<int>(i);
+  return 1 << 20;
+}
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+template <class T>
+T get(const json& j, const char* key, const std::string& file) {
+  if (!j.is_object() || !j.contains(key))
+    throw experiment_error(fmt::format("{}: missing key '{}'", file, key));
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw experiment_error(fmt::format("{}: key '{}' has the wrong type", file, key));
+  }
+}
+
+}  // namespace
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+std::vector<situation_summary> summarize(const experiment_data& d) {
+  std::vector<situation_summary> out;
+  for (const auto& name : d.config.situations) {
+    situation_summary s;
+    s.name = name;
+    std::vector<double> times;
+    double robot_s = 0, true_s = 0;
+    for (const auto& t : d.trials) {
+      if (t.situation != name) continue;
+      ++s.trials;
+      if (t.success) {
+        ++s.successes;
+        times.push_back(t.success_s);
+      }
+      robot_s += t.robot_s;
+      true_s += t.true_s;
+      for (const auto& [id, n] : t.fired) s.fired[id] += n;
+    }
+    if (s.trials == 0) continue;
+    s.success_rate = double(s.successes) / s.trials;
+    std::tie(s.ci_low, s.ci_high) = wilson_interval(s.successes, s.trials);
+    if (!times.empty()) {
+      s.median_s = median(times);
+      s.min_s = *std::min_element(times.begin(), times.end());
+      s.max_s = *std::max_element(times.begin(), times.end());
+    }
+    s.true_share = robot_s > 0 ? true_s / robot_s : 0;
+    auto it = d.set_behaviors.find(name);
+    if (it != d.set_behaviors.end())
+      for (const auto& b : it->second)
+        if (!s.fired.count(b.id) || s.fired.at(b.id) == 0) s.never_fired.push_back(b);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string format_table(const experiment_data& d) {
+  const auto& c = d.config;
+  std::string o;
+  o += fmt::format("rules {}   seed {}   {} trials per situation   time limit {}\n",
+                   c.rules_file, c.seed, c.trials,
+                   c.time_limit_s > 0 ? fmt::format("{:g} s", c.time_limit_s)
+                                      : std::string("of the scenario"));
+  if (!d.shards.empty()) {
+    std::string list;
+    for (int k : d.shards) list += (list.empty() ? "" : ",") + std::to_string(k);
+    o += fmt::format("INCOMPLETE: shards {} of {} only\n", list, c.shard_count);
+  }
+  const auto sums = summarize(d);
+  if (!sums.empty()) {
+    o += fmt::format("\n{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", "situation", "trials",
+                     "success", "rate", "95% interval", "time to success s", "true sit.");
+    o += fmt::format("{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", "", "", "", "",
+                     "(Wilson)", "median [min - max]", "share");
+    for (const auto& s : sums) {
+      std::string t = s.median_s ? fmt::format("{:.1f} [{:.1f} - {:.1f}]", *s.median_s, *s.min_s,
+                                               *s.max_s)
+                                 : std::string("-");
+      o += fmt::format("{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", s.name, s.trials,
+                       s.successes, pct(s.success_rate),
+                       fmt::format("{} - {}", pct(s.ci_low), pct(s.ci_high)), t,
+                       pct(s.true_share));
+    }
+    o += "\nbehaviors fired (selections summed over the trials; 'never' lists the situation's\n"
+         "set members that were never selected, with their line in the rules file)\n";
+    for (const auto& s : sums) {
+      std::string line;
+      std::vector<std::pair<std::string, long>> v(s.fired.begin(), s.fired.end());
+      std::sort(v.begin(), v.end(), [&](auto& a, auto& b) {
+        auto num = [](const std::string& id) {
+          auto p = id.find_last_of('-');
+          return p == std::string::npos ? 1 << 20 : std::atoi(id.c_str() + p + 1);
+        };
+        return num(a.first) != num(b.first) ? num(a.first) < num(b.first) : a.first < b.first;
+      });
+      for (auto& [id, n] : v) line += fmt::format(" {} {}", id, n);
+      o += fmt::format("  {}:{}\n", s.name, line.empty() ? " none" : line);
+      if (!s.never_fired.empty()) {
+        std::string nv;
+        for (const auto& b : s.never_fired) nv += fmt::format(" {} (line {})", b.id, b.line);
+        o += fmt::format("  {} never:{}\n", s.name, nv);
+      }
+    }
+  }
+  if (!d.transitions.empty()) {
+    o += fmt::format("\n{:<10} {:>8}  {:<10} {:>12}  {}\n", "change", "at s", "recognized",
+                     "slowest s", "per robot s");
+    int ok = 0;
+    for (const auto& t : d.transitions) {
+      std::string per;
+      for (const auto& [name, s] : t.robot_seconds)
+        per += s < 0 ? fmt::format(" {} never", name) : fmt::format(" {} {:.1f}", name, s);
+      o += fmt::format("{:<10} {:>8g}  {:<10} {:>12}  {}\n", t.from + "->" + t.to, t.change_s,
+                       t.recognized ? "yes" : "NO",
+                       t.recognized ? fmt::format("{:.1f}", t.seconds) : std::string("-"),
+                       per.empty() ? std::string(" (no robot)") : per.substr(1));
+      ok += t.recognized;
+    }
+    o += fmt::format("changes recognized by every robot: {} of {}\n", ok, d.transitions.size());
+  }
+  return o;
+}
+
+std::string to_json_text(const experiment_data& d) {
+  json j;
+  const auto& c = d.config;
+  j["rules"] = c.rules_file;
+  j["seed"] = c.seed;
+  j["trials_per_situation"] = c.trials;
+  j["time_limit_s"] = c.time_limit_s;
+  j["situation_list"] = c.situations;
+  j["with_transitions"] = c.transitions;
+  json sits = json::array();
+  for (const auto& s : summarize(d)) {
+    json never = json::array();
+    for (const auto& b : s.never_fired) never.push_back({{"id", b.id}, {"line", b.line}});
+    sits.push_back({{"name", s.name},
+                    {"trials", s.trials},
+                    {"successes", s.successes},
+                    {"success_rate", s.success_rate},
+                    {"success_interval_95", {s.ci_low, s.ci_high}},
+                    {"time_to_success_s",
+                     {{"median", opt(s.median_s)}, {"min", opt(s.min_s)}, {"max", opt(s.max_s)}}},
+                    {"true_situation_share", s.true_share},
+                    {"behaviors_fired", s.fired},
+                    {"never_fired", never}});
+  }
+  j["situations"] = sits;
+  json tr = json::array();
+  for (const auto& t : d.transitions)
+    tr.push_back({{"from", t.from},
+                  {"to", t.to},
+                  {"recognized", t.recognized},
+                  {"seconds", t.recognized ? json(t.seconds) : json(nullptr)},
+                  {"scenario", t.scenario},
+                  {"seed", t.seed},
+                  {"change_s", t.change_s},
+                  {"robot_seconds", t.robot_seconds}});
+  j["transitions"] = tr;
+  json trials = json::array();
+  for (const auto& t : d.trials)
+    trials.push_back({{"situation", t.situation},
+                      {"index", t.index},
+                      {"seed", t.seed},
+                      {"success", t.success},
+                      {"success_s", t.success_s},
+                      {"end_s", t.end_s},
+                      {"robot_s", t.robot_s},
+                      {"true_s", t.true_s},
+                      {"fired", t.fired}});
+  j["trial_results"] = trials;
+  json sb = json::object();
+  for (const auto& [s, v] : d.set_behaviors) {
+    json a = json::array();
+    for (const auto& b : v) a.push_back({{"id", b.id}, {"line", b.line}});
+    sb[s] = a;
+  }
+  j["set_behaviors"] = sb;
+  if (!d.shards.empty()) j["shard"] = {{"count", c.shard_count}, {"held", d.shards}};
+  return j.dump(2) + "\n";
+}
+
+experiment_data parse_json_text(const std::string& text, const std::string& file) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw experiment_error(fmt::format("{}: not JSON: {}", file, e.what()));
+  }
+  if (!j.is_object()) throw experiment_error(file + ": not an experiment result object");
+  experiment_data d;
+  auto& c = d.config;
+  c.rules_file = get<std::string>(j, "rules", file);
+  c.seed = get<std::uint64_t>(j, "seed", file);
+  c.trials = get<int>(j, "trials_per_situation", file);
+  c.time_limit_s = get<double>(j, "time_limit_s", file);
+  c.situations = get<std::vector<std::string>>(j, "situation_list", file);
+  c.transitions = get<bool>(j, "with_transitions", file);
+  for (const auto& t : get<json>(j, "trial_results", file)) {
+    trial_result r;
+    r.situation = get<std::string>(t, "situation", file);
+    r.index = get<int>(t, "index", file);
+    r.seed = get<std::uint64_t>(t, "seed", file);
+    r.success = get<bool>(t, "success", file);
+    r.success_s = get<double>(t, "success_s", file);
+    r.end_s = get<double>(t, "end_s", file);
+    r.robot_s = get<double>(t, "robot_s", file);
+    r.true_s = get<double>(t, "true_s", file);
+    r.fired = get<std::map<std::string, long>>(t, "fired", file);
+    d.trials.push_back(std::move(r));
+  }
+  for (const auto& t : get<json>(j, "transitions", file)) {
+    transition_result r;
+    r.from = get<std::string>(t, "from", file);
+    r.to = get<std::string>(t, "to", file);
+    r.recognized = get<bool>(t, "recognized", file);
+    r.seconds = r.recognized ? get<double>(t, "seconds", file) : -1;
+    r.scenario = get<std::string>(t, "scenario", file);
+    r.seed = get<std::uint64_t>(t, "seed", file);
+    r.change_s = get<double>(t, "change_s", file);
+    r.robot_seconds = get<std::map<std::string, double>>(t, "robot_seconds", file);
+    d.transitions.push_back(std::move(r));
+  }
+  for (const auto& [s, v] : get<json>(j, "set_behaviors", file).items())
+    for (const auto& b : v)
+      d.set_behaviors[s].push_back({get<std::string>(b, "id", file), get<int>(b, "line", file)});
+  if (j.contains("shard")) {
+    const auto& s = j["shard"];
+    c.shard_count = get<int>(s, "count", file);
+    d.shards = get<std::vector<int>>(s, "held", file);
+    if (c.shard_count < 1) throw experiment_error(file + ": shard count must be at least 1");
+    for (int k : d.shards)
+      if (k < 0 || k >= c.shard_count)
+        throw experiment_error(fmt::format("{}: shard {} outside 0..{}", file, k, c.shard_count - 1));
+  }
+  return d;
+}
+
+experiment_data merge(const std::vector<experiment_data>& parts,
+                      const std::vector<std::string>& names) {
+  if (parts.empty()) throw experiment_error("nothing to merge");
+  auto name = [&](std::size_t i) { return i < names.size() ? names[i] : fmt::format("part {}", i + 1); };
+  experiment_data out;
+  out.config = parts[0].config;
+  out.set_behaviors = parts[0].set_behaviors;
+  std::set<int> held;
+  bool complete_part = false;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& a = out.config;
+    const auto& b = parts[i].config;
+    auto differs = [&](const char* what) {
+      throw experiment_error(fmt::format("{}: {} differs from {}'s; parts of one batch must share "
+                                         "rules, seed, trials, situations and shard count",
+                                         name(i), what, name(0)));
+    };
+    if (a.rules_file != b.rules_file) differs("the rules file");
+    if (a.seed != b.seed) differs("the seed");
+    if (a.trials != b.trials) differs("the trial count");
+    if (a.time_limit_s != b.time_limit_s) differs("the time limit");
+    if (a.situations != b.situations || a.transitions != b.transitions) differs("the situation list");
+    if (parts[i].set_behaviors != out.set_behaviors) differs("the rules' behaviors");
+    if (parts[i].shards.empty()) {
+      complete_part = true;
+    } else {
+      if (b.shard_count != a.shard_count) differs("the shard count");
+      for (int k : parts[i].shards)
+        if (!held.insert(k).second)
+          throw experiment_error(fmt::format("{}: shard {} of {} is given twice", name(i), k,
+                                             b.shard_count));
+    }
+    out.trials.insert(out.trials.end(), parts[i].trials.begin(), parts[i].trials.end());
+    out.transitions.insert(out.transitions.end(), parts[i].transitions.begin(),
+                           parts[i].transitions.end());
+  }
+  if (complete_part && parts.size() > 1)
+    throw experiment_error("a complete (unsharded) result cannot be merged with other parts");
+  const auto& c = out.config;
+  std::stable_sort(out.trials.begin(), out.trials.end(), [&](auto& x, auto& y) {
+    int rx = situation_rank(c, x.situation), ry = situation_rank(c, y.situation);
+    return rx != ry ? rx < ry : x.index < y.index;
+  });
+  std::stable_sort(out.transitions.begin(), out.transitions.end(),
+                   [](auto& x, auto& y) { return transition_rank(x) < transition_rank(y); });
+  if (!complete_part && static_cast<int>(held.size()) == c.shard_count) {
+    out.shards.clear();
+    out.config.shard_count = 1;
+    out.config.shard_index = 0;
+  } else if (!complete_part) {
+    out.shards.assign(held.begin(), held.end());
+  }
+  return out;
+}
+
+}  // namespace sbs::sim

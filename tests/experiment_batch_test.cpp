@@ -1,0 +1,77 @@
+// Small real batches on the simulator (short time limits, a few trials): the results do not
+// depend on the number of threads, and shards merged equal the unsharded batch.
+#include <doctest/doctest.h>
+
+#include <memory>
+
+#include "lang/compile.hpp"
+#include "sim/experiment.hpp"
+#include "sim/experiment_report.hpp"
+
+using namespace sbs;
+using namespace sbs::sim;
+
+namespace {
+
+std::shared_ptr<const compiled_rules> paper_rules() {
+  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  REQUIRE(out.rules);
+  return std::make_shared<const compiled_rules>(std::move(*out.rules));
+}
+
+experiment_config quick() {
+  experiment_config c;
+  c.rules_file = "rules/yamada-saito.sbs";
+  c.seed = 11;
+  c.trials = 2;
+  c.situations = {"S1", "S2", "S3"};
+  c.transitions = false;
+  c.time_limit_s = 15;  // simulated: enough for robots to move, keeps the test at seconds
+  c.scenario_dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the whole") {
+  auto rules = paper_rules();
+  auto c = quick();
+  auto one = run_experiment(rules, c, 1);
+  auto two = run_experiment(rules, c, 2);
+  REQUIRE(one.trials.size() == 6);
+  const auto text = to_json_text(one);
+  CHECK(to_json_text(two) == text);
+  for (const auto& t : one.trials) {
+    CHECK(t.robot_s > 0);
+    CHECK(t.true_s <= t.robot_s + 1e-9);
+    CHECK(t.end_s <= 15 + 1e-9);
+    CHECK(t.seed == derive_seed(11, t.situation, t.index));
+  }
+  // Distinct trials of one situation start from distinct placements.
+  CHECK(one.trials[0].fired != one.trials[1].fired);
+
+  std::vector<experiment_data> parts;
+  for (int k = 0; k < 4; ++k) {
+    auto ck = c;
+    ck.shard_index = k;
+    ck.shard_count = 4;
+    parts.push_back(parse_json_text(to_json_text(run_experiment(rules, ck, 2)), "part"));
+  }
+  auto merged = merge(parts, {});
+  CHECK(to_json_text(merged) == text);
+  CHECK(format_table(merged) == format_table(one));
+}
+
+TEST_CASE("a change run reports every robot present after the change") {
+  auto rules = paper_rules();
+  auto scen = load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s1-to-s3.toml");
+  // Shortened: the change at 2 s and 20 s in all, enough to see who is on the table.
+  for (auto& e : scen.events) e.time_s = 2;
+  scen.time_limit_s = 20;
+  auto t = run_transition(*rules, scen, "S1", "S3", 5);
+  CHECK(t.change_s == 2);
+  CHECK(t.scenario == "s1-to-s3");
+  CHECK(t.robot_seconds.size() == 4);  // r1 and the three added
+  for (const auto& [name, s] : t.robot_seconds) CHECK(s <= 18 + 1e-9);
+  CHECK(t.recognized == (t.seconds >= 0));
+}

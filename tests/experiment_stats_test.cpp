@@ -1,0 +1,220 @@
+// The batch's bookkeeping on synthetic trial results: Wilson intervals, medians, seeds that
+// depend on (base, name, index) only, shard partitions, the thread pool, JSON round trips,
+// and merge == unsharded.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <set>
+#include <stdexcept>
+
+#include "sim/experiment.hpp"
+#include "sim/experiment_report.hpp"
+
+using namespace sbs::sim;
+
+namespace {
+
+experiment_config small_config() {
+  experiment_config c;
+  c.rules_file = "rules/x.sbs";
+  c.seed = 7;
+  c.trials = 5;
+  return c;
+}
+
+// A synthetic batch: trial i of situation s succeeds unless (i + s) % 3 == 0.
+experiment_data synthetic(const experiment_config& c) {
+  experiment_data d;
+  d.config = c;
+  d.set_behaviors["S1"] = {{"B-1", 10}, {"B-2", 11}, {"B-3", 12}};
+  d.set_behaviors["S2"] = {{"B-1", 10}, {"B-6", 20}};
+  if (c.shard_count > 1) d.shards = {c.shard_index};
+  for (const auto& t : shard_tasks(c)) {
+    if (t.is_transition) {
+      transition_result r;
+      r.from = t.from;
+      r.to = t.to;
+      r.scenario = t.situation;
+      r.seed = derive_seed(c.seed, t.situation, 0);
+      r.change_s = 120;
+      r.recognized = t.global % 5 != 0;
+      r.seconds = r.recognized ? 1.5 * double(t.global) : -1;
+      r.robot_seconds["r1"] = r.recognized ? r.seconds : -1;
+      d.transitions.push_back(r);
+    } else {
+      trial_result r;
+      r.situation = t.situation;
+      r.index = t.index;
+      r.seed = derive_seed(c.seed, t.situation, t.index);
+      r.success = (t.index + t.situation[1]) % 3 != 0;
+      r.success_s = r.success ? 10.0 + t.index * 3.25 : -1;
+      r.end_s = r.success ? r.success_s : 600;
+      r.robot_s = r.end_s;
+      r.true_s = r.end_s * 0.75;
+      r.fired["B-1"] = 100 + t.index;
+      if (t.index % 2) r.fired["B-2"] = 3;
+      d.trials.push_back(r);
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("Wilson interval matches published values") {
+  // 24/30: Wilson 95% = [0.627, 0.905] (e.g. Newcombe 1998 method 3).
+  auto [lo, hi] = wilson_interval(24, 30);
+  CHECK(lo == doctest::Approx(0.6269).epsilon(1e-3));
+  CHECK(hi == doctest::Approx(0.9050).epsilon(1e-3));
+  auto [l0, h0] = wilson_interval(0, 30);
+  CHECK(l0 == 0.0);
+  CHECK(h0 == doctest::Approx(0.1135).epsilon(1e-3));
+  auto [l1, h1] = wilson_interval(30, 30);
+  CHECK(h1 == 1.0);
+  CHECK(l1 == doctest::Approx(0.8865).epsilon(1e-3));
+  auto [ln, hn] = wilson_interval(0, 0);
+  CHECK(ln == 0.0);
+  CHECK(hn == 1.0);
+}
+
+TEST_CASE("median of odd and even counts") {
+  CHECK(median({3, 1, 2}) == 2);
+  CHECK(median({4, 1, 3, 2}) == 2.5);
+  CHECK(median({5}) == 5);
+}
+
+TEST_CASE("seeds depend on base, name and index only, and differ between them") {
+  std::set<std::uint64_t> seen;
+  for (const char* s : {"S1", "S2", "S3", "S4"})
+    for (int i = 0; i < 100; ++i) seen.insert(derive_seed(1, s, i));
+  CHECK(seen.size() == 400);
+  CHECK(derive_seed(1, "S1", 3) == derive_seed(1, "S1", 3));
+  CHECK(derive_seed(1, "S1", 3) != derive_seed(2, "S1", 3));
+}
+
+TEST_CASE("batch tasks: 4 x N trials then the 12 changes; shards partition them") {
+  auto c = small_config();
+  auto all = batch_tasks(c);
+  REQUIRE(all.size() == 4 * 5 + 12);
+  CHECK(all.front().situation == "S1");
+  CHECK(all[5].situation == "S2");
+  CHECK(all.back().is_transition);
+  CHECK(all_transitions().size() == 12);
+  for (int n : {1, 2, 3, 7, 40}) {
+    std::multiset<std::size_t> got;
+    for (int k = 0; k < n; ++k) {
+      c.shard_index = k;
+      c.shard_count = n;
+      for (auto& t : shard_tasks(c)) got.insert(t.global);
+    }
+    CHECK(got.size() == all.size());
+    for (std::size_t j = 0; j < all.size(); ++j) CHECK(got.count(j) == 1);
+  }
+}
+
+TEST_CASE("parallel_for runs every job once whatever the thread count, and rethrows") {
+  for (unsigned threads : {1u, 2u, 5u}) {
+    std::vector<int> hits(50, 0);
+    std::size_t last_done = 0;
+    parallel_for(hits.size(), threads, [&](std::size_t i) { ++hits[i]; },
+                 [&](std::size_t done, std::size_t count) {
+                   CHECK(count == 50);
+                   CHECK(done == last_done + 1);
+                   last_done = done;
+                 });
+    CHECK(last_done == 50);
+    for (int h : hits) CHECK(h == 1);
+  }
+  CHECK_THROWS_AS(parallel_for(10, 2,
+                               [](std::size_t i) {
+                                 if (i == 3) throw std::runtime_error("boom");
+                               }),
+                  std::runtime_error);
+}
+
+TEST_CASE("summary: rate, interval, times, share, never fired") {
+  auto d = synthetic(small_config());
+  auto sums = summarize(d);
+  REQUIRE(sums.size() == 4);
+  const auto& s1 = sums[0];  // '1' = 49: fails when (i + 49) % 3 == 0, i.e. i = 2
+  CHECK(s1.name == "S1");
+  CHECK(s1.trials == 5);
+  CHECK(s1.successes == 4);
+  CHECK(s1.success_rate == doctest::Approx(0.8));
+  CHECK(s1.ci_low == doctest::Approx(wilson_interval(4, 5).first));
+  REQUIRE(s1.median_s);
+  // successes at i = 0, 1, 3, 4: times 10, 13.25, 19.75, 23
+  CHECK(*s1.median_s == doctest::Approx((13.25 + 19.75) / 2));
+  CHECK(*s1.min_s == 10);
+  CHECK(*s1.max_s == 23);
+  CHECK(s1.true_share == doctest::Approx(0.75));
+  CHECK(s1.fired.at("B-1") == 100 + 101 + 102 + 103 + 104);
+  CHECK(s1.fired.at("B-2") == 6);
+  REQUIRE(s1.never_fired.size() == 1);
+  CHECK(s1.never_fired[0].id == "B-3");
+  CHECK(s1.never_fired[0].line == 12);
+  auto table = format_table(d);
+  CHECK(table.find("B-3 (line 12)") != std::string::npos);
+  CHECK(table.find("80.0%") != std::string::npos);
+}
+
+TEST_CASE("JSON has the cli.md shape and round-trips") {
+  auto d = synthetic(small_config());
+  auto text = to_json_text(d);
+  auto j = nlohmann::json::parse(text);
+  REQUIRE(j["situations"].is_array());
+  CHECK(j["situations"][0]["name"] == "S1");
+  CHECK(j["situations"][0]["trials"] == 5);
+  CHECK(j["situations"][0]["successes"] == 4);
+  CHECK(j["situations"][0]["success_rate"].get<double>() == doctest::Approx(0.8));
+  REQUIRE(j["transitions"].size() == 12);
+  CHECK(j["transitions"][0]["from"] == "S1");
+  CHECK(j["transitions"][0]["to"] == "S2");
+  CHECK(j["transitions"][0]["recognized"].is_boolean());
+  CHECK(j["transitions"][0].contains("seconds"));
+  auto back = parse_json_text(text, "x.json");
+  CHECK(to_json_text(back) == text);
+  CHECK(format_table(back) == format_table(d));
+}
+
+TEST_CASE("sharded then merged gives the unsharded JSON and table") {
+  auto c = small_config();
+  const auto whole = synthetic(c);
+  for (int n : {2, 3, 32}) {
+    std::vector<experiment_data> parts;
+    std::vector<std::string> names;
+    for (int k = n - 1; k >= 0; --k) {  // any order
+      auto ck = c;
+      ck.shard_index = k;
+      ck.shard_count = n;
+      parts.push_back(parse_json_text(to_json_text(synthetic(ck)), "part"));
+      names.push_back("part" + std::to_string(k));
+    }
+    auto merged = merge(parts, names);
+    CHECK(merged.shards.empty());
+    CHECK(to_json_text(merged) == to_json_text(whole));
+    CHECK(format_table(merged) == format_table(whole));
+    // Some shards only: the result says so.
+    std::vector<experiment_data> some(parts.begin(), parts.begin() + 1);
+    auto partial = merge(some, names);
+    CHECK(partial.shards.size() == 1);
+    CHECK(format_table(partial).find("INCOMPLETE") != std::string::npos);
+    // A shard given twice, or parts of different batches, are refused.
+    some.push_back(parts[0]);
+    CHECK_THROWS_AS(merge(some, names), experiment_error);
+    auto other = parts;
+    other[0].config.seed = 99;
+    CHECK_THROWS_AS(merge(other, names), experiment_error);
+  }
+}
+
+TEST_CASE("bad JSON parts get a message naming the file") {
+  try {
+    parse_json_text("{\"rules\": 3}", "bad.json");
+    FAIL("no throw");
+  } catch (const experiment_error& e) {
+    CHECK(std::string(e.what()).find("bad.json") != std::string::npos);
+  }
+  CHECK_THROWS_AS(parse_json_text("not json", "x.json"), experiment_error);
+  CHECK_THROWS_AS(parse_json_text("[1,2]", "x.json"), experiment_error);
+}
