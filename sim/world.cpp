@@ -11,6 +11,7 @@
 #include <cstring>
 #include <map>
 
+#include "sim/box2d_clock.hpp"
 #include "sim/khepera_geometry.hpp"
 #include "sim/light_sensor.hpp"
 #include "sim/proximity_sensor.hpp"
@@ -91,6 +92,7 @@ struct world::impl {
   std::vector<bearing> bearings;
   std::array<mount, 8> mounts;          ///< the 8 sensors, from khepera_geometry.hpp
   b2Vec2 lamp_u;                        ///< lamp position, units
+  double width_u = 0, height_u = 0;     ///< the table, units
   std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
@@ -274,7 +276,9 @@ class sim_robot final : public sbs::robot {
     bool disc = false;
     double r = 0;      ///< disc radius, units
     b2Vec2 lo, hi;     ///< rectangle in its body's frame, units
+    b2Vec2 centre;     ///< rectangle: its bounding disc's centre, world units (radius r)
   };
+  mutable int walls_near_ = 0;  ///< bit set of the walls within sensing reach
   mutable std::vector<near_body> near_;  ///< reused: no allocation per read
 };
 
@@ -325,7 +329,9 @@ void sim_robot::gather_near(double reach) const {
   box.lowerBound = c - b2Vec2(rf, rf);
   box.upperBound = c + b2Vec2(rf, rf);
   w_.w.QueryAABB(&q, box);
+  walls_near_ = 0;
   for (b2Fixture* f : w_.fixtures_scratch) {
+    if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
     near_body n;
     const b2Shape* s = f->GetShape();
     n.xf = f->GetBody()->GetTransform();
@@ -339,9 +345,17 @@ void sim_robot::gather_near(double reach) const {
         n.lo = b2Min(n.lo, poly->m_vertices[i]);
         n.hi = b2Max(n.hi, poly->m_vertices[i]);
       }
+      // A bounding disc, to skip the slab test for rays that pass far from the box.
+      n.r = 0.5 * (n.hi - n.lo).Length();
+      n.centre = b2Mul(n.xf, 0.5 * (n.lo + n.hi));
     }
     near_.push_back(n);
   }
+  // Which of the table's inner faces are within reach (bit 0 left, 1 right, 2 bottom, 3 top).
+  if (c.x - rf < 0) walls_near_ |= 1;
+  if (c.x + rf > w_.width_u) walls_near_ |= 2;
+  if (c.y - rf < 0) walls_near_ |= 4;
+  if (c.y + rf > w_.height_u) walls_near_ |= 8;
 }
 
 void sim_robot::compute_frame() {
@@ -382,15 +396,34 @@ void sim_robot::compute_frame() {
     const b2Vec2 pos = b2Mul(xf, m.pos);
     // Proximity: the best of three rays; a ray's hit counts at its distance along the axis.
     double best = 0;
-    if (!near_.empty()) {
+    if (!near_.empty() || walls_near_) {
       for (int k = 0; k < 3; ++k) {
         const b2Vec2 dir = b2Mul(xf.q, m.ray[k]);
         const b2Vec2 origin = pos - static_cast<float>(back_u) * dir;
         double t = -1;
         for (const auto& n : near_) {
-          const double tk = n.disc ? ray_disc(origin, dir, n.xf.p, n.r, max_u)
-                                   : ray_rect(origin, dir, n.xf, n.lo, n.hi, max_u);
+          double tk;
+          if (n.disc)
+            tk = ray_disc(origin, dir, n.xf.p, n.r, max_u);
+          else
+            tk = ray_disc(origin, dir, n.centre, n.r, max_u) < 0 ? -1
+                                                              : ray_rect(origin, dir, n.xf, n.lo, n.hi, max_u);
           if (tk >= 0 && (t < 0 || tk < t)) t = tk;
+        }
+        if (walls_near_) {
+          // The inner faces of the walls: x = 0, x = W, y = 0, y = H.
+          double tw = -1;
+          if ((walls_near_ & 1) && dir.x < 0) tw = std::max(0.0, -static_cast<double>(origin.x) / dir.x);
+          if ((walls_near_ & 2) && dir.x > 0) tw = std::max(0.0, (w_.width_u - origin.x) / dir.x);
+          if ((walls_near_ & 4) && dir.y < 0) {
+            const double ty = std::max(0.0, -static_cast<double>(origin.y) / dir.y);
+            tw = tw < 0 ? ty : std::min(tw, ty);
+          }
+          if ((walls_near_ & 8) && dir.y > 0) {
+            const double ty = std::max(0.0, (w_.height_u - origin.y) / dir.y);
+            tw = tw < 0 ? ty : std::min(tw, ty);
+          }
+          if (tw >= 0 && tw <= max_u && (t < 0 || tw < t)) t = tw;
         }
         if (t < 0) continue;
         const double along = std::max(0.0, units::mm(t) - back_mm) * m.ray_cos[k];
@@ -611,6 +644,8 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.radius_u = units::len(m.p.robot_diameter_mm / 2);
   m.half_base_u = units::len(m.p.wheel_base_mm / 2);
   m.build_table();
+  m.width_u = units::len(m.sc.arena.width_mm);
+  m.height_u = units::len(m.sc.arena.height_mm);
   m.lamp_u.Set(static_cast<float>(units::len(m.sc.lamp.x_mm)), static_cast<float>(units::len(m.sc.lamp.y_mm)));
   const double half = units::rad(m.p.proximity_ray_half_angle_deg);
   for (std::size_t k = 0; k < 8; ++k) {
@@ -657,6 +692,7 @@ void world::step() {
     n = std::max(n, static_cast<int>(std::min(need, 1000.0)));
   }
   const double dt = m.p.control_cycle_s / n;
+  box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
   for (int k = 0; k < n; ++k) {
     for (auto& r : m.robots) r->apply_drive(dt);
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
