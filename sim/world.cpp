@@ -156,7 +156,10 @@ class sim_robot final : public sbs::robot {
     // travel, mm, turns into force, ki N/mm, so a stalled wheel pushes up to its traction
     // limit instead of the weak proportional force. Anti-windup: the lag is capped where the
     // integral force reaches the limit.
-    const double ki = units::force(p.wheel_servo_ki_n_per_mm) / units::len(1.0);  // per unit of lag
+    // The lag acts as a spring on the body; capped so that its period stays well above the
+    // substep in both the common (mass) and the differential (inertia) mode: omega*dt <= 1.
+    const double ki = std::min({units::force(p.wheel_servo_ki_n_per_mm) / units::len(1.0),
+                                0.5 * m / (dt * dt), 0.5 * inertia / (b * b * dt * dt)});
     const double lag_cap = ki > 0 ? fmax / ki : 0;
     const double vl = vf - omega * b, vr = vf + omega * b;
     lag_[0] = std::clamp(lag_[0] + (cmd_l - vl) * dt, -lag_cap, lag_cap);

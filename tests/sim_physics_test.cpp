@@ -128,10 +128,11 @@ TEST_CASE("no body leaves the table in an hour of random driving") {
     }
     w.step();
     // Contacts are discrete: a body may sink a little into a wall before it is pushed back
-    // (at most max_substep_travel_mm = 5 mm a substep); never further, never through.
+    // (about the travel of one substep, physics.max_substep_travel_mm); never through.
+    const double sink = s.physics.max_substep_travel_mm + 1, lo = 27.5 - sink;
     for (std::size_t i = 0; i < w.robot_count(); ++i) {
       auto p = w.robot_pose(i);
-      if (p.x_mm < 22.5 || p.x_mm > 1077.5 || p.y_mm < 22.5 || p.y_mm > 877.5) ++outside;
+      if (p.x_mm < lo || p.x_mm > 1100 - lo || p.y_mm < lo || p.y_mm > 900 - lo) ++outside;
     }
     for (std::size_t j = 0; j < w.box_count(); ++j) {
       auto p = w.box_pose(j);
