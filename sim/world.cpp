@@ -47,6 +47,13 @@ struct near_query final : b2QueryCallback {
   }
 };
 
+/// A reading rounded to the nearest count and clamped to 0..1023.
+inline int to_count(double v) {
+  if (!(v > 0)) return 0;
+  if (v >= 1023) return 1023;
+  return static_cast<int>(v + 0.5);
+}
+
 /// A sensor's mount in the robot frame, Box2D units, with its three ray directions.
 struct mount {
   b2Vec2 pos, axis;
@@ -398,7 +405,7 @@ void sim_robot::compute_frame() {
     const auto& m = w_.mounts[s];
     const b2Vec2 pos = b2Mul(xf, m.pos);
     // Proximity: the best of three rays; a ray's hit counts at its distance along the axis.
-    double best = 0;
+    double nearest = 1e301;
     if (!near_.empty() || walls_near_) {
       for (int k = 0; k < 3; ++k) {
         const b2Vec2 dir = b2Mul(xf.q, m.ray[k]);
@@ -430,11 +437,13 @@ void sim_robot::compute_frame() {
         }
         if (t < 0) continue;
         const double along = std::max(0.0, units::mm(t) - back_mm) * m.ray_cos[k];
-        best = std::max(best, proximity_response(p.proximity_distance_mm, p.proximity_reading, along));
+        nearest = std::min(nearest, along);
       }
     }
-    const double prox = best + p.proximity_noise_sd * noise_.normal();
-    frame_.proximity[s] = static_cast<int>(std::clamp(std::lround(prox), 0L, 1023L));
+    // The response falls with distance, so the best ray is the nearest hit.
+    const double best =
+        nearest < 1e300 ? proximity_response(p.proximity_distance_mm, p.proximity_reading, nearest) : 0.0;
+    frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal());
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
     const b2Vec2 axis = b2Mul(xf.q, m.axis);
@@ -458,7 +467,7 @@ void sim_robot::compute_frame() {
                                units::mm(dist_u), cosang);
     }
     light *= 1.0 + p.light_noise_relative * noise_.normal();
-    frame_.light[s] = static_cast<int>(std::clamp(std::lround(light), 0L, 1023L));
+    frame_.light[s] = to_count(light);
   }
 }
 
