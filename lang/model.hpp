@@ -74,8 +74,8 @@ struct recognizer_params {
   int push_cycles = 5;              ///< cycles of forward contact with turning wheels for T
   /// Wheel travel, mm, during one unbroken forward contact beyond which the object must have
   /// moved with the robot (it was within ~20 mm when the contact began): with push_cycles it
-  /// tells a pushed box from a wall being approached. Typical 20-30 mm.
-  double push_travel_mm = 25;
+  /// tells a pushed box from a wall being approached. Typical 25-40 mm.
+  double push_travel_mm = 30;
   /// The recognizer's own pause (docs/runtime.md): every `pause_every_s` of driving, at an
   /// action boundary, the robot stands still `pause_s` so that M can be checked (M is only
   /// checked while the wheels are still). 0 = never (the paper's robots as written).

@@ -31,6 +31,12 @@ const parameter_info table[] = {
    "cycles robot-leaving(g) stays true after robot(g) turns false (typical 10)"},
   {"push-cycles", unit_class::cycles, &P::push_cycles,
    "cycles of forward contact with turning wheels before T is recognized (typical 5)"},
+  {"push-travel", unit_class::length, &P::push_travel_mm,
+   "wheel travel in one forward contact beyond which the object moved: T (typical 30 mm)"},
+  {"pause-every", unit_class::seconds, &P::pause_every_s,
+   "the recognizer's own pause, to check M with still wheels, every this long (0 s = off)"},
+  {"pause-for", unit_class::duration, &P::pause_s,
+   "how long the recognizer's pause lasts (typical 300 ms - 1 s)"},
 };
 // clang-format on
 

@@ -25,6 +25,7 @@ struct cycle_record {
   int action = -1;           ///< index into model::actions of the running action; -1 in a pause
   bool selected = false;     ///< the action was selected this cycle (not carried on)
   bool pause = false;        ///< the recognizer's own pause (recognizer_params::pause_every_s)
+  bool wheels_still = false; ///< the wheels did not turn since the last frame: M could be checked
   wheel_command command;     ///< sent to the wheels this cycle, mm/s
   recognizer_events events;  ///< what the recognizer saw change
 };

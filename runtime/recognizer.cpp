@@ -37,8 +37,10 @@ recognizer_events recognizer::update(const recognizer_params& p, const percept_r
   bool advancing = r.has_previous && r.encoder_delta[0] >= p.stall_threshold &&
                    r.encoder_delta[1] >= p.stall_threshold;
   if (contact && advancing) {
+    // The travel of the cycle in which the contact began was made before it was seen: the
+    // object may still have been ~20 mm away then. Count from the next cycle on.
+    if (s_.push_count > 0) s_.push_travel_mm += 0.5 * (r.encoder_delta[0] + r.encoder_delta[1]) * mm_per_pulse;
     ++s_.push_count;
-    s_.push_travel_mm += 0.5 * (r.encoder_delta[0] + r.encoder_delta[1]) * mm_per_pulse;
   } else {
     s_.push_count = 0;
     s_.push_travel_mm = 0;

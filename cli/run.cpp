@@ -1,0 +1,179 @@
+// `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG] [--watch]`:
+// the rules on the simulator; `sbs run FILE --robot DEVICE [--baud B]`: on a real Khepera.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "lang/compile.hpp"
+#include "lang/diagnostic_printer.hpp"
+#include "run_options.hpp"
+#include "runtime/rule_watcher.hpp"
+#include "runtime/trace.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+#include "sim/trajectory_svg.hpp"
+
+namespace sbs::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void print_diagnostics(const diagnostics& ds, const std::string& path) {
+  fmt::print(stderr, "{}", format_diagnostics(ds, read_text(path)));
+}
+
+int run_on_simulator(const run_options& o) {
+  auto out = compile_file(o.rules_file);
+  print_diagnostics(out.diagnostics, o.rules_file);
+  if (!out.rules) return exit_failure;
+  auto rules = std::make_shared<const compiled_rules>(std::move(*out.rules));
+
+  sim::scenario scen;
+  try {
+    scen = sim::load_scenario(o.scenario);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return exit_failure;
+  }
+  std::uint64_t seed = o.seed.value_or(scen.seed);
+
+  std::ofstream trace_file;
+  std::optional<trace_writer> trace;
+  if (!o.trace.empty()) {
+    trace_file.open(o.trace, std::ios::binary);
+    if (!trace_file) {
+      fmt::print(stderr, "sbs run: cannot write the trace '{}'\n", o.trace);
+      return exit_usage;
+    }
+    trace.emplace(trace_file, *rules);
+  }
+
+  g_stop.store(false);
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+
+  sim::run_options ro;
+  ro.time_limit_s = o.time_s;
+  ro.keep_paths = !o.svg.empty();
+  ro.stop = &g_stop;
+  if (trace)
+    ro.on_cycle = [&](const sim::cycle_view& v) {
+      trace->write(v.name, v.record, v.ctl.rules(),
+                   trace_pose{v.where.x_mm, v.where.y_mm, v.where.heading_deg});
+    };
+  // --watch: poll the file every ~0.2 s of wall time; the simulation is paced in real time so
+  // that a researcher can watch it (the trace is flushed every cycle).
+  std::optional<rule_watcher> watcher;
+  auto wall_start = std::chrono::steady_clock::now();
+  auto last_poll = wall_start;
+  if (o.watch) {
+    watcher.emplace(o.rules_file);
+    ro.reload = [&]() -> std::shared_ptr<const compiled_rules> {
+      auto now = std::chrono::steady_clock::now();
+      if (now - last_poll < std::chrono::milliseconds(200)) return nullptr;
+      last_poll = now;
+      auto r = watcher->poll();
+      if (!r) return nullptr;
+      print_diagnostics(r->diagnostics, o.rules_file);
+      if (!r->rules) {
+        fmt::print(stderr, "sbs run: {} has errors; still running the previous rules\n", o.rules_file);
+        return nullptr;
+      }
+      fmt::print(stderr, "sbs run: reloaded {}\n", o.rules_file);
+      return std::make_shared<const compiled_rules>(std::move(*r->rules));
+    };
+    ro.after_step = [&](double t) {
+      if (trace) trace_file.flush();
+      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                     std::chrono::duration<double>(t)));
+      return true;
+    };
+  }
+
+  sim::run_result res;
+  int code = exit_ok;
+  try {
+    res = sim::run_scenario(rules, scen, seed, ro);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs run: {}\n", e.what());
+    code = exit_failure;
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  if (trace) trace_file.flush();
+  if (code != exit_ok) return code;
+
+  if (!o.svg.empty()) {
+    std::ofstream svg(o.svg, std::ios::binary);
+    if (!svg) {
+      fmt::print(stderr, "sbs run: cannot write the plot '{}'\n", o.svg);
+      return exit_usage;
+    }
+    sim::write_trajectory_svg(svg, scen, res);
+  }
+
+  fmt::print("scenario {} seed {}: {} of {} boxes at the goal after {:.1f} s{}\n", scen.name, seed,
+             res.boxes_at_goal, res.boxes_present, res.end_s,
+             res.success ? " (task done)" : res.interrupted ? " (interrupted)" : " (time up)");
+  for (auto& r : res.robots) {
+    std::string path;
+    for (auto& c : r.changes) path += (path.empty() ? "" : " -> ") + fmt::format("{} at {:.1f} s", c.to, c.time_s);
+    fmt::print("  {}: {}\n", r.name, path.empty() ? "(never ran)" : path);
+    std::string shares;
+    for (auto& [s, t] : r.situation_s) shares += fmt::format(" {} {:.0f}%", s, 100 * r.share(s));
+    fmt::print("    time in situations:{}\n", shares);
+  }
+  if (res.interrupted) return exit_failure;
+  return res.success ? exit_ok : exit_failure;
+}
+
+const command_registration run_command{"run", [](CLI::App& app, int& result) {
+  auto* cmd = app.add_subcommand("run", "run the rules on the simulator (--scenario) or on a Khepera (--robot)");
+  auto o = std::make_shared<run_options>();
+  cmd->add_option("FILE", o->rules_file, ".sbs rules")->required()->check(CLI::ExistingFile);
+  auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file (sim/scenarios/)")->check(CLI::ExistingFile);
+  auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera");
+  scen->excludes(robot);
+  cmd->add_option("--seed", o->seed, "random seed (default: the scenario's)");
+  cmd->add_option("--time", o->time_s, "run length, s (default: the scenario's limit; on a robot until Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--trace", o->trace, "write a CSV trace, one row per robot per cycle");
+  cmd->add_option("--svg", o->svg, "write a trajectory plot")->needs(scen);
+  cmd->add_option("--baud", o->baud, "serial speed")->check(CLI::IsMember({9600, 19200, 38400}))->needs(robot);
+  cmd->add_option("--time-scale", o->time_scale, "on a robot: time runs X times the wall clock (pair with sbs emulate --clock X)")->check(CLI::PositiveNumber)->needs(robot);
+  cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
+  cmd->add_option("--time-scale", o->time_scale, "robot time runs this many times faster than the wall clock (emulated robots)")
+      ->check(CLI::PositiveNumber)
+      ->needs(robot);
+  cmd->callback([&result, o] {
+    if (!o->robot.empty()) {
+      result = run_on_robot(*o);
+      return;
+    }
+    if (o->scenario.empty()) {
+      fmt::print(stderr, "sbs run: give --scenario SCEN or --robot DEVICE\n");
+      result = exit_usage;
+      return;
+    }
+    result = run_on_simulator(*o);
+  });
+}};
+
+}  // namespace
+}  // namespace sbs::cli

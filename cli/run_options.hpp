@@ -1,0 +1,32 @@
+#pragma once
+// The options of `sbs run` (cli.md), shared by the simulator path (cli/run.cpp) and the serial
+// robot path (cli/run_robot.cpp, run_on_robot()).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace sbs::cli {
+
+struct run_options {
+  std::string rules_file;           ///< FILE: the .sbs rules
+  // simulator
+  std::string scenario;             ///< --scenario SCEN: a scenario TOML file
+  std::optional<std::uint64_t> seed;  ///< --seed N; default: the scenario's seed
+  double time_s = 0;                ///< --time SECONDS: run length; 0 = the scenario's limit
+                                    ///< (on a robot: 0 = until Ctrl-C)
+  std::string trace;                ///< --trace CSV: per robot per cycle trace ("" = none)
+  std::string svg;                  ///< --svg SVG: trajectory plot ("" = none)
+  bool watch = false;               ///< --watch: reload FILE when it changes
+  // serial robot
+  std::string robot;                ///< --robot DEVICE, e.g. /dev/ttyUSB0 or a pty of `sbs emulate`
+  int baud = 38400;                 ///< --baud B: 9600, 19200 or 38400
+  /// --time-scale X: robot time runs X times faster than the wall clock (cycle / X, frame
+  /// times * X), to pair with `sbs emulate --clock X`; 1 on a real robot.
+  double time_scale = 1;
+};
+
+/// `sbs run FILE --robot DEVICE [--baud B] [--time S] [--trace CSV] [--watch]`: runs the
+/// rules on a real Khepera (cli/run_robot.cpp). Returns the exit code (cli.md).
+int run_on_robot(const run_options& options);
+
+}  // namespace sbs::cli

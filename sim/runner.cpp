@@ -1,0 +1,136 @@
+#include "runner.hpp"
+
+#include <cmath>
+
+namespace sbs::sim {
+namespace {
+
+struct robot_slot {
+  std::unique_ptr<controller> ctl;
+  std::string last_situation_name;
+  std::vector<long> fired;  ///< per behavior index of the present rules; back() = default
+};
+
+void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules) {
+  for (size_t b = 0; b + 1 < s.fired.size(); ++b)
+    if (s.fired[b]) sum.behavior_fired[rules.model.behaviors[b].id] += s.fired[b];
+  if (!s.fired.empty() && s.fired.back()) sum.behavior_fired["default"] += s.fired.back();
+  s.fired.assign(rules.model.behaviors.size() + 1, 0);
+}
+
+}  // namespace
+
+run_result run_scenario(const compiled_rules& rules, const scenario& scen, std::uint64_t seed,
+                        const run_options& options) {
+  return run_scenario(std::make_shared<const compiled_rules>(rules), scen, seed, options);
+}
+
+run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scenario& scen,
+                        std::uint64_t seed, const run_options& o) {
+  world w(scen, seed);
+  run_result res;
+  const double limit = o.time_limit_s > 0 ? o.time_limit_s : scen.time_limit_s;
+  const double cycle = w.cycle_s();
+  // Centre to centre distance at which another robot is within the IR's ~50 mm reach.
+  const double near_mm = scen.physics.robot_diameter_mm + 50;
+  std::vector<robot_slot> slots;
+  auto grow = [&] {
+    while (slots.size() < w.robot_count()) {
+      robot_slot s;
+      s.ctl = std::make_unique<controller>(rules);
+      s.fired.assign(rules->model.behaviors.size() + 1, 0);
+      slots.push_back(std::move(s));
+      robot_summary sum;
+      sum.name = w.robot_name(slots.size() - 1);
+      res.robots.push_back(std::move(sum));
+      if (o.keep_paths) res.robot_paths.emplace_back();
+    }
+    if (o.keep_paths)
+      while (res.box_paths.size() < w.box_count()) res.box_paths.emplace_back();
+  };
+  grow();
+
+  while (w.time_s() < limit - 1e-9) {
+    if (o.stop && o.stop->load()) {
+      res.interrupted = true;
+      break;
+    }
+    if (o.reload) {
+      if (auto next = o.reload()) {
+        for (size_t i = 0; i < slots.size(); ++i) {
+          flush_fired(slots[i], res.robots[i], slots[i].ctl->rules());
+          slots[i].ctl->set_rules(next);
+          slots[i].fired.assign(next->model.behaviors.size() + 1, 0);
+        }
+        rules = next;
+      }
+    }
+    for (size_t i = 0; i < slots.size(); ++i) {
+      if (w.state(i) != robot_state::active) continue;
+      auto& s = slots[i];
+      auto& sum = res.robots[i];
+      pose where = w.robot_pose(i);
+      auto rec = run_cycle(w.robot(i), *s.ctl);
+      const auto& m = s.ctl->rules().model;
+      sum.active_s += cycle;
+      std::string name = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].name : "?";
+      if (name != s.last_situation_name) {
+        sum.changes.push_back({rec.time_s, s.last_situation_name, name});
+        s.last_situation_name = name;
+      }
+      sum.situation_s[s.last_situation_name] += cycle;
+      if (rec.selected) ++s.fired[rec.behavior >= 0 ? static_cast<size_t>(rec.behavior) : s.fired.size() - 1];
+      if (rec.pause) ++sum.pause_cycles;
+      if (rec.wheels_still) ++sum.still_cycles;
+      bool near = false;
+      for (size_t k = 0; k < slots.size() && !near; ++k) {
+        if (k == i || w.state(k) == robot_state::removed) continue;
+        pose other = w.robot_pose(k);
+        near = std::hypot(other.x_mm - where.x_mm, other.y_mm - where.y_mm) <= near_mm;
+      }
+      if (near) {
+        ++sum.near_cycles;
+        if (rec.wheels_still) ++sum.near_still_cycles;
+      }
+      if (o.keep_paths) res.robot_paths[i].push_back({rec.time_s, where, rec.situation});
+      if (o.on_cycle) o.on_cycle(cycle_view{i, w.robot_name(i), rec, *s.ctl, where});
+    }
+    if (o.keep_paths)
+      for (size_t j = 0; j < w.box_count(); ++j)
+        if (w.box_present(j)) res.box_paths[j].push_back({w.time_s(), w.box_pose(j), -1});
+    w.step();
+    ++res.cycles;
+    grow();
+    if (o.stop_at_success && w.all_boxes_at_goal()) {
+      res.success = true;
+      res.success_s = w.time_s();
+      break;
+    }
+    if (o.after_step && !o.after_step(w.time_s())) {
+      res.interrupted = true;
+      break;
+    }
+  }
+  for (size_t i = 0; i < slots.size(); ++i) {
+    flush_fired(slots[i], res.robots[i], slots[i].ctl->rules());
+    w.robot(i).stop();
+  }
+  res.end_s = w.time_s();
+  for (size_t j = 0; j < w.box_count(); ++j) {
+    if (!w.box_present(j)) continue;
+    ++res.boxes_present;
+    if (w.box_at_goal(j)) ++res.boxes_at_goal;
+  }
+  if (!res.success && res.boxes_present > 0 && res.boxes_at_goal == res.boxes_present) {
+    res.success = true;
+    res.success_s = res.end_s;
+  }
+  if (o.keep_paths)
+    for (size_t j = 0; j < w.box_count(); ++j)
+      if (w.box_present(j)) res.box_paths[j].push_back({w.time_s(), w.box_pose(j), -1});
+  for (auto& s : rules->model.situations) res.situation_names.push_back(s.name);
+  for (size_t j = 0; j < w.box_count(); ++j) res.box_sizes_mm.push_back(w.box_size_mm(j));
+  return res;
+}
+
+}  // namespace sbs::sim
