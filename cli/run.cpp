@@ -156,7 +156,6 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   cmd->add_option("--trace", o->trace, "write a CSV trace, one row per robot per cycle");
   cmd->add_option("--svg", o->svg, "write a trajectory plot")->needs(scen);
   cmd->add_option("--baud", o->baud, "serial speed")->check(CLI::IsMember({9600, 19200, 38400}))->needs(robot);
-  cmd->add_option("--time-scale", o->time_scale, "on a robot: time runs X times the wall clock (pair with sbs emulate --clock X)")->check(CLI::PositiveNumber)->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
   cmd->add_option("--time-scale", o->time_scale, "robot time runs this many times faster than the wall clock (emulated robots)")
       ->check(CLI::PositiveNumber)
