@@ -50,7 +50,8 @@ std::pair<double, double> wilson_interval(int k, int n) {
   const double z = 1.959963984540054, p = double(k) / n, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
   const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 or k = n one bound is exactly 0 or 1; rounding would leave it a hair inside.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 std::vector<experiment_task> batch_tasks(const experiment_config& c) {
@@ -165,6 +166,7 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
   std::vector<char> present;
   std::vector<double> when;
   std::vector<std::string> names;
+  std::vector<char> was_already;
   double last_cycle_s = -1;
   run_options o;
   o.stop_at_success = false;
@@ -174,7 +176,9 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
       present.resize(v.robot + 1, 0);
       when.resize(v.robot + 1, -1);
       names.resize(v.robot + 1);
+      was_already.resize(v.robot + 1, 0);
     }
+    if (!present[v.robot]) was_already[v.robot] = v.record.situation == target && target >= 0;
     present[v.robot] = 1;
     names[v.robot] = v.name;
     last_cycle_s = v.record.time_s;
@@ -197,6 +201,7 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
     if (!present[i]) continue;
     any = true;
     t.robot_seconds[names[i]] = when[i];
+    if (was_already[i]) t.already.push_back(names[i]);
     if (when[i] < 0) all = false;
     else worst = std::max(worst, when[i]);
   }

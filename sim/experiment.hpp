@@ -43,6 +43,9 @@ struct transition_result {
   double seconds = -1;
   /// Per robot present after the change: its delay, s, or -1 if it never recognized `to`.
   std::map<std::string, double> robot_seconds;
+  /// Robots already in `to` at their first cycle after the change (never left it, or had
+  /// recognized it before): their delay is 0 but says nothing about adapting.
+  std::vector<std::string> already;
 };
 
 /// Where a behavior is written, for "never fired" reports.

@@ -136,15 +136,19 @@ std::string format_table(const experiment_data& d) {
     int ok = 0;
     for (const auto& t : d.transitions) {
       std::string per;
-      for (const auto& [name, s] : t.robot_seconds)
-        per += s < 0 ? fmt::format(" {} never", name) : fmt::format(" {} {:.1f}", name, s);
+      for (const auto& [name, s] : t.robot_seconds) {
+        bool before = std::find(t.already.begin(), t.already.end(), name) != t.already.end();
+        per += s < 0 ? fmt::format(" {} never", name)
+                     : fmt::format(" {} {:.1f}{}", name, s, before ? "*" : "");
+      }
       o += fmt::format("{:<10} {:>8g}  {:<10} {:>12}  {}\n", t.from + "->" + t.to, t.change_s,
                        t.recognized ? "yes" : "NO",
                        t.recognized ? fmt::format("{:.1f}", t.seconds) : std::string("-"),
                        per.empty() ? std::string(" (no robot)") : per.substr(1));
       ok += t.recognized;
     }
-    o += fmt::format("changes recognized by every robot: {} of {}\n", ok, d.transitions.size());
+    o += fmt::format("changes recognized by every robot: {} of {}   (* = already in the new "
+                     "situation when the change came)\n", ok, d.transitions.size());
   }
   return o;
 }
@@ -183,7 +187,8 @@ std::string to_json_text(const experiment_data& d) {
                   {"scenario", t.scenario},
                   {"seed", t.seed},
                   {"change_s", t.change_s},
-                  {"robot_seconds", t.robot_seconds}});
+                  {"robot_seconds", t.robot_seconds},
+                  {"already_in_target", t.already}});
   j["transitions"] = tr;
   json trials = json::array();
   for (const auto& t : d.trials)
@@ -247,9 +252,12 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
     r.seed = get<std::uint64_t>(t, "seed", file);
     r.change_s = get<double>(t, "change_s", file);
     r.robot_seconds = get<std::map<std::string, double>>(t, "robot_seconds", file);
+    r.already = get<std::vector<std::string>>(t, "already_in_target", file);
     d.transitions.push_back(std::move(r));
   }
-  for (const auto& [s, v] : get<json>(j, "set_behaviors", file).items())
+  const json sets = get<json>(j, "set_behaviors", file);  // items() must not outlive it
+  if (!sets.is_object()) throw experiment_error(file + ": 'set_behaviors' is not an object");
+  for (const auto& [s, v] : sets.items())
     for (const auto& b : v)
       d.set_behaviors[s].push_back({get<std::string>(b, "id", file), get<int>(b, "line", file)});
   if (j.contains("shard")) {

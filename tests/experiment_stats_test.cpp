@@ -7,6 +7,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
 
