@@ -150,17 +150,46 @@ lint_result lint_model(const model& m, const lint_options& opt) {
       std::vector<int> winners;
       for (std::size_t j = 0; j < i; ++j)
         if (mgr.intersects(win[j], cond[b])) winners.push_back(ranked[j]);
-      auto& bd = m.behaviors[b];
-      auto d = make_diag(m, bd.pos, severity::warning, "dead-rule",
-                         fmt::format("{} never wins in {}: {} take{} all its feasible states", bd.id,
-                                     sd.name, join_ids(m, winners), winners.size() == 1 ? "s" : ""),
-                         bd.id);
-      for (int w : winners) {
-        auto& wd = m.behaviors[static_cast<std::size_t>(w)];
-        d.notes.push_back({wd.pos, fmt::format("{} ({} proposition{}) takes some of them", wd.id,
-                                               wd.propositions.size(),
-                                               wd.propositions.size() == 1 ? "" : "s")});
+      // A few of the behaviors above it that already cover all its states (the paper's B-14:
+      // B-18 or B-19 always applies): greedy, the one taking most of what is left first.
+      std::vector<int> cover;
+      node rest = mgr.land(feasible, cond[b]);
+      while (rest != manager::zero) {
+        std::size_t best = i;
+        count_t best_n = 0;
+        for (std::size_t j = 0; j < i; ++j) {
+          node c = cond[static_cast<std::size_t>(ranked[j])];
+          if (!mgr.intersects(rest, c)) continue;
+          count_t n = mgr.count(mgr.land(rest, c));
+          if (n > best_n) best = j, best_n = n;
+        }
+        if (best == i) break;  // cannot happen: b is dead
+        cover.push_back(ranked[best]);
+        rest = mgr.diff(rest, cond[static_cast<std::size_t>(ranked[best])]);
       }
+      auto& bd = m.behaviors[b];
+      std::string why =
+          cover.size() == 1
+              ? fmt::format("{} always applies and ranks above it", join_ids(m, cover))
+              : fmt::format("one of {} always applies and ranks above it", join_ids(m, cover));
+      auto sorted_cover = cover;
+      std::sort(sorted_cover.begin(), sorted_cover.end());
+      auto sorted_winners = winners;
+      std::sort(sorted_winners.begin(), sorted_winners.end());
+      std::string taken_by = sorted_cover == sorted_winners
+                                 ? std::string()
+                                 : fmt::format("; its states go to {}", join_ids(m, winners));
+      auto d = make_diag(m, bd.pos, severity::warning, "dead-rule",
+                         fmt::format("{} never wins in {}: {}{}", bd.id, sd.name, why, taken_by), bd.id);
+      auto note = [&](int w, const char* what) {
+        auto& wd = m.behaviors[static_cast<std::size_t>(w)];
+        d.notes.push_back({wd.pos, fmt::format("{} ({} proposition{}) {}", wd.id, wd.propositions.size(),
+                                               wd.propositions.size() == 1 ? "" : "s", what)});
+      };
+      for (int w : winners) note(w, "wins some of its states");
+      for (int c : cover)
+        if (std::find(winners.begin(), winners.end(), c) == winners.end())
+          note(c, "applies in some of its states and ranks above it");
       ds.push_back(std::move(d));
     }
     // A tie matters where the higher-ranked of two equal-size behaviors wins and the other one

@@ -13,36 +13,82 @@ manager::manager(int vars) : vars_(vars) {
   auto term = static_cast<std::uint32_t>(vars);
   nodes_.push_back({term, 0, 0});
   nodes_.push_back({term, 1, 1});
-  unique_.resize(static_cast<std::size_t>(vars));
+  unique_.assign(1u << 12, 0);
+  memo_.resize(1u << 16);
+}
+
+namespace {
+std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 31;
+  x *= 0x7fb5d329728ea185ull;
+  x ^= x >> 27;
+  x *= 0x81dadef4bc2dd44dull;
+  return x ^ (x >> 33);
+}
+enum memo_op : std::uint32_t { op_and = 1, op_or, op_not, op_meet_true, op_meet_false, op_diff };
+}  // namespace
+
+node* manager::find_slot(std::uint32_t v, node lo, node hi) {
+  std::size_t mask = unique_.size() - 1;
+  std::size_t i = mix(pair_key(lo, hi) ^ (static_cast<std::uint64_t>(v) << 58) ^ v) & mask;
+  while (true) {
+    node n = unique_[i];
+    if (n == 0) return &unique_[i];
+    auto& e = nodes_[n];
+    if (e.var == v && e.lo == lo && e.hi == hi) return &unique_[i];
+    i = (i + 1) & mask;
+  }
+}
+
+void manager::grow_unique() {
+  std::vector<node> old(unique_.size() * 2, 0);
+  old.swap(unique_);
+  for (node n : old)
+    if (n != 0) *find_slot(nodes_[n].var, nodes_[n].lo, nodes_[n].hi) = n;
+  // A bigger diagram deserves a bigger computed table.
+  if (memo_.size() < unique_.size() && memo_.size() < (1u << 21)) {
+    memo_.clear();
+    memo_.resize(unique_.size());
+  }
+}
+
+manager::memo& manager::memo_slot(std::uint32_t op, std::uint64_t key) {
+  return memo_[mix(key * 8 + op) & (memo_.size() - 1)];
 }
 
 node manager::make(std::uint32_t v, node lo, node hi) {
   if (lo == hi) return lo;
-  auto& table = unique_[v];
-  auto [it, fresh] = table.try_emplace(pair_key(lo, hi), 0);
-  if (fresh) {
-    it->second = static_cast<node>(nodes_.size());
-    nodes_.push_back({v, lo, hi});
-  }
-  return it->second;
+  node* slot = find_slot(v, lo, hi);
+  if (*slot != 0) return *slot;
+  node n = static_cast<node>(nodes_.size());
+  nodes_.push_back({v, lo, hi});
+  *slot = n;
+  if (nodes_.size() * 2 > unique_.size()) grow_unique();
+  return n;
 }
 
 node manager::var(int v) { return make(static_cast<std::uint32_t>(v), zero, one); }
 
 node manager::lnot(node a) {
   if (a <= 1) return a ^ 1u;
-  if (auto it = not_cache_.find(a); it != not_cache_.end()) return it->second;
+  if (auto& m = memo_slot(op_not, a); m.op == op_not && m.key == a) return m.result;
   auto e = nodes_[a];
   node lo = lnot(e.lo);
   node hi = lnot(e.hi);
   node r = make(e.var, lo, hi);
-  not_cache_.emplace(a, r);
+  auto& m = memo_slot(op_not, a);
+  m = {a, op_not, r};
   return r;
 }
 
-// op 0 = and, 1 = or. Operands are ordered so that the caches see each pair once.
+// op 0 = and, 1 = or, 2 = and-not. The commutative ones order their operands so that the
+// cache sees each pair once; and-not never builds the complement of b (often large).
 node manager::apply(int op, node a, node b) {
-  if (op == 0) {
+  if (op == 2) {
+    if (a == zero || b == one || a == b) return zero;
+    if (b == zero) return a;
+    if (a == one) return lnot(b);
+  } else if (op == 0) {
     if (a == zero || b == zero) return zero;
     if (a == one) return b;
     if (b == one || a == b) return a;
@@ -51,10 +97,10 @@ node manager::apply(int op, node a, node b) {
     if (a == zero) return b;
     if (b == zero || a == b) return a;
   }
-  if (a > b) std::swap(a, b);
-  auto& cache = op == 0 ? and_cache_ : or_cache_;
+  if (op != 2 && a > b) std::swap(a, b);
+  std::uint32_t code = op == 0 ? op_and : op == 1 ? op_or : op_diff;
   auto k = pair_key(a, b);
-  if (auto it = cache.find(k); it != cache.end()) return it->second;
+  if (auto& m = memo_slot(code, k); m.op == code && m.key == k) return m.result;
   auto ea = nodes_[a], eb = nodes_[b];
   std::uint32_t v = std::min(ea.var, eb.var);
   node a0 = ea.var == v ? ea.lo : a, a1 = ea.var == v ? ea.hi : a;
@@ -62,25 +108,29 @@ node manager::apply(int op, node a, node b) {
   node lo = apply(op, a0, b0);
   node hi = apply(op, a1, b1);
   node r = make(v, lo, hi);
-  cache.emplace(k, r);
+  memo_slot(code, k) = {k, code, r};
   return r;
 }
 
 node manager::land(node a, node b) { return apply(0, a, b); }
 node manager::lor(node a, node b) { return apply(1, a, b); }
+node manager::diff(node a, node b) { return apply(2, a, b); }
 
 bool manager::intersects(node a, node b) {
   if (a == zero || b == zero) return false;
   if (a == one || b == one || a == b) return true;
   if (a > b) std::swap(a, b);
   auto k = pair_key(a, b);
-  if (auto it = meet_cache_.find(k); it != meet_cache_.end()) return it->second;
+  // The answer is in the op: one slot kind for "meets", one for "does not".
+  if (auto& m = memo_slot(op_meet_true, k); m.op == op_meet_true && m.key == k) return true;
+  if (auto& m = memo_slot(op_meet_false, k); m.op == op_meet_false && m.key == k) return false;
   auto ea = nodes_[a], eb = nodes_[b];
   std::uint32_t v = std::min(ea.var, eb.var);
   node a0 = ea.var == v ? ea.lo : a, a1 = ea.var == v ? ea.hi : a;
   node b0 = eb.var == v ? eb.lo : b, b1 = eb.var == v ? eb.hi : b;
   bool r = intersects(a0, b0) || intersects(a1, b1);
-  meet_cache_.emplace(k, r);
+  std::uint32_t code = r ? op_meet_true : op_meet_false;
+  memo_slot(code, k) = {k, code, 0};
   return r;
 }
 

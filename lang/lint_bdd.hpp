@@ -42,7 +42,7 @@ class manager {
   node lor(node a, node b);
   node lnot(node a);
   /// a and not b.
-  node diff(node a, node b) { return land(a, lnot(b)); }
+  node diff(node a, node b);
   /// True when a and b share an assignment; builds nothing.
   bool intersects(node a, node b);
   /// The function of an expression whose variables are < vars().
@@ -81,13 +81,21 @@ class manager {
   isop_result isop_rec(node lower, node upper, std::size_t limit, bool& ok,
                        std::unordered_map<std::uint64_t, isop_result, key_hash>& memo);
 
+  // Unique table: open addressing over node indices (0 = empty slot), grown at half load.
+  node* find_slot(std::uint32_t v, node lo, node hi);
+  void grow_unique();
+  // Computed table: direct mapped and lossy, like CUDD's: a miss only costs a recomputation.
+  struct memo {
+    std::uint64_t key = ~std::uint64_t{0};
+    std::uint32_t op = 0;
+    node result = 0;
+  };
+  memo& memo_slot(std::uint32_t op, std::uint64_t key);
+
   int vars_;
   std::vector<entry> nodes_;
-  // unique table: (var, lo, hi) -> node; keys pack lo and hi, one map per variable.
-  std::vector<std::unordered_map<std::uint64_t, node, key_hash>> unique_;
-  std::unordered_map<std::uint64_t, node, key_hash> and_cache_, or_cache_;
-  std::unordered_map<node, node> not_cache_;
-  std::unordered_map<std::uint64_t, bool, key_hash> meet_cache_;
+  std::vector<node> unique_;
+  std::vector<memo> memo_;
   std::unordered_map<node, count_t> count_cache_;
 };
 

@@ -136,7 +136,9 @@ TEST_CASE("lint_model agrees with brute force on random models of up to 16 state
         auto set = d.message.substr(d.message.find(" in ") + 4);
         set = set.substr(0, set.find(':'));
         auto& w = dead_lint[set + "/" + d.subject];
-        for (auto& nt : d.notes) w.insert(nt.message.substr(0, nt.message.find(' ')));
+        for (auto& nt : d.notes)
+          if (nt.message.find("wins some") != std::string::npos)
+            w.insert(nt.message.substr(0, nt.message.find(' ')));
       }
     }
     std::map<std::string, std::set<std::string>> dead_brute;

@@ -1,6 +1,7 @@
 #pragma once
 // Random models for the lint tests and the benchmark: states of every percept kind, sensor
 // groups, `never`s, behaviors with random IF parts, sets that extend each other.
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -16,7 +17,28 @@ struct gen_shape {
   int nevers = 1;        ///< `never` declarations
   int max_depth = 3;     ///< expression depth of an IF part
   bool kinds = true;     ///< draw light/no-light/robot kinds (built-in exclusions), else objects
+  /// IF parts like the paper's: conjunctions of 1..4 literals, one in ten with an `or` of two
+  /// states (B-10: left-robot or right-robot), drawn from `band` neighbouring states (a rule
+  /// speaks of a few related directions). Else random nestings of not/and/or over all states.
+  bool paper_like = false;
+  int band = 8;  ///< paper_like: literals of one IF part come from this many consecutive states
 };
+
+inline expr paper_like_expr(std::mt19937_64& rng, int vars, int band) {
+  expr e;
+  band = std::max(1, std::min(band, vars));
+  int first = static_cast<int>(rng() % static_cast<unsigned>(vars - band + 1));
+  auto lit = [&] {
+    int v = e.add_var(first + static_cast<int>(rng() % static_cast<unsigned>(band)));
+    return (rng() % 3 == 0) ? e.add_not(v) : v;
+  };
+  int n = 1 + static_cast<int>(rng() % 4);
+  int r = lit();
+  if (rng() % 10 == 0) r = e.add_or(r, lit());
+  for (int i = 1; i < n; ++i) r = e.add_and(r, lit());
+  e.root = r;
+  return e;
+}
 
 inline expr random_expr(std::mt19937_64& rng, int vars, int depth) {
   expr e;
@@ -76,7 +98,8 @@ inline model random_model(std::mt19937_64& rng, const gen_shape& g) {
     behavior_def b;
     b.number = i + 1;
     b.id = "B-" + std::to_string(b.number);
-    b.condition = random_expr(rng, g.states, 1 + static_cast<int>(rng() % static_cast<unsigned>(g.max_depth)));
+    b.condition = g.paper_like ? paper_like_expr(rng, g.states, g.band)
+                               : random_expr(rng, g.states, 1 + static_cast<int>(rng() % static_cast<unsigned>(g.max_depth)));
     b.action = static_cast<int>(rng() % static_cast<unsigned>(nactions));
     b.declared_in = static_cast<int>(rng() % static_cast<unsigned>(g.sets));
     b.propositions = b.condition.variables();

@@ -1,0 +1,109 @@
+// `sbs diff OLD.sbs NEW.sbs [--set NAME] [--format text|json]`: the feasible states whose
+// decision (behavior or action) changed, per set. Exit 0 no change, 1 changes, 2 usage/errors.
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "lang/compile.hpp"
+#include "lang/diagnostic_printer.hpp"
+#include "lang/lint.hpp"
+#include "lang/lint_report.hpp"
+#include "lang/semantic_diff.hpp"
+
+namespace {
+
+struct diff_args {
+  std::string before, after, set, format = "text";
+  std::size_t max_cubes = 1000;
+};
+
+std::string show(const sbs::decision_ref& d) {
+  return d.behavior.empty() ? fmt::format("default {}", d.action) : fmt::format("{} {}", d.behavior, d.action);
+}
+
+nlohmann::json json_of(const sbs::decision_ref& d) {
+  return {{"behavior", d.behavior.empty() ? nlohmann::json(nullptr) : nlohmann::json(d.behavior)},
+          {"action", d.action}};
+}
+
+int run_diff(const diff_args& a) {
+  std::optional<sbs::compiled_rules> rules[2];
+  const std::string* paths[2] = {&a.before, &a.after};
+  for (int i = 0; i < 2; ++i) {
+    auto out = sbs::compile_file(*paths[i]);
+    if (!out.rules || sbs::has_errors(out.diagnostics)) {
+      fmt::print(stderr, "{}", sbs::format_diagnostics(out.diagnostics, ""));
+      fmt::print(stderr, "sbs diff: '{}' has errors\n", *paths[i]);
+      return sbs::cli::exit_usage;
+    }
+    rules[i] = std::move(out.rules);
+  }
+  std::optional<std::string> only;
+  if (!a.set.empty()) {
+    if (rules[0]->model.find_set(a.set) < 0 && rules[1]->model.find_set(a.set) < 0) {
+      fmt::print(stderr, "sbs diff: error: no set '{}' in either file\n", a.set);
+      return sbs::cli::exit_usage;
+    }
+    only = a.set;
+  }
+  sbs::semantic_diff_result r;
+  try {
+    r = sbs::semantic_diff(rules[0]->model, rules[1]->model, only, a.max_cubes);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "sbs diff: error: {}\n", e.what());
+    return sbs::cli::exit_usage;
+  }
+  if (a.format == "json") {
+    nlohmann::json sets = nlohmann::json::array();
+    for (auto& s : r.sets) {
+      nlohmann::json changes = nlohmann::json::array();
+      for (auto& c : s.changes)
+        changes.push_back({{"cube", c.cube},
+                           {"states", sbs::count_json(c.states)},
+                           {"before", json_of(c.before)},
+                           {"after", json_of(c.after)}});
+      nlohmann::json j = {{"set", s.set},
+                          {"feasible", sbs::count_json(s.feasible)},
+                          {"changed", sbs::count_json(s.changed)},
+                          {"changes", changes}};
+      if (s.truncated) j["truncated"] = true;
+      sets.push_back(std::move(j));
+    }
+    fmt::print("{}\n", nlohmann::json{{"sets", sets},
+                                      {"added_sets", r.added_sets},
+                                      {"removed_sets", r.removed_sets},
+                                      {"changed", r.changed()}}
+                           .dump(2));
+  } else {
+    for (auto& s : r.removed_sets) fmt::print("{}: removed\n", s);
+    for (auto& s : r.added_sets) fmt::print("{}: added\n", s);
+    for (auto& s : r.sets) {
+      if (s.changed == 0) continue;
+      fmt::print("{}: {} of {} feasible states decide differently\n", s.set,
+                 sbs::count_to_string(s.changed), sbs::count_to_string(s.feasible));
+      for (auto& c : s.changes) {
+        std::string cube;
+        for (std::size_t i = 0; i < c.cube.size(); ++i) cube += (i ? " and " : "") + c.cube[i];
+        if (cube.empty()) cube = "every state";
+        fmt::print("  [{}] ({} state{}): {} -> {}\n", cube, sbs::count_to_string(c.states),
+                   c.states == 1 ? "" : "s", show(c.before), show(c.after));
+      }
+      if (s.truncated) fmt::print("  ... (more than {} cubes)\n", a.max_cubes);
+    }
+  }
+  return r.changed() ? sbs::cli::exit_failure : sbs::cli::exit_ok;
+}
+
+const sbs::cli::command_registration diff_command{"diff", [](CLI::App& app, int& result) {
+  auto args = std::make_shared<diff_args>();
+  auto* cmd = app.add_subcommand("diff", "the states in which two rule files decide differently");
+  cmd->add_option("old", args->before, "the old .sbs file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("new", args->after, "the new .sbs file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--set", args->set, "compare only this set");
+  cmd->add_option("--format", args->format, "text or json (stdout)")->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--max-cubes", args->max_cubes, "most cubes listed per set")->check(CLI::PositiveNumber);
+  cmd->callback([args, &result] { result = run_diff(*args); });
+}};
+
+}  // namespace

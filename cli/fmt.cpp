@@ -1,0 +1,71 @@
+// `sbs fmt FILE... [--check]`: rewrite files in the canonical layout, keeping comments.
+// --check writes nothing, names the files that would change and exits 1 if any would.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "command.hpp"
+#include "lang/diagnostic_printer.hpp"
+#include "lang/format.hpp"
+
+namespace {
+
+struct fmt_args {
+  std::vector<std::string> files;
+  bool check = false;
+};
+
+int run_fmt(const fmt_args& a) {
+  int result = sbs::cli::exit_ok;
+  for (auto& file : a.files) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      fmt::print(stderr, "sbs fmt: error: cannot read '{}'\n", file);
+      return sbs::cli::exit_usage;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    sbs::diagnostics errors;
+    auto formatted = sbs::format_source(text, file, &errors);
+    if (!formatted) {
+      fmt::print(stderr, "{}", sbs::format_diagnostics(errors, text));
+      fmt::print(stderr, "sbs fmt: '{}' left as it is: it does not parse\n", file);
+      result = sbs::cli::exit_failure;
+      continue;
+    }
+    if (*formatted == text) continue;
+    if (a.check) {
+      fmt::print("{}\n", file);
+      result = sbs::cli::exit_failure;
+      continue;
+    }
+    // Write next to the file, then rename: a crash never leaves half a rule file.
+    std::string tmp = file + ".sbs-fmt.tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << *formatted;
+      if (!out) {
+        fmt::print(stderr, "sbs fmt: error: cannot write '{}'\n", tmp);
+        return sbs::cli::exit_failure;
+      }
+    }
+    if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+      std::remove(tmp.c_str());
+      fmt::print(stderr, "sbs fmt: error: cannot replace '{}'\n", file);
+      return sbs::cli::exit_failure;
+    }
+  }
+  return result;
+}
+
+const sbs::cli::command_registration fmt_command{"fmt", [](CLI::App& app, int& result) {
+  auto args = std::make_shared<fmt_args>();
+  auto* cmd = app.add_subcommand("fmt", "rewrite .sbs files in the canonical layout, keeping comments");
+  cmd->add_option("files", args->files, ".sbs files")->required();
+  cmd->add_flag("--check", args->check, "write nothing; list the files that would change, exit 1 if any");
+  cmd->callback([args, &result] { result = run_fmt(*args); });
+}};
+
+}  // namespace

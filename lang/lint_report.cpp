@@ -1,0 +1,56 @@
+#include "lint_report.hpp"
+
+#include <fmt/format.h>
+
+namespace sbs {
+
+namespace {
+const char* severity_name(severity s) {
+  switch (s) {
+    case severity::error: return "error";
+    case severity::warning: return "warning";
+    case severity::note: return "note";
+  }
+  return "error";
+}
+
+}  // namespace
+
+nlohmann::json count_json(lint_bdd::count_t n) {
+  if (n <= static_cast<lint_bdd::count_t>(UINT64_MAX)) return static_cast<std::uint64_t>(n);
+  return static_cast<double>(n);
+}
+
+void append_lint_json(const lint_result& r, const std::string& file, nlohmann::json& diagnostics,
+                      nlohmann::json& coverage) {
+  for (auto& d : r.diagnostics) {
+    nlohmann::json j = {{"file", d.file.empty() ? file : d.file},
+                        {"line", d.pos.line},
+                        {"column", d.pos.column},
+                        {"severity", severity_name(d.severity)},
+                        {"code", d.code},
+                        {"message", d.message},
+                        {"subject", d.subject}};
+    nlohmann::json notes = nlohmann::json::array();
+    for (auto& n : d.notes)
+      notes.push_back({{"line", n.pos.line}, {"column", n.pos.column}, {"message", n.message}});
+    j["notes"] = notes;
+    diagnostics.push_back(std::move(j));
+  }
+  for (auto& c : r.coverage) {
+    nlohmann::json cubes = nlohmann::json::array();
+    for (auto& cube : c.cubes) cubes.push_back(cube);
+    nlohmann::json states = nlohmann::json::array();
+    for (auto n : c.cube_states) states.push_back(count_json(n));
+    nlohmann::json j = {{"file", file},
+                        {"set", c.set},
+                        {"feasible", count_json(c.feasible)},
+                        {"uncovered", count_json(c.uncovered)},
+                        {"cubes", cubes},
+                        {"cube_states", states}};
+    if (c.truncated) j["truncated"] = true;
+    coverage.push_back(std::move(j));
+  }
+}
+
+}  // namespace sbs

@@ -1,0 +1,101 @@
+#include "sarif.hpp"
+
+#include <cctype>
+#include <fmt/format.h>
+
+namespace sbs {
+
+namespace {
+struct rule_info {
+  const char* id;
+  const char* level;
+  const char* text;
+};
+// language.md, "What sbs lint finds".
+constexpr rule_info rules[] = {
+    {"syntax", "error", "The text does not parse."},
+    {"unknown-name", "error", "A state, action, set, group, situation or primitive that is not declared."},
+    {"duplicate", "error", "A name or behavior ID defined twice."},
+    {"unit", "error", "A quantity with a unit the parameter does not take, or an unknown parameter."},
+    {"cycle", "error", "extends chains that loop."},
+    {"situation-gap", "error", "The situations miss an (M, T) combination."},
+    {"situation-overlap", "error", "The situations doubly cover an (M, T) combination."},
+    {"unsatisfiable", "warning", "A behavior's IF part is false in every feasible state."},
+    {"dead-rule", "warning", "A satisfiable behavior that never wins in a set, because others always take precedence."},
+    {"coverage-gap", "warning", "Feasible states of a set where no behavior applies and the default runs."},
+    {"unused", "warning", "A state, action or group declared and never used."},
+    {"tie", "note", "Two behaviors with the same number of propositions can both apply; the smaller ID wins."},
+};
+
+const char* level_of(severity s) {
+  switch (s) {
+    case severity::error: return "error";
+    case severity::warning: return "warning";
+    case severity::note: return "note";
+  }
+  return "error";
+}
+
+nlohmann::json location(const std::string& file, source_pos pos) {
+  // SARIF regions start at line 1; a finding without a place points at the file's start.
+  int line = pos.known() ? pos.line : 1;
+  int column = pos.known() ? std::max(pos.column, 1) : 1;
+  return {{"physicalLocation",
+           {{"artifactLocation", {{"uri", sarif_uri(file)}}},
+            {"region", {{"startLine", line}, {"startColumn", column}}}}}};
+}
+}  // namespace
+
+std::string sarif_uri(const std::string& path) {
+  std::string out;
+  for (unsigned char c : path) {
+    bool plain = std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/';
+    if (c == '\\') out += '/';
+    else if (plain) out += static_cast<char>(c);
+    else out += fmt::format("%{:02X}", c);
+  }
+  return out;
+}
+
+nlohmann::json sarif_log(const diagnostics& ds, const std::string& tool_version) {
+  nlohmann::json rule_list = nlohmann::json::array();
+  for (auto& r : rules)
+    rule_list.push_back({{"id", r.id},
+                         {"name", r.id},
+                         {"shortDescription", {{"text", r.text}}},
+                         {"defaultConfiguration", {{"level", r.level}}}});
+  nlohmann::json results = nlohmann::json::array();
+  for (auto& d : ds) {
+    nlohmann::json res = {{"ruleId", d.code},
+                          {"level", level_of(d.severity)},
+                          {"message", {{"text", d.message}}},
+                          {"locations", nlohmann::json::array({location(d.file, d.pos)})}};
+    for (std::size_t i = 0; i < std::size(rules); ++i)
+      if (d.code == rules[i].id) res["ruleIndex"] = i;
+    if (!d.subject.empty()) res["properties"] = {{"subject", d.subject}};
+    if (!d.notes.empty()) {
+      nlohmann::json rel = nlohmann::json::array();
+      int id = 0;
+      for (auto& n : d.notes) {
+        auto l = location(d.file, n.pos);
+        l["id"] = id++;
+        l["message"] = {{"text", n.message}};
+        rel.push_back(std::move(l));
+      }
+      res["relatedLocations"] = std::move(rel);
+    }
+    results.push_back(std::move(res));
+  }
+  return {{"version", "2.1.0"},
+          {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+          {"runs",
+           nlohmann::json::array({{{"tool",
+                                    {{"driver",
+                                      {{"name", "sbs"},
+                                       {"version", tool_version},
+                                       {"rules", rule_list}}}}},
+                                   {"columnKind", "utf8CodeUnits"},
+                                   {"results", results}}})}};
+}
+
+}  // namespace sbs

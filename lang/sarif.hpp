@@ -1,0 +1,19 @@
+#pragma once
+// SARIF 2.1.0 output of lint, for GitHub code scanning and other SARIF viewers. The rule ids
+// are the diagnostic codes of language.md and never change.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "diagnostic.hpp"
+
+namespace sbs {
+
+/// One SARIF log with one run of tool "sbs" over `ds` (diagnostics of any number of files).
+/// Every code of language.md's table is listed in tool.driver.rules, in a fixed order.
+nlohmann::json sarif_log(const diagnostics& ds, const std::string& tool_version);
+
+/// A relative path as a SARIF artifact URI: '/'-separated, reserved bytes percent-encoded.
+std::string sarif_uri(const std::string& path);
+
+}  // namespace sbs
