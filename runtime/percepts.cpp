@@ -55,6 +55,8 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
   // robot(g): turns true while our wheels are still and a reading of g changed (AS-1: only
   // robots move); the changed reading must itself show something present, or floor noise on
   // an empty sensor would "see" a robot for one cycle. Stays true while g still senses it.
+  // "Still" means still over the last two cycles: in the cycle of an impact the wheels stop
+  // but the body still moves (it bounces off the wall), and the readings change with it.
   const size_t ng = m.groups.size();
   robot_on_.resize(ng, 0);
   leaving_left_.resize(ng, 0);
@@ -64,7 +66,7 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
     const auto& sensors = m.groups[g].sensors;
     bool present = any_at_least(f, sensors, p.presence_threshold);
     bool changed = false;
-    if (prev_ && r.wheels_still)
+    if (prev_ && r.wheels_still && still_before_)
       for (int i : sensors) {
         if (i < 0 || i >= 8) continue;
         int now = f.proximity[static_cast<size_t>(i)], before = prev_->proximity[static_cast<size_t>(i)];
@@ -111,6 +113,7 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
     robot_on_[g] = robot_now[g];
   }
   prev_ = f;
+  still_before_ = r.has_previous && r.wheels_still;
   return r;
 }
 

@@ -48,6 +48,7 @@ class percepts {
   std::vector<char> robot_on_;    ///< per group: robot(g) last cycle
   std::vector<int> leaving_left_; ///< per group: cycles robot-leaving(g) stays true
   int last_robot_group_ = -1;
+  bool still_before_ = false;  ///< the wheels were still over the previous cycle too
 };
 
 }  // namespace sbs

@@ -62,6 +62,14 @@ TEST_CASE("M comes from a reading that changed while the wheels were still, not 
   CHECK_FALSE(driving.rz.M());
   CHECK_FALSE(driving.state("left-robot"));
 
+  feeder impact;  // the cycle the wheels stop at a wall, the body still bounces: not a robot
+  impact.step(empty, 0, 0, 80, 80);
+  impact.step(empty, 100, 100, 80, 80);
+  impact.step(left_at(500), 0, 0, 80, 80);
+  CHECK_FALSE(impact.rz.M());
+  impact.step(left_at(500), 0, 0, 80, 80);
+  CHECK_FALSE(impact.rz.M());
+
   feeder noise;  // a change that ends below presence-threshold is floor noise, not a robot
   noise.step(empty, 0, 0, 0, 0);
   noise.step(left_at(150), 0, 0, 0, 0);
@@ -71,6 +79,7 @@ TEST_CASE("M comes from a reading that changed while the wheels were still, not 
 TEST_CASE("robot-leaving holds for leaving-window cycles after robot turns false") {
   feeder fd;
   fd.m.params.leaving_window = 3;
+  fd.step(empty, 0, 0, 0, 0);
   fd.step(empty, 0, 0, 0, 0);
   fd.step(front_at(600), 0, 0, 0, 0);
   CHECK(fd.state("forward-robot"));
@@ -90,7 +99,8 @@ TEST_CASE("not-M exactly t_M after M was last set") {
   feeder fd;
   fd.m.params.t_M_s = 3.0;
   fd.step(empty, 0, 0, 0, 0);
-  fd.step(left_at(600), 0, 0, 0, 0);  // t = 0.1: M
+  fd.step(empty, 0, 0, 0, 0);
+  fd.step(left_at(600), 0, 0, 0, 0);  // t = 0.2: M
   REQUIRE(fd.rz.M());
   double set_at = fd.f.time_s;
   for (int k = 1; k < 30; ++k) {  // up to set_at + 2.9 s
@@ -113,9 +123,8 @@ TEST_CASE("T after a push whose wheels turn; not after approaching a wall") {
   }
   CHECK(push.rz.T());
   CHECK(push.ev.push_seen);
-  // 25 mm of travel at 4 mm a cycle: the 7th cycle of contact (more than push-travel, and at
-  // least push-cycles).
-  CHECK(cycles == 7);
+  // push-travel 30 mm at 4 mm a cycle, the first contact cycle not counted: the 9th cycle.
+  CHECK(cycles == 9);
 
   feeder wall;  // approaching at 4 mm a cycle from 20 mm: readings rise, then the wheels stop
   wall.step(empty, 0, 0, 40, 40);

@@ -1,0 +1,124 @@
+// End to end: the real rules/yamada-saito.sbs on the real simulator, S1 from a fixed start:
+// the robot starts in S4, recognizes S1 by pushing the box, and brings it to the goal.
+// Also: the same seed gives the same run; hot reload through run_scenario's hook.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "lang/compile.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+#include "sim/trajectory_svg.hpp"
+
+using namespace sbs;
+
+namespace {
+std::shared_ptr<const compiled_rules> paper_rules() {
+  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  REQUIRE(out.rules);
+  return std::make_shared<const compiled_rules>(std::move(*out.rules));
+}
+sim::scenario fixed_s1() { return sim::load_scenario(std::string(SBS_SOURCE_DIR) + "/tests/scenarios/s1-fixed.toml"); }
+}  // namespace
+
+TEST_CASE("S1 from a fixed start: S4 -> S1, the box reaches the goal") {
+  auto rules = paper_rules();
+  auto scen = fixed_s1();
+  sim::run_options o;
+  o.keep_paths = true;
+  auto r = sim::run_scenario(rules, scen, 1, o);
+  REQUIRE(r.robots.size() == 1);
+  INFO("end " << r.end_s << " s, boxes at goal " << r.boxes_at_goal);
+  CHECK(r.success);
+  REQUIRE(r.success_s);
+  CHECK(*r.success_s < 60);
+  const auto& ch = r.robots[0].changes;
+  REQUIRE(ch.size() >= 2);
+  CHECK(ch[0].to == "S4");
+  CHECK(ch[1].to == "S1");
+  CHECK(r.robots[0].behavior_fired.count("B-4"));  // push-straight toward the lamp
+  // the box ended at the goal wall
+  REQUIRE(r.box_paths.size() == 1);
+  CHECK(r.box_paths[0].back().where.x_mm > scen.arena.width_mm - 60);
+  std::ostringstream svg;
+  sim::write_trajectory_svg(svg, scen, r);
+  CHECK(svg.str().find("<svg") == 0);
+  CHECK(svg.str().find("robot in S1") != std::string::npos);
+}
+
+TEST_CASE("same seed, same run; another seed, another run") {
+  auto rules = paper_rules();
+  auto scen = sim::load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s1.toml");
+  sim::run_options o;
+  o.time_limit_s = 60;
+  o.keep_paths = true;
+  auto a = sim::run_scenario(rules, scen, 7, o);
+  auto b = sim::run_scenario(rules, scen, 7, o);
+  auto c = sim::run_scenario(rules, scen, 8, o);
+  REQUIRE(a.robot_paths[0].size() == b.robot_paths[0].size());
+  bool same = true;
+  for (size_t k = 0; k < a.robot_paths[0].size(); ++k)
+    same = same && a.robot_paths[0][k].where.x_mm == b.robot_paths[0][k].where.x_mm &&
+           a.robot_paths[0][k].where.y_mm == b.robot_paths[0][k].where.y_mm;
+  CHECK(same);
+  CHECK(a.robots[0].behavior_fired == b.robots[0].behavior_fired);
+  CHECK(a.robot_paths[0].front().where.x_mm != c.robot_paths[0].front().where.x_mm);
+}
+
+TEST_CASE("hot reload through run_scenario: the tables swap at a cycle boundary, M and T stay") {
+  auto rules = paper_rules();
+  auto scen = fixed_s1();
+  // New rules whose default stops the robot: from the swap on, cycles that run the default stop.
+  std::ifstream in(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string changed = text.str();
+  auto at = changed.find("go-ahead              = drive(60 mm/s, 60 mm/s)");
+  REQUIRE(at != std::string::npos);
+  changed.replace(at, 48, "go-ahead              = drive(100 mm/s, 100 mm/s)");
+  auto next = compile_source(changed, "changed.sbs");
+  REQUIRE(next.rules);
+  auto next_rules = std::make_shared<const compiled_rules>(std::move(*next.rules));
+
+  struct row { double t; bool T; std::string situation; double left; const compiled_rules* rules; std::string action; };
+  std::vector<row> rows;
+  int boundary = 0;
+  int swapped_at = -1;
+  sim::run_options o;
+  o.stop_at_success = false;
+  o.time_limit_s = 12;
+  o.reload = [&]() -> std::shared_ptr<const compiled_rules> {
+    ++boundary;
+    if (boundary == 61) {  // before the 61st cycle, t = 6 s: the robot is pushing in S1
+      swapped_at = static_cast<int>(rows.size());
+      return next_rules;
+    }
+    return nullptr;
+  };
+  o.on_cycle = [&](const sim::cycle_view& v) {
+    const auto& m = v.ctl.rules().model;
+    rows.push_back({v.record.time_s, v.record.T, m.situations[static_cast<size_t>(v.record.situation)].name,
+                    v.record.command.left_mm_s, &v.ctl.rules(),
+                    v.record.action >= 0 ? m.actions[static_cast<size_t>(v.record.action)].name : ""});
+  };
+  sim::run_scenario(rules, scen, 1, o);
+  REQUIRE(swapped_at == 60);
+  REQUIRE(rows.size() > 80);
+  // Every cycle before the swap ran the old rules, every cycle from it the new: no torn cycle.
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k)
+    CHECK(rows[static_cast<size_t>(k)].rules == (k < swapped_at ? rules.get() : next_rules.get()));
+  // The recognizer's state survived: S1 (T) on both sides of the swap.
+  CHECK(rows[59].T);
+  CHECK(rows[60].T);
+  CHECK(rows[59].situation == "S1");
+  CHECK(rows[60].situation == "S1");
+  // And the new rules act: go-ahead now drives at 100 mm/s, never before.
+  bool fast_before = false, fast_after = false;
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    bool fast = rows[static_cast<size_t>(k)].action == "go-ahead" && rows[static_cast<size_t>(k)].left == 100;
+    (k < swapped_at ? fast_before : fast_after) |= fast;
+  }
+  CHECK_FALSE(fast_before);
+  CHECK(fast_after);
+}
