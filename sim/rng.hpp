@@ -1,7 +1,8 @@
 #pragma once
-// The world's own random numbers: xoshiro256** seeded by splitmix64, and a polar-method normal
+// The world's own random numbers: xoshiro256** seeded by splitmix64, and a table-driven normal
 // sampler. std::random_device, global state and std:: distributions are never used, because
 // the latter differ between standard libraries and a run must repeat bit for bit.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -36,32 +37,63 @@ class rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal (mean 0, sd 1), Marsaglia's polar method (no trigonometry); the second
-  /// value is kept for the next call.
+  /// Standard normal (mean 0, sd 1): the inverse CDF tabled at 4096 equal-probability bins
+  /// with linear interpolation inside a bin (no log per draw: sensor noise is drawn 16 times a
+  /// robot a cycle), and Marsaglia's exact tail method beyond the outer bins (|z| > 3.49).
   double normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    const auto& t = inverse_cdf_table();
+    const double u = uniform() * table_bins;
+    const int i = static_cast<int>(u);
+    if (i > 0 && i < table_bins - 1) {
+      const double f = u - i;
+      return t[static_cast<std::size_t>(i)] + f * (t[static_cast<std::size_t>(i) + 1] - t[static_cast<std::size_t>(i)]);
     }
+    const double a = t[static_cast<std::size_t>(table_bins) - 1];  // the outer bins' inner edge
+    double x;
+    for (;;) {
+      double u1 = uniform();
+      while (u1 <= 0) u1 = uniform();
+      x = std::sqrt(a * a - 2.0 * std::log(u1));
+      if (uniform() * x < a) break;
+    }
+    return i == 0 ? -x : x;
+  }
+  /// Polar-method normal (exact; slower): kept for checking the table.
+  double normal_polar() {
     double u, v, q;
     do {
       u = 2 * uniform() - 1;
       v = 2 * uniform() - 1;
       q = u * u + v * v;
     } while (q >= 1 || q == 0);
-    const double f = std::sqrt(-2.0 * std::log(q) / q);
-    spare_ = v * f;
-    has_spare_ = true;
-    return u * f;
+    return u * std::sqrt(-2.0 * std::log(q) / q);
   }
   /// Mixes the state into h (for world::state_hash).
-  std::uint64_t state_word() const { return s_[0] ^ rotl(s_[1], 16) ^ rotl(s_[2], 32) ^ rotl(s_[3], 48) ^ has_spare_; }
+  std::uint64_t state_word() const { return s_[0] ^ rotl(s_[1], 16) ^ rotl(s_[2], 32) ^ rotl(s_[3], 48); }
 
  private:
+  static constexpr int table_bins = 4096;
+  /// z_i = Phi^-1(i / bins), i = 1..bins-1 (entries 0 and bins unused), by bisection on erfc.
+  static const std::array<double, table_bins + 1>& inverse_cdf_table() {
+    static const std::array<double, table_bins + 1> t = [] {
+      std::array<double, table_bins + 1> z{};
+      for (int i = 1; i < table_bins; ++i) {
+        const double p = static_cast<double>(i) / table_bins;
+        double lo = -10, hi = 10;
+        for (int k = 0; k < 80; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          (0.5 * std::erfc(-mid / 1.4142135623730951) < p ? lo : hi) = mid;
+        }
+        z[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
+      }
+      z[0] = -z[table_bins - 1];
+      z[table_bins] = z[table_bins - 1];
+      return z;
+    }();
+    return t;
+  }
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];
-  double spare_ = 0;
-  bool has_spare_ = false;
 };
 
 }  // namespace sbs::sim

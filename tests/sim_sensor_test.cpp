@@ -7,6 +7,7 @@
 
 #include "sim/light_sensor.hpp"
 #include "sim/proximity_sensor.hpp"
+#include "sim/rng.hpp"
 #include "sim/world.hpp"
 
 using namespace sbs::sim;
@@ -108,4 +109,26 @@ TEST_CASE("light readings fall toward the lamp, pass through a box, rise behind 
   // ...but a robot off the line of sight does not.
   auto aside = frame_of(robot_at(700, 450, 0, "me") + robot_at(850, 650, 0, "other"));
   CHECK(aside.light[2] == mid.light[2]);
+}
+
+TEST_CASE("the noise sampler draws a standard normal, tails included, repeatably") {
+  rng r(2024);
+  const int n = 400000;
+  double sum = 0, sum2 = 0;
+  int beyond2 = 0, beyond35 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = r.normal();
+    sum += z;
+    sum2 += z * z;
+    beyond2 += std::abs(z) > 2;
+    beyond35 += std::abs(z) > 3.5;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  CHECK(std::abs(mean) < 0.01);
+  CHECK(sd == doctest::Approx(1).epsilon(0.01));
+  CHECK(beyond2 / double(n) == doctest::Approx(0.0455).epsilon(0.05));  // 2 * Phi(-2)
+  CHECK(beyond35 > 0.5 * 0.000465 * n);                                // 2 * Phi(-3.5) = 0.000465
+  CHECK(beyond35 < 1.5 * 0.000465 * n);
+  rng a(5), b(5);
+  for (int i = 0; i < 100; ++i) CHECK(a.normal() == b.normal());
 }
