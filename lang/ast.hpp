@@ -161,6 +161,9 @@ using section = std::variant<sensors_section, states_section, actions_section,
 struct file {
   std::vector<section> sections;
   std::vector<comment> comments;
+  /// The leading names of items that did not parse (`halt` of `halt = stopp(`): the checker
+  /// does not call them unknown, the syntax error already covers them.
+  std::vector<name> broken_items;
   source_pos end;  ///< just past the last byte
 };
 

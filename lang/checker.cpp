@@ -80,6 +80,8 @@ struct checker {
   }
 
   void unknown(const ast::name& n, const char* what, const std::vector<std::string>& known) {
+    for (auto& b : f.broken_items)
+      if (b.text == n.text) return;  // its definition had a syntax error, reported already
     error(n.pos, "unknown-name",
           fmt::format("unknown {} `{}`{}", what, n.text, did_you_mean(n.text, known)), n.text);
   }
@@ -465,12 +467,16 @@ struct checker {
   void check_situations() {
     const ast::situations_section* first = nullptr;
     const ast::initial_decl* initial = nullptr;
+    bool duplicate_situation = false;  // then coverage would be judged on half the truth
     for (auto& s : f.sections)
       if (auto* sec = std::get_if<ast::situations_section>(&s)) {
         if (!first) first = sec;
         for (auto& item : sec->items) {
           if (auto* d = std::get_if<ast::situation_decl>(&item)) {
-            if (!define(situation_pos, d->name, "situation")) continue;
+            if (!define(situation_pos, d->name, "situation")) {
+              duplicate_situation = true;
+              continue;
+            }
             situation_def sd;
             sd.name = d->name.text;
             sd.pos = d->name.pos;
@@ -502,7 +508,7 @@ struct checker {
             "no `situations` section: each of the four (M, T) combinations needs a situation");
       return;
     }
-    bool all_resolved = true;
+    bool all_resolved = !duplicate_situation;
     for (auto& s : m.situations) all_resolved = all_resolved && s.condition.root >= 0;
     if (all_resolved)
       for (int mt = 0; mt < 4; ++mt) {

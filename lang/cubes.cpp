@@ -90,6 +90,20 @@ std::vector<cube> subtract(const std::vector<cube>& a, const cube& b, std::size_
   return out;
 }
 
+std::vector<cube> make_disjoint(const std::vector<cube>& cubes, std::size_t max) {
+  std::vector<cube> out;
+  for (auto& c : cubes) {
+    std::vector<cube> pieces{c};
+    for (auto& o : out) {
+      pieces = subtract(pieces, o, max);
+      if (pieces.empty()) break;
+    }
+    out.insert(out.end(), pieces.begin(), pieces.end());
+    if (out.size() > max) break;
+  }
+  return out;
+}
+
 void merge_adjacent(std::vector<cube>& cubes) {
   bool changed = true;
   while (changed && cubes.size() < 5000) {

@@ -29,6 +29,9 @@ std::vector<cube> subtract(const cube& a, const cube& b);
 /// The states of the union of `a` that are not in `b`, as cubes; stops growing at `max`.
 std::vector<cube> subtract(const std::vector<cube>& a, const cube& b, std::size_t max = 100000);
 
+/// The same states as the union of `cubes`, as pairwise disjoint cubes.
+std::vector<cube> make_disjoint(const std::vector<cube>& cubes, std::size_t max = 100000);
+
 /// Merges cubes that differ in one literal only, until none do (a cheap simplification).
 void merge_adjacent(std::vector<cube>& cubes);
 

@@ -153,6 +153,7 @@ std::vector<region> winning_regions(const model& m, int set, bool& truncated,
   };
   std::vector<cube> taken;  // conditions of the members before
   auto make = [&](int b, std::vector<cube> cs) {
+    cs = make_disjoint(cs, max_cubes);
     for (auto& t : taken) {
       cs = subtract(cs, t, max_cubes);
       if (cs.size() > max_cubes) {

@@ -98,7 +98,8 @@ struct expr : seq<term, star<sep, or_tail>> {};
 // ---- line-level constructs and their recovery --------------------------------------------
 
 /// Rest of the line, at least one byte: skips a broken item (stops before a '}').
-struct recover_item : sor<eol, plus<not_at<eol>, not_at<rbrace>, any>> {};
+/// Comments in the skipped text are still kept.
+struct recover_item : sor<eol, plus<sor<comment, seq<not_at<eol>, not_at<rbrace>, any>>>> {};
 /// Where an item loop ends without a '}': the next section or the end of the file.
 struct missing_rbrace : at<sor<section_keyword, eof>> {};
 struct section_close : sor<rbrace, missing_rbrace> {};
@@ -206,7 +207,7 @@ struct default_section : seq<kw_default, sep, must<default_action>> {};
 struct section : sor<sensors_section, states_section, actions_section, recognizer_section,
                      situations_section, sbs_section, default_section> {};
 /// A whole line (at least one byte unless at the end).
-struct skip_line : sor<eol, seq<plus<not_at<eol>, any>, opt<eol>>> {};
+struct skip_line : sor<eol, seq<plus<sor<comment, seq<not_at<eol>, any>>>, opt<eol>>> {};
 /// After a broken section: skip to the next line that starts with a section keyword.
 struct recover_section
     : seq<skip_line, star<not_at<star<blank>, section_keyword>, not_at<eof>, skip_line>> {};

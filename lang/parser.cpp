@@ -48,6 +48,7 @@ struct parse_state {
   diagnostics diags;
   std::map<std::size_t, ast::comment> comments;  // by byte: recovery may read one twice
   int depth = 0;
+  ast::name item_name;  // the leading name of the item being parsed, if any
 
   // The item being built; reset when an item starts.
   ast::expression expr;
@@ -63,6 +64,7 @@ struct parse_state {
   ast::behavior_decl behavior;
 
   void reset() {
+    item_name = {};
     expr = {};
     stack.clear();
     depth = 0;
@@ -89,6 +91,8 @@ struct parse_state {
 
   template <class Input>
   void syntax_error(const Input& in, const char* message) {
+    if (!item_name.text.empty()) file.broken_items.push_back(std::move(item_name));
+    item_name = {};
     error(pos_of(in.position()),
           fmt::format("{}, {}", message, describe_found(in.current(), in.end())));
   }
@@ -296,6 +300,7 @@ struct action<g::group_name> {
   static void apply(const Input& in, parse_state& st) {
     st.reset();
     st.group = {name_of(in), {}, {}};
+    st.item_name = name_of(in);
   }
 };
 template <>
@@ -325,6 +330,7 @@ struct action<g::state_name> {
   static void apply(const Input& in, parse_state& st) {
     st.reset();
     st.state = {name_of(in), {}, std::nullopt};
+    st.item_name = name_of(in);
   }
 };
 template <>
@@ -368,6 +374,7 @@ struct action<g::action_name> {
   static void apply(const Input& in, parse_state& st) {
     st.reset();
     st.action = {name_of(in), {}};
+    st.item_name = name_of(in);
   }
 };
 template <>
@@ -438,6 +445,7 @@ struct action<g::situation_name> {
   static void apply(const Input& in, parse_state& st) {
     st.reset();
     st.situation = {name_of(in), {}, {}, std::nullopt};
+    st.item_name = name_of(in);
   }
 };
 template <>
@@ -503,6 +511,7 @@ struct action<g::behavior_id> {
   static void apply(const Input& in, parse_state& st) {
     st.reset();
     st.behavior = {name_of(in), {}, {}, std::nullopt};
+    st.item_name = name_of(in);
   }
 };
 template <>

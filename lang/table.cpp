@@ -23,14 +23,20 @@ decision_table decision_table::compile(const model& m, int set) {
   if (k > max_flat_states || (std::size_t{1} << k) * (t.tests_.size() + 1) > (std::size_t{1} << 28))
     return t;  // cube form
 
-  // Flat form over the relevant bits. Positions of relevant bits, ascending.
-  std::vector<int> bits;
+  // Flat form. When every relevant bit is below bit 16, index by the low bits directly (one
+  // AND, one load; entries repeat over the irrelevant bits); else gather the relevant bits.
+  const int span = 64 - std::countl_zero(t.relevant_);  // highest relevant bit + 1
+  if (span <= max_flat_states) {
+    t.mask_ = span == 0 ? 0 : (state_vector{1} << span) - 1;
+    t.flat_.resize(std::size_t{1} << span);
+    for (std::size_t i = 0; i < t.flat_.size(); ++i)
+      t.flat_[i] = static_cast<std::int16_t>(t.decide_cubes(static_cast<state_vector>(i)));
+    return t;
+  }
+  std::vector<int> bits;  // positions of the relevant bits, ascending
   for (int i = 0; i < 64; ++i)
     if ((t.relevant_ >> i) & 1u) bits.push_back(i);
-  bool low = t.relevant_ == ((k == 64) ? ~state_vector{0} : (state_vector{1} << k) - 1);
-  if (low) {
-    t.mask_ = t.relevant_;
-  } else {
+  {
     for (unsigned byte = 0; byte < 8; ++byte) {
       if (((t.relevant_ >> (8 * byte)) & 0xffu) == 0) continue;
       gather_byte g;

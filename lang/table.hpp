@@ -3,9 +3,9 @@
 // `sbs table` prints them; the runtime calls decide() once per robot per cycle.
 //
 // Two forms, chosen per set at compile time:
-// - flat: one entry per assignment of the states the set's behaviors mention (at most
-//   `max_flat_states` of them); the state vector's relevant bits are gathered into an index
-//   with per-byte look-up tables (or a plain mask when they are the low bits). One load.
+// - flat: when the set's behaviors mention at most `max_flat_states` states: an array
+//   indexed by the low bits directly when all of them lie below bit 16 (one AND, one load),
+//   else by the relevant bits gathered into an index with per-byte look-up tables.
 // - cubes: every member's condition in disjunctive normal form, in precedence order; the
 //   first cube with (s & mask) == value gives the winner. Conditions whose normal form would
 //   be too large keep their expression and are evaluated (rare: hand-written files are small).
@@ -48,6 +48,8 @@ class decision_table {
   const char* form() const { return flat_.empty() ? "cubes" : "flat"; }
   /// Entries of the flat array, or cube tests of the cube list.
   std::size_t size() const { return flat_.empty() ? tests_.size() : flat_.size(); }
+  /// Flat form indexed through the per-byte gather tables (relevant bits above bit 15).
+  bool gathered() const { return !gather_.empty(); }
   /// The states (bits) the set's behaviors mention.
   state_vector relevant() const { return relevant_; }
 
