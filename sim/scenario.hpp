@@ -26,11 +26,12 @@ enum class box_kind { light, heavy };
 struct physics_params {
   /// Control cycle, s: the runner calls world::step() once per cycle (paper: 100 ms).
   double control_cycle_s = 0.1;
-  /// Physics substeps per control cycle (4 -> 25 ms steps). More is finer and slower.
+  /// Physics substeps per control cycle (2 -> 50 ms steps; the tests pass with it). More is
+  /// finer and slower.
   int substeps = 2;
   /// A cycle gets more substeps when a robot would move more than this in one, mm (fast
-  /// bodies sink into what they hit before the contact is seen). 5 mm: up to 200 mm/s the
-  /// 4 default substeps do; at 1 m/s a cycle takes 21. 0 = always `substeps`.
+  /// bodies sink into what they hit before the contact is seen). 6 mm: up to 120 mm/s the
+  /// 2 default substeps do; at 1 m/s a cycle takes 17. 0 = always `substeps`.
   double max_substep_travel_mm = 6;
   /// Box2D solver iterations per substep (velocity, position).
   int velocity_iterations = 4;
