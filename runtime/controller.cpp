@@ -49,7 +49,7 @@ cycle_record controller::step(const sensor_frame& f) {
   }
   cycle_record rec;
   rec.time_s = f.time_s;
-  auto pr = percepts_.update(m, f, last_command_.left_mm_s, last_command_.right_mm_s);
+  auto pr = percepts_.update(m, f, last_command_.left_mm_s, last_command_.right_mm_s, geometry_);
   rec.states = pr.states;
   rec.wheels_still = pr.has_previous && pr.wheels_still;
   rec.events = recognizer_.update(p, pr, f.time_s, geometry_.mm_per_pulse);

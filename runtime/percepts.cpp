@@ -28,7 +28,7 @@ std::vector<int> percepts::forward_sensors(const model& m) {
 }
 
 percept_result percepts::update(const model& m, const sensor_frame& f, double commanded_left_mm_s,
-                                double commanded_right_mm_s) {
+                                double commanded_right_mm_s, const robot_geometry& g) {
   const auto& p = m.params;
   percept_result r;
   r.has_previous = prev_.has_value();
@@ -40,8 +40,16 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
                    std::abs(r.encoder_delta[1]) < p.stall_threshold;
   r.motors_commanded = commanded_left_mm_s != 0 || commanded_right_mm_s != 0;
   r.stalled = r.has_previous && r.motors_commanded && r.wheels_still;
-  for (int i : forward_sensors(m))
-    if (i >= 0 && i < 8) r.forward_max = std::max(r.forward_max, f.proximity[static_cast<size_t>(i)]);
+  bool any_front = false;
+  for (int i : forward_sensors(m)) {
+    if (i < 0 || i >= 8) continue;
+    r.forward_max = std::max(r.forward_max, f.proximity[static_cast<size_t>(i)]);
+    if (std::abs(g.sensor_facing_deg[static_cast<size_t>(i)]) <= 30) {
+      any_front = true;
+      r.front_max = std::max(r.front_max, f.proximity[static_cast<size_t>(i)]);
+    }
+  }
+  if (!any_front) r.front_max = r.forward_max;
 
   // Light: lower is brighter. no-light when every reading lies within the tolerance.
   int lo = f.light[0], hi = f.light[0], brightest = 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lang/model.hpp"
+#include "runtime/geometry.hpp"
 #include "runtime/robot.hpp"
 
 namespace sbs {
@@ -21,6 +22,10 @@ struct percept_result {
   bool stalled = false;                  ///< no-rotation: commanded to move, wheels still
   bool robot_appeared = false;           ///< some robot(g) turned true this cycle (the recognizer's M)
   int forward_max = 0;                   ///< highest proximity reading of the forward group, raw
+  /// Highest reading of the forward group's sensors that face within 30 deg of straight ahead
+  /// (2 and 3 on a Khepera): what a pushed box shows. A wall slid along at a slant shows on
+  /// the slanted ones (1, 4) only.
+  int front_max = 0;
 };
 
 /// The percepts' memory from one cycle to the next: the previous frame, which groups sense a
@@ -30,7 +35,7 @@ class percepts {
   /// Computes the states of `m` from `f`. `commanded_left/right` are the wheel speeds (mm/s)
   /// in force since the previous frame (no-rotation needs to know the motors were asked to move).
   percept_result update(const model& m, const sensor_frame& f, double commanded_left_mm_s,
-                        double commanded_right_mm_s);
+                        double commanded_right_mm_s, const robot_geometry& g = {});
 
   /// The group (index into the current model's groups) where another robot was last sensed,
   /// or -1 if none ever was: turn-toward(robot) turns toward it.

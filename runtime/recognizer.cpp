@@ -34,9 +34,11 @@ recognizer_events recognizer::update(const recognizer_params& p, const percept_r
   // and more wheel travel than the gap an object within the threshold can have had: a wall
   // being approached stops the wheels before that, a robot passing by leaves before that.
   bool contact = r.forward_max >= p.object_threshold;
+  // A push shows straight ahead; a wall slid along at a slant does not (docs/runtime.md).
+  bool pushing_contact = r.front_max >= p.object_threshold;
   bool advancing = r.has_previous && r.encoder_delta[0] >= p.stall_threshold &&
                    r.encoder_delta[1] >= p.stall_threshold;
-  if (contact && advancing) {
+  if (pushing_contact && advancing) {
     // The travel of the cycle in which the contact began was made before it was seen: the
     // object may still have been ~20 mm away then. Count from the next cycle on.
     if (s_.push_count > 0) s_.push_travel_mm += 0.5 * (r.encoder_delta[0] + r.encoder_delta[1]) * mm_per_pulse;
