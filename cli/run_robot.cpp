@@ -1,14 +1,163 @@
-// Placeholder until the serial driver's helper replaces this file with the real
-// `sbs run --robot` (see run_options.hpp).
+// `sbs run FILE --robot DEVICE [--baud B] [--time S] [--trace CSV] [--watch] [--time-scale X]`:
+// the same controller and real-time loop as on the simulator, on a Khepera over its serial
+// port. Every way out commands D,0,0 first and says what happened; errors exit non-zero.
+#include <signal.h>
+
 #include <fmt/core.h>
 
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "command.hpp"
+#include "diagnostics_output.hpp"
+#include "robot/khepera_robot.hpp"
 #include "run_options.hpp"
+#include "runtime/realtime.hpp"
+#include "runtime/rule_watcher.hpp"
+#include "runtime/trace.hpp"
 
 namespace sbs::cli {
+namespace {
 
-int run_on_robot(const run_options&) {
-  fmt::print(stderr, "sbs run --robot: the serial driver is not built yet\n");
-  return 2;
+std::atomic<bool> g_robot_stop{false};
+volatile sig_atomic_t g_robot_signal = 0;
+extern "C" void on_robot_signal(int sig) {
+  g_robot_signal = sig;
+  g_robot_stop.store(true);
+}
+
+// Installs SIGINT/SIGTERM handlers for the run, restores the old ones after.
+struct signal_scope {
+  struct sigaction old_int {}, old_term {};
+  signal_scope() {
+    struct sigaction sa {};
+    sa.sa_handler = on_robot_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~signal_scope() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+};
+
+// Says whether the motors were stopped; false if D,0,0 was not acknowledged.
+bool report_motors(khepera_robot& k) {
+  if (!k.stopped() && !k.hung_up()) k.stop();
+  if (k.stopped()) {
+    fmt::print(stderr, "sbs run: motors stopped (D,0,0 acknowledged)\n");
+    return true;
+  }
+  fmt::print(stderr, "sbs run: could not stop the motors: {}\n",
+             k.last_stop_error().value_or(k.hung_up() ? "the line has hung up" : "unknown"));
+  return false;
+}
+
+}  // namespace
+
+int run_on_robot(const run_options& o) {
+  g_robot_stop = false;
+  g_robot_signal = 0;
+  auto compiled = compile_and_report(o.rules_file);
+  if (!compiled) return exit_failure;
+  auto rules = std::make_shared<const compiled_rules>(std::move(*compiled));
+  if (!supported_baud(o.baud)) {
+    fmt::print(stderr, "sbs run: --baud {}: a Khepera talks at 9600, 19200 or 38400\n", o.baud);
+    return exit_usage;
+  }
+  const double scale = o.time_scale > 0 ? o.time_scale : 1;
+  const double cycle_s = rules->model.params.cycle_s / scale;  // wall seconds
+
+  std::ofstream trace_file;
+  std::optional<trace_writer> trace;
+  if (!o.trace.empty()) {
+    trace_file.open(o.trace, std::ios::binary);
+    if (!trace_file) {
+      fmt::print(stderr, "sbs run: cannot write the trace {}\n", o.trace);
+      return exit_failure;
+    }
+    trace.emplace(trace_file, *rules);
+  }
+
+  signal_scope signals;
+  std::optional<khepera_robot> k;
+  try {
+    khepera_options ko;
+    ko.time_scale = scale;
+    // The line's rate against the rules' cycle in robot time: with --time-scale the device is
+    // an emulator's pty, whose line takes no time unless it paces itself.
+    ko.light_every = recommended_light_every(o.baud, rules->model.params.cycle_s);
+    k.emplace(serial_port::open(o.robot, o.baud), ko);
+    k->handshake();
+  } catch (const robot_error& e) {
+    fmt::print(stderr, "sbs run: {}\n", e.what());
+    if (k) fmt::print(stderr, "sbs run: no motor command was sent\n");
+    return exit_failure;
+  }
+  fmt::print(stderr,
+             "sbs run: Khepera on {} at {} baud (BIOS {}, protocol {}); cycle {:.0f} ms{}, "
+             "light read every {} cycle(s), reply timeout {:.0f} ms; Ctrl-C stops\n",
+             o.robot, o.baud, k->version().bios, k->version().protocol, cycle_s * 1000,
+             scale != 1 ? fmt::format(" (time scale {})", scale) : std::string(),
+             recommended_light_every(o.baud, rules->model.params.cycle_s), k->timeout_s() * 1000);
+
+  controller c(rules);
+  std::optional<rule_watcher> watcher;
+  if (o.watch) watcher.emplace(o.rules_file);
+  realtime_options ro;
+  ro.stop = &g_robot_stop;
+  ro.duration_s = o.time_s / scale;
+  ro.cycle_s = cycle_s;
+  auto last_poll = std::chrono::steady_clock::now();
+  ro.at_boundary = [&](controller& ctl) {
+    if (!watcher) return;
+    auto now = std::chrono::steady_clock::now();
+    if (now - last_poll < std::chrono::milliseconds(200)) return;
+    last_poll = now;
+    if (auto out = watcher->poll()) {
+      if (out->rules) {
+        ctl.set_rules(std::make_shared<const compiled_rules>(std::move(*out->rules)));
+        fmt::print(stderr, "sbs run: reloaded {}\n", o.rules_file);
+      } else {
+        compile_and_report(o.rules_file);  // prints the diagnostics; the old rules stay
+        fmt::print(stderr, "sbs run: {} has errors; keeping the rules in use\n", o.rules_file);
+      }
+    }
+  };
+  long cycles = 0;  // counted here too: a run that ends in an error returns no result
+  ro.on_cycle = [&](const cycle_record& rec, const controller& ctl) {
+    ++cycles;
+    if (trace) trace->write("robot", rec, ctl.rules(), std::nullopt);
+    return true;
+  };
+
+  realtime_result res;
+  const auto started = std::chrono::steady_clock::now();
+  std::optional<std::string> failure;
+  try {
+    res = run_realtime(*k, c, ro);
+  } catch (const robot_error& e) {
+    failure = e.what();
+  } catch (const std::exception& e) {
+    failure = fmt::format("internal error: {}", e.what());
+  }
+  if (trace) trace->flush();
+  if (failure) res.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const auto& st = k->stats();
+  if (failure) fmt::print(stderr, "sbs run: {}\n", *failure);
+  else if (g_robot_signal)
+    fmt::print(stderr, "sbs run: stopped by {}\n", g_robot_signal == SIGINT ? "SIGINT" : "SIGTERM");
+  fmt::print(stderr,
+             "sbs run: {} cycles in {:.1f} s ({} overran {:.0f} ms); {} exchanges, {} retries, "
+             "{} resyncs, {} timeouts\n",
+             cycles, res.elapsed_s, res.overruns, cycle_s * 1000, st.exchanges, st.retries,
+             st.resyncs, st.timeouts);
+  bool stopped = report_motors(*k);
+  return failure || !stopped ? exit_failure : exit_ok;
 }
 
 }  // namespace sbs::cli

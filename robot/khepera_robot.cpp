@@ -38,6 +38,7 @@ khepera_robot::khepera_robot(serial_port port, khepera_options options)
                    : 0.1 + line_time_s(longest_exchange_chars, port_.baud() > 0 ? port_.baud() : 9600);
   if (options_.retries < 0) options_.retries = 0;
   if (options_.light_every < 1) options_.light_every = 1;
+  if (!(options_.time_scale > 0)) options_.time_scale = 1;
 }
 
 khepera_robot::~khepera_robot() {
@@ -63,7 +64,8 @@ T khepera_robot::exchange(const std::string& cmd, Parse parse) {
   std::string received;  // of the last attempt, for the message
   std::string reason;
   char buf[256];
-  for (int attempt = 0; attempt <= options_.retries; ++attempt) {
+  const int attempts = unresponsive_ ? 1 : options_.retries + 1;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     if (attempt > 0) ++stats_.retries;
     received.clear();
     try {
@@ -87,6 +89,7 @@ T khepera_robot::exchange(const std::string& cmd, Parse parse) {
         auto r = parse(l->text);
         if (r) {
           ++stats_.exchanges;
+          unresponsive_ = false;
           return *r.value;
         }
         reason = r.error.reason;
@@ -114,10 +117,11 @@ T khepera_robot::exchange(const std::string& cmd, Parse parse) {
     }
     resync();  // drop whatever is left of the bad or late reply before resending
   }
+  unresponsive_ = true;
   throw robot_error(fmt::format(
       "{}: command {} got no valid reply in {} attempts (waiting up to {:.0f} ms each); "
       "last attempt received \"{}\": {}",
-      port_.name(), shown, options_.retries + 1, timeout_s_ * 1000, printable(received), reason));
+      port_.name(), shown, attempts, timeout_s_ * 1000, printable(received), reason));
 }
 
 void khepera_robot::handshake() {
@@ -144,7 +148,7 @@ void khepera_robot::handshake() {
 
 sensor_frame khepera_robot::read_sensors() {
   sensor_frame f;
-  f.time_s = now_s() - start_s_;
+  f.time_s = (now_s() - start_s_) * options_.time_scale;
   f.proximity = exchange<std::array<int, 8>>(read_proximity_command(), parse_proximity);
   if (reads_ % options_.light_every == 0)
     last_light_ = exchange<std::array<int, 8>>(read_light_command(), parse_light);
@@ -163,12 +167,22 @@ void khepera_robot::set_wheel_speeds(double left_mm_s, double right_mm_s) {
 }
 
 std::optional<std::string> khepera_robot::stop_checked() {
+  if (last_stop_error_ && unresponsive_ && !hung_up_) {
+    try {
+      port_.write_all(set_speeds_command(0, 0), timeout_s_);
+      stats_.bytes_out += 6;
+    } catch (const robot_error&) {
+      hung_up_ = true;
+    }
+    return last_stop_error_;
+  }
   try {
     set_wheel_speeds(0, 0);
-    return std::nullopt;
+    last_stop_error_.reset();
   } catch (const robot_error& e) {
-    return std::string(e.what());
+    last_stop_error_ = e.what();
   }
+  return last_stop_error_;
 }
 
 void khepera_robot::stop() { (void)stop_checked(); }

@@ -25,6 +25,9 @@ struct khepera_options {
   /// Read ambient light every N-th read_sensors (reusing the last reading between): 1 = every
   /// cycle; see recommended_light_every (9600 baud needs 3 to keep a 100 ms cycle).
   int light_every = 1;
+  /// Sensor frames are stamped with wall-clock time since the start times this factor: 1 on a
+  /// real robot; 10 against an emulator run with `--clock 10` so both sides agree on time.
+  double time_scale = 1;
 };
 
 /// What the driver has done so far.
@@ -60,7 +63,10 @@ class khepera_robot : public robot {
   void set_wheel_speeds(double left_mm_s, double right_mm_s) override;
   /// D,0,0, never throws; see stop_checked for the outcome.
   void stop() override;
-  /// D,0,0 with its retries; nullopt when the robot acknowledged, else what went wrong.
+  /// D,0,0; nullopt when the robot acknowledged, else what went wrong. With its retries on a
+  /// responsive robot; one attempt when the last command used up its retries; and when a stop
+  /// has already failed with nothing answered since, D,0,0 is sent once more without waiting
+  /// (so the several stops of an error path cost one timeout, not several).
   std::optional<std::string> stop_checked();
 
   /// The handshake's answer (empty before it).
@@ -68,6 +74,10 @@ class khepera_robot : public robot {
   const khepera_stats& stats() const { return stats_; }
   /// The reply timeout in use, s.
   double timeout_s() const { return timeout_s_; }
+  /// The last D acknowledged was D,0,0 (true before any D: a Khepera starts stopped).
+  bool stopped() const { return stopped_; }
+  /// Why the last stop()/stop_checked() failed; nullopt if it succeeded or none was tried.
+  const std::optional<std::string>& last_stop_error() const { return last_stop_error_; }
   /// The line has hung up (the device went away): nothing more can be sent.
   bool hung_up() const { return hung_up_; }
   const serial_port& port() const { return port_; }
@@ -90,6 +100,8 @@ class khepera_robot : public robot {
   double start_s_;
   bool stopped_ = true;   // the last acknowledged D was 0,0 (a robot starts stopped)
   bool hung_up_ = false;
+  bool unresponsive_ = false;  // the last exchange used up its retries
+  std::optional<std::string> last_stop_error_;
 };
 
 }  // namespace sbs

@@ -1,0 +1,180 @@
+// `sbs emulate --scenario SCEN [--seed N] [--clock X] [--baud B]`: the simulator's robots, each
+// behind its own pseudo-terminal that speaks the Khepera protocol. Prints one device path per
+// robot (stdout), then serves until SIGINT/SIGTERM or EOF on stdin. The only place where the
+// simulator meets the serial robot code.
+#include <signal.h>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "command.hpp"
+#include "robot/khepera_emulator.hpp"
+#include "robot/pty_server.hpp"
+#include "robot/serial_port.hpp"
+#include "sim/world.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void on_stop_signal(int) { stop_requested = true; }
+
+// A path as given, else a scenario name ("S1", "s2-to-s3") among the shipped scenarios.
+std::string find_scenario(const std::string& scen) {
+  namespace fs = std::filesystem;
+  if (fs::exists(scen)) return scen;
+  std::string lower;
+  for (char c : scen) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  std::vector<fs::path> dirs{"sim/scenarios"};
+  std::error_code ec;
+  auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path() / "sim/scenarios");
+    dirs.push_back(exe.parent_path().parent_path() / "sim/scenarios");
+  }
+  for (auto& d : dirs)
+    for (auto name : {lower + ".toml", lower})
+      if (fs::exists(d / name)) return (d / name).string();
+  return scen;  // load_scenario will say it cannot be read
+}
+
+struct emulate_args {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  double clock = 1;
+  int baud = 0;
+  double step_s = 0.01;
+};
+
+int emulate(const emulate_args& a) {
+  std::unique_ptr<sbs::sim::world> world;
+  try {
+    auto scen = sbs::sim::load_scenario(find_scenario(a.scenario));
+    // A real robot's encoders and sensors change continuously; a world stepped once per
+    // 100 ms control cycle would show a driver, unsynchronised with it, frozen frames (zero
+    // encoder travel: a false stall) and double ones. So the world steps finer, with physics
+    // steps of about the scenario's length.
+    auto& ph = scen.physics;
+    if (a.step_s > 0 && a.step_s < ph.control_cycle_s) {
+      ph.substeps = std::max(1, static_cast<int>(std::lround(ph.substeps * a.step_s / ph.control_cycle_s)));
+      ph.control_cycle_s = a.step_s;
+    }
+    world = std::make_unique<sbs::sim::world>(scen, a.seed_given ? a.seed : scen.seed);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs emulate: {}\n", e.what());
+    return sbs::cli::exit_failure;
+  }
+  // One pty and one emulator per robot present at the start.
+  const std::size_t n = world->robot_count();
+  std::vector<sbs::pty> ports;
+  std::vector<std::unique_ptr<sbs::khepera_emulator>> emulators;
+  std::vector<sbs::pty_channel> channels;
+  try {
+    for (std::size_t i = 0; i < n; ++i) {
+      ports.push_back(sbs::pty::open());
+      emulators.push_back(std::make_unique<sbs::khepera_emulator>(world->robot(i)));
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs emulate: {}\n", e.what());
+    return sbs::cli::exit_failure;
+  }
+  for (std::size_t i = 0; i < n; ++i) channels.push_back({&ports[i], emulators[i].get()});
+
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+
+  for (std::size_t i = 0; i < n; ++i) fmt::print("{}\n", ports[i].slave_path());
+  std::fflush(stdout);
+  for (std::size_t i = 0; i < n; ++i)
+    fmt::print(stderr, "sbs emulate: {} ({}) on {}\n", world->robot_name(i), world->scene().name,
+               ports[i].slave_path());
+
+  bool goal_reported = false, time_up_reported = false;
+  sbs::pty_server_options o;
+  o.tick_s = world->cycle_s() / a.clock;
+  o.pace_baud = a.baud;
+  o.eof_fd = STDIN_FILENO;
+  o.should_stop = [] { return stop_requested.load(); };
+  o.tick = [&] {
+    if (world->time_up()) {
+      if (!time_up_reported)
+        fmt::print(stderr, "sbs emulate: t={:.1f} s: the scenario's time limit; the world is frozen\n",
+                   world->time_s());
+      time_up_reported = true;
+      return;
+    }
+    world->step();
+    for (auto& ev : world->events())
+      fmt::print(stderr, "sbs emulate: t={:.1f} s: {} {}\n", ev.time_s, sbs::sim::to_string(ev.action),
+                 ev.target);
+    if (!goal_reported && world->all_boxes_at_goal()) {
+      goal_reported = true;
+      fmt::print(stderr, "sbs emulate: t={:.1f} s: all boxes at the goal\n", world->time_s());
+    }
+  };
+  int code = sbs::cli::exit_ok;
+  try {
+    auto stats = sbs::serve_ptys(channels, o);
+    fmt::print(stderr,
+               "sbs emulate: stopped ({}) at t={:.1f} s after {} world steps ({} late); "
+               "{} bytes in, {} out, {} unread\n",
+               stats.why == sbs::pty_server_stats::reason::eof ? "end of input" : "signal",
+               world->time_s(), stats.ticks, stats.late_ticks, stats.bytes_in, stats.bytes_out,
+               stats.bytes_dropped);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs emulate: {}\n", e.what());
+    code = sbs::cli::exit_failure;
+  }
+  for (std::size_t i = 0; i < world->robot_count(); ++i) {
+    auto p = world->robot_pose(i);
+    fmt::print(stderr, "sbs emulate: {} at ({:.0f}, {:.0f}) mm heading {:.0f} deg\n",
+               world->robot_name(i), p.x_mm, p.y_mm, p.heading_deg);
+  }
+  for (std::size_t j = 0; j < world->box_count(); ++j) {
+    if (!world->box_present(j)) continue;
+    auto p = world->box_pose(j);
+    fmt::print(stderr, "sbs emulate: box {} at ({:.0f}, {:.0f}) mm{}\n", world->box_name(j), p.x_mm,
+               p.y_mm, world->box_at_goal(j) ? ", at the goal" : "");
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return code;
+}
+
+const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app, int& result) {
+  auto* cmd = app.add_subcommand(
+      "emulate",
+      "simulate a scenario's robots behind pseudo-terminals speaking the Khepera serial protocol");
+  auto args = std::make_shared<emulate_args>();
+  cmd->add_option("--scenario", args->scenario, "scenario file or name (S1, s2-to-s3, ...)")
+      ->required();
+  cmd->add_option_function<std::uint64_t>(
+      "--seed", [args](std::uint64_t s) { args->seed = s, args->seed_given = true; },
+      "random placement seed (default: the scenario's)");
+  cmd->add_option("--clock", args->clock,
+                  "simulated seconds per wall second (default 1; drivers must scale to match)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--baud", args->baud,
+                  "hold replies back by the line time at this rate (a pty ignores baud; "
+                  "default 0 = answer at once)")
+      ->check(CLI::IsMember({0, 9600, 19200, 38400}));
+  cmd->add_option_function<double>(
+         "--step", [args](double ms) { args->step_s = ms / 1000; },
+         "world step, simulated ms (default 10; at most the scenario's control cycle)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([args, &result] { result = emulate(*args); });
+}};
+
+}  // namespace

@@ -1,0 +1,176 @@
+// End to end over real pseudo-terminals: `sbs emulate` serving simulated Kheperas and one
+// `sbs run --robot` process per robot, with no other link between them; and `sbs run --robot`
+// against a misbehaving fake Khepera. Time: the emulator runs at --clock 10 and the drivers at
+// --time-scale 10, so a 100 ms control cycle takes 10 ms of wall time on both sides.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "robot_fake.hpp"
+#include "robot_process.hpp"
+
+using sbs::test::child;
+using sbs::test::scripted_khepera;
+
+namespace {
+
+const std::string sbs_exe = std::string(SBS_BINARY_DIR) + "/sbs";
+const std::string rules = std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs";
+
+// A scenario file in the build dir: the paper's table, robots right behind light boxes.
+std::string write_scenario(const std::string& name, const std::string& bodies) {
+  std::string path = std::string(SBS_BINARY_DIR) + "/tests/" + name + ".toml";
+  std::ofstream f(path);
+  f << "include = \"" << SBS_SOURCE_DIR << "/sim/scenarios/base.toml\"\n"
+    << "name = \"" << name << "\"\ntime_limit_s = 300\n" << bodies;
+  return path;
+}
+
+std::vector<std::string> run_args(const std::string& device) {
+  return {sbs_exe, "run", rules, "--robot", device, "--time-scale", "10"};
+}
+
+// Runs the emulator on `scenario` and one driver process per robot until all boxes are at the
+// goal; then stops the drivers with SIGTERM and the emulator with EOF.
+void push_to_goal(const std::string& scenario, int robots) {
+  child emu({sbs_exe, "emulate", "--scenario", scenario, "--clock", "10", "--seed", "1"});
+  REQUIRE(emu.started());
+  std::vector<std::string> devices;
+  for (int i = 0; i < robots; ++i) {
+    auto l = emu.out_line(10);
+    REQUIRE_MESSAGE(l, emu.err());
+    CHECK(l->rfind("/dev/pts/", 0) == 0);
+    devices.push_back(*l);
+  }
+  std::vector<std::unique_ptr<child>> drivers;
+  for (auto& d : devices) drivers.push_back(std::make_unique<child>(run_args(d)));
+  bool goal = emu.wait_err("all boxes at the goal", 25);
+  for (auto& d : drivers) d->signal(SIGTERM);
+  for (auto& d : drivers) {
+    int st = d->wait(5);
+    CAPTURE(d->err());
+    CHECK_FALSE(d->killed());
+    REQUIRE(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 0);
+    CHECK(d->err().find("stopped by SIGTERM") != std::string::npos);
+    CHECK(d->err().find("motors stopped (D,0,0 acknowledged)") != std::string::npos);
+  }
+  emu.close_stdin();
+  int st = emu.wait(5);
+  CAPTURE(emu.err());
+  CHECK(goal);
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+  CHECK(emu.err().find("stopped (end of input)") != std::string::npos);
+}
+
+// Runs `sbs run --robot` on the fake; returns its wait status.
+int run_on_fake(scripted_khepera& k, child*& out, std::unique_ptr<child>& holder, double wait_s) {
+  holder = std::make_unique<child>(run_args(k.path()));
+  out = holder.get();
+  return holder->wait(wait_s);
+}
+
+}  // namespace
+
+TEST_CASE("S1: one emulated robot, one driver process, pushes the box to the goal") {
+  push_to_goal(write_scenario("robot-e2e-s1",
+                              "[[robots]]\nx_mm = 830\ny_mm = 450\nheading_deg = 0\n"
+                              "[[boxes]]\nkind = \"light\"\nx_mm = 900\ny_mm = 450\n"),
+               1);
+}
+
+TEST_CASE("S2: two emulated robots, two independent driver processes, both boxes to the goal") {
+  push_to_goal(write_scenario("robot-e2e-s2",
+                              "[[robots]]\nx_mm = 830\ny_mm = 250\nheading_deg = 0\n"
+                              "[[robots]]\nx_mm = 830\ny_mm = 650\nheading_deg = 0\n"
+                              "[[boxes]]\nkind = \"light\"\nx_mm = 900\ny_mm = 250\n"
+                              "[[boxes]]\nkind = \"light\"\nx_mm = 900\ny_mm = 650\n"),
+               2);
+}
+
+TEST_CASE("sbs run --robot: garbled replies mid-run stop the motors and exit 1") {
+  scripted_khepera k([](const std::string& line, int i) -> std::optional<std::string> {
+    if (i > 40 && line == "N") return "n,1,2,3,garbage\r\n";
+    return std::nullopt;
+  });
+  child* c;
+  std::unique_ptr<child> h;
+  int st = run_on_fake(k, c, h, 10);
+  CAPTURE(c->err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK(c->err().find("command N got no valid reply in 4 attempts") != std::string::npos);
+  CHECK(c->err().find("n,1,2,3,garbage") != std::string::npos);
+  CHECK(c->err().find("motors stopped (D,0,0 acknowledged)") != std::string::npos);
+  CHECK(k.last_d() == "D,0,0");
+}
+
+TEST_CASE("sbs run --robot: a robot that goes silent is reported within two seconds") {
+  std::atomic<double> silent_since{0};
+  scripted_khepera k([&](const std::string&, int i) -> std::optional<std::string> {
+    if (i < 40) return std::nullopt;
+    if (silent_since == 0)
+      silent_since = std::chrono::duration<double>(
+                         std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::string();
+  });
+  child* c;
+  std::unique_ptr<child> h;
+  int st = run_on_fake(k, c, h, 10);
+  double took = std::chrono::duration<double>(
+                    std::chrono::steady_clock::now().time_since_epoch()).count() - silent_since;
+  CAPTURE(c->err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK(c->err().find("no reply") != std::string::npos);
+  CHECK(c->err().find("could not stop the motors") != std::string::npos);
+  CHECK(k.last_d() == "D,0,0");  // sent, though never acknowledged
+  CHECK(took < 2.5);             // includes the unacknowledged stop's own retries
+}
+
+TEST_CASE("sbs run --robot: a hang-up mid-run is a clear error, not a crash") {
+  scripted_khepera k({}, 60);
+  child* c;
+  std::unique_ptr<child> h;
+  int st = run_on_fake(k, c, h, 10);
+  CAPTURE(c->err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK(c->err().find("hung up") != std::string::npos);
+  CHECK(c->err().find("could not stop the motors") != std::string::npos);
+}
+
+TEST_CASE("sbs run --robot: Ctrl-C stops the motors and exits 0") {
+  scripted_khepera k;
+  child c(run_args(k.path()));
+  REQUIRE(c.wait_err("Ctrl-C stops", 10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  c.signal(SIGINT);
+  int st = c.wait(5);
+  CAPTURE(c.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+  CHECK(c.err().find("stopped by SIGINT") != std::string::npos);
+  CHECK(k.last_d() == "D,0,0");
+  CHECK(k.commands().size() > 20);
+}
+
+TEST_CASE("sbs run --robot: no device, or nothing answering, exits 1 with the reason") {
+  child c(run_args("/dev/does-not-exist"));
+  int st = c.wait(5);
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK(c.err().find("cannot open") != std::string::npos);
+  scripted_khepera mute([](const std::string&, int) -> std::optional<std::string> {
+    return std::string();
+  });
+  child m(run_args(mute.path()));
+  st = m.wait(5);
+  CAPTURE(m.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 1);
+  CHECK(m.err().find("no Khepera answers") != std::string::npos);
+}
