@@ -59,8 +59,7 @@ std::vector<size_t> light_states(const model& m, bool& exactly_one) {
   std::vector<size_t> lights;
   bool has_no_light = false;
   std::vector<bool> covered(64, false), used(64, false);
-  for (auto& g : m.groups)
-    for (int x : g.sensors) used[static_cast<size_t>(x)] = true;
+  for (size_t x = 0; x < 8; ++x) used[x] = true;  // all eight sensors (reference.cpp)
   for (size_t i = 0; i < m.states.size(); ++i) {
     auto& st = m.states[i];
     if (st.kind == percept_kind::light || st.kind == percept_kind::no_light) lights.push_back(i);

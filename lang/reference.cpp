@@ -26,13 +26,13 @@ int reference_decide(const model& m, int set, state_vector s) {
 bool reference_feasible(const model& m, state_vector s) {
   auto on = [&](size_t i) { return ((s >> i) & 1u) != 0; };
   // At most one of the light(.) states and no-light; exactly one when the light groups cover
-  // every sensor in use and no-light is declared.
+  // every sensor (all eight of a Khepera: the brightest reading can lie on a sensor that is in
+  // no group, and then neither a light state nor no-light holds) and no-light is declared.
   int lights = 0;
   bool has_no_light = false;
   std::vector<bool> covered(64, false);
   std::vector<bool> used(64, false);
-  for (auto& g : m.groups)
-    for (int x : g.sensors) used[static_cast<size_t>(x)] = true;
+  for (size_t x = 0; x < 8; ++x) used[x] = true;  // sensors 0..7
   for (size_t i = 0; i < m.states.size(); ++i) {
     auto& st = m.states[i];
     if (st.kind == percept_kind::light || st.kind == percept_kind::no_light) lights += on(i);

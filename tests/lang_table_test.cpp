@@ -150,3 +150,25 @@ TEST_CASE("the disassembly's regions partition the feasible states, each to its 
     CHECK(counted == static_cast<double>(feasible));
   }
 }
+
+TEST_CASE("feasibility: exactly one light state only when the light groups cover all 8 sensors") {
+  auto part = compile_ok(test::frame("  fl = light(forward)\n  nl = no-light", "sbs A-1 { B-1: if fl then go }"));
+  CHECK(reference_feasible(part.model, 0));      // the brightest may be on sensor 0, 5, 6 or 7
+  CHECK_FALSE(reference_feasible(part.model, 3));  // both at once
+  std::string all =
+      "sensors { f = 1 2 3 4  b = 6 7  l = 0  r = 5 }\nstates { a = light(f)  b2 = light(b)  c = light(l)\n"
+      "  d = light(r)  n = no-light }\nactions { go = stop() }\nsituations { S = M or not M -> A-1 }\n"
+      "sbs A-1 { B-1: if a then go }\ndefault go\n";
+  auto full = compile_ok(all);
+  int feasible = 0;
+  for (state_vector s = 0; s < 32; ++s) feasible += reference_feasible(full.model, s);
+  CHECK(feasible == 5);
+  CHECK_FALSE(reference_feasible(full.model, 0));
+  auto inf = infeasible_cubes(full.model);
+  REQUIRE(inf);
+  for (state_vector s = 0; s < 32; ++s) {
+    bool in = false;
+    for (auto& c : *inf) in = in || c.contains(s);
+    CHECK(in == !reference_feasible(full.model, s));
+  }
+}
