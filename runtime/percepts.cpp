@@ -45,11 +45,12 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
     if (i < 0 || i >= 8) continue;
     r.forward_max = std::max(r.forward_max, f.proximity[static_cast<size_t>(i)]);
     if (std::abs(g.sensor_facing_deg[static_cast<size_t>(i)]) <= 30) {
+      r.front_min = any_front ? std::min(r.front_min, f.proximity[static_cast<size_t>(i)])
+                              : f.proximity[static_cast<size_t>(i)];
       any_front = true;
-      r.front_max = std::max(r.front_max, f.proximity[static_cast<size_t>(i)]);
     }
   }
-  if (!any_front) r.front_max = r.forward_max;
+  if (!any_front) r.front_min = r.forward_max;
 
   // Light: lower is brighter. no-light when every reading lies within the tolerance.
   int lo = f.light[0], hi = f.light[0], brightest = 0;

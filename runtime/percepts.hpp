@@ -22,10 +22,10 @@ struct percept_result {
   bool stalled = false;                  ///< no-rotation: commanded to move, wheels still
   bool robot_appeared = false;           ///< some robot(g) turned true this cycle (the recognizer's M)
   int forward_max = 0;                   ///< highest proximity reading of the forward group, raw
-  /// Highest reading of the forward group's sensors that face within 30 deg of straight ahead
-  /// (2 and 3 on a Khepera): what a pushed box shows. A wall slid along at a slant shows on
-  /// the slanted ones (1, 4) only.
-  int front_max = 0;
+  /// Lowest reading of the forward group's sensors that face within 30 deg of straight ahead
+  /// (2 and 3 on a Khepera): a pushed box (70 mm wide) covers both; a wall met at a slant,
+  /// that the robot slides along, is much nearer one than the other.
+  int front_min = 0;
 };
 
 /// The percepts' memory from one cycle to the next: the previous frame, which groups sense a

@@ -34,8 +34,9 @@ recognizer_events recognizer::update(const recognizer_params& p, const percept_r
   // and more wheel travel than the gap an object within the threshold can have had: a wall
   // being approached stops the wheels before that, a robot passing by leaves before that.
   bool contact = r.forward_max >= p.object_threshold;
-  // A push shows straight ahead; a wall slid along at a slant does not (docs/runtime.md).
-  bool pushing_contact = r.front_max >= p.object_threshold;
+  // A push shows on every straight-ahead sensor; a wall slid along at a slant does not
+  // (docs/runtime.md).
+  bool pushing_contact = r.front_min >= p.object_threshold;
   bool advancing = r.has_previous && r.encoder_delta[0] >= p.stall_threshold &&
                    r.encoder_delta[1] >= p.stall_threshold;
   if (pushing_contact && advancing) {

@@ -69,14 +69,15 @@ TEST_CASE("same seed, same run; another seed, another run") {
 TEST_CASE("hot reload through run_scenario: the tables swap at a cycle boundary, M and T stay") {
   auto rules = paper_rules();
   auto scen = fixed_s1();
-  // New rules whose default stops the robot: from the swap on, cycles that run the default stop.
+  // New rules whose push-straight is faster: from the swap on, pushes run at 100 mm/s.
   std::ifstream in(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
   std::stringstream text;
   text << in.rdbuf();
   std::string changed = text.str();
-  auto at = changed.find("go-ahead              = drive(60 mm/s, 60 mm/s)");
+  const std::string old_push = "push-straight         = drive(60 mm/s, 60 mm/s)";
+  auto at = changed.find(old_push);
   REQUIRE(at != std::string::npos);
-  changed.replace(at, 48, "go-ahead              = drive(100 mm/s, 100 mm/s)");
+  changed.replace(at, old_push.size(), "push-straight         = drive(100 mm/s, 100 mm/s)");
   auto next = compile_source(changed, "changed.sbs");
   REQUIRE(next.rules);
   auto next_rules = std::make_shared<const compiled_rules>(std::move(*next.rules));
@@ -113,10 +114,10 @@ TEST_CASE("hot reload through run_scenario: the tables swap at a cycle boundary,
   CHECK(rows[60].T);
   CHECK(rows[59].situation == "S1");
   CHECK(rows[60].situation == "S1");
-  // And the new rules act: go-ahead now drives at 100 mm/s, never before.
+  // And the new rules act: push-straight now drives at 100 mm/s, never before.
   bool fast_before = false, fast_after = false;
   for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
-    bool fast = rows[static_cast<size_t>(k)].action == "go-ahead" && rows[static_cast<size_t>(k)].left == 100;
+    bool fast = rows[static_cast<size_t>(k)].action == "push-straight" && rows[static_cast<size_t>(k)].left == 100;
     (k < swapped_at ? fast_before : fast_after) |= fast;
   }
   CHECK_FALSE(fast_before);
