@@ -31,12 +31,6 @@ bool is_keyword(std::string_view w) {
   return false;
 }
 
-bool section_keyword(const token& t) {
-  return t.kind == tok::keyword &&
-         (t.text == "sensors" || t.text == "states" || t.text == "actions" ||
-          t.text == "recognizer" || t.text == "situations" || t.text == "sbs" || t.text == "default");
-}
-
 // The parser has accepted the text, so the lexer may be simple: it only has to agree with the
 // grammar on where tokens start and end.
 std::vector<token> lex(std::string_view s) {

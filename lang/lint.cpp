@@ -151,21 +151,24 @@ lint_result lint_model(const model& m, const lint_options& opt) {
       for (std::size_t j = 0; j < i; ++j)
         if (mgr.intersects(win[j], cond[b])) winners.push_back(ranked[j]);
       // A few of the behaviors above it that already cover all its states (the paper's B-14:
-      // B-18 or B-19 always applies): greedy, the one taking most of what is left first.
+      // B-18 or B-19 always applies): greedy, the one applying in most of what is left first.
       std::vector<int> cover;
       node rest = mgr.land(feasible, cond[b]);
+      // Counting is the costly part: files with many winners per dead rule skip the search.
+      if (winners.size() > 16) cover = winners, rest = manager::zero;
       while (rest != manager::zero) {
-        std::size_t best = i;
+        // The winners alone cover b's states (each of its states has one), so pick from them.
+        int best = -1;
         count_t best_n = 0;
-        for (std::size_t j = 0; j < i; ++j) {
-          node c = cond[static_cast<std::size_t>(ranked[j])];
+        for (int w : winners) {
+          node c = cond[static_cast<std::size_t>(w)];
           if (!mgr.intersects(rest, c)) continue;
           count_t n = mgr.count(mgr.land(rest, c));
-          if (n > best_n) best = j, best_n = n;
+          if (n > best_n) best = w, best_n = n;
         }
-        if (best == i) break;  // cannot happen: b is dead
-        cover.push_back(ranked[best]);
-        rest = mgr.diff(rest, cond[static_cast<std::size_t>(ranked[best])]);
+        if (best < 0) break;  // cannot happen: b is dead
+        cover.push_back(best);
+        rest = mgr.diff(rest, cond[static_cast<std::size_t>(best)]);
       }
       auto& bd = m.behaviors[b];
       std::string why =
@@ -187,9 +190,6 @@ lint_result lint_model(const model& m, const lint_options& opt) {
                                                wd.propositions.size() == 1 ? "" : "s", what)});
       };
       for (int w : winners) note(w, "wins some of its states");
-      for (int c : cover)
-        if (std::find(winners.begin(), winners.end(), c) == winners.end())
-          note(c, "applies in some of its states and ranks above it");
       ds.push_back(std::move(d));
     }
     // A tie matters where the higher-ranked of two equal-size behaviors wins and the other one

@@ -9,9 +9,9 @@ lint_bdd::node lint_feasible(const model& m, lint_bdd::manager& mgr) {
   std::vector<int> lights;
   bool has_no_light = false;
   std::vector<bool> covered(64, false), used(64, false);
-  for (auto& g : m.groups)
-    for (int x : g.sensors)
-      if (x >= 0 && x < 64) used[static_cast<std::size_t>(x)] = true;
+  // "Every sensor" is all eight of a Khepera (reference.cpp): the brightest reading can lie
+  // on a sensor in no group, and then neither a light state nor no-light holds.
+  for (std::size_t x = 0; x < 8; ++x) used[x] = true;
   for (std::size_t i = 0; i < m.states.size(); ++i) {
     auto& st = m.states[i];
     if (st.kind == percept_kind::light || st.kind == percept_kind::no_light)
