@@ -138,6 +138,9 @@ int run_on_simulator(const run_options& o) {
     std::string shares;
     for (auto& [s, t] : r.situation_s) shares += fmt::format(" {} {:.0f}%", s, 100 * r.share(s));
     fmt::print("    time in situations:{}\n", shares);
+    if (r.near_cycles > 0)
+      fmt::print("    near another robot {} cycles, wheels still in {} of them; {} pause cycles\n",
+                 r.near_cycles, r.near_still_cycles, r.pause_cycles);
   }
   if (res.interrupted) return exit_failure;
   return res.success ? exit_ok : exit_failure;
