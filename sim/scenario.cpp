@@ -255,6 +255,8 @@ class reader {
         {"max_wheel_speed_mm_s", &physics_params::max_wheel_speed_mm_s, 1, 1e4},
         {"encoder_mm_per_pulse", &physics_params::encoder_mm_per_pulse, 1e-4, 100},
         {"speed_quantum_mm_s", &physics_params::speed_quantum_mm_s, 0, 1000},
+        {"wheel_speed_noise_relative", &physics_params::wheel_speed_noise_relative, 0, 1},
+        {"wheel_speed_noise_time_s", &physics_params::wheel_speed_noise_time_s, 0, 1e6},
         {"robot_restitution", &physics_params::robot_restitution, 0, 1},
         {"robot_friction", &physics_params::robot_friction, 0, 10},
         {"light_box_size_x_mm", &physics_params::light_box_size_x_mm, 5, 1e4},
@@ -351,8 +353,9 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   }
   if (auto* n = root.get("lamp")) {
     auto& t = table(*n, "lamp");
-    only(t, "lamp", {"x_mm", "y_mm"});
+    only(t, "lamp", {"x_mm", "y_mm", "power_w"});
     num(t, "lamp", "x_mm", s_.lamp.x_mm, -1e7, 1e7);
+    num(t, "lamp", "power_w", s_.lamp.power_w, 0.01, 1e5);
     num(t, "lamp", "y_mm", s_.lamp.y_mm, -1e7, 1e7);
   }
   if (auto* n = root.get("physics")) physics(table(*n, "physics"));

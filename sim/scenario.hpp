@@ -56,6 +56,15 @@ struct physics_params {
   double encoder_mm_per_pulse = 0.08;
   /// Speed commands are quantized to this step, mm/s (a Khepera's unit); 0 = not quantized.
   double speed_quantum_mm_s = 8;
+  /// Wheel speed error, relative sd (0.05 = 5%): each wheel's servo target is the command
+  /// times (1 + e), e an AR(1) drift per wheel drawn from the robot's seeded stream once a
+  /// control cycle (real Kheperas: a few % from slip, tyres and servo tolerance). It bends
+  /// straight lines and turns a little, so a wander does not retrace a periodic orbit.
+  /// 0 = ideal wheels (exactly the noise-free simulator).
+  double wheel_speed_noise_relative = 0.05;
+  /// Correlation time of that drift, s: e(t + dt) = a e(t) + sqrt(1 - a^2) sd N(0,1) with
+  /// a = exp(-dt / this). 2 s: about one straight leg of a wander. 0 = a fresh draw a cycle.
+  double wheel_speed_noise_time_s = 2;
   double robot_restitution = 0.0;
   double robot_friction = 0.3;     ///< body-to-body contact friction (robot vs box/wall/robot)
 
@@ -93,6 +102,9 @@ struct physics_params {
 /// Where the lamp stands (a point; the walls are low and do not hide it).
 struct lamp_spec {
   double x_mm = 1250, y_mm = 450;  ///< default: 150 mm past the right wall, centred
+  /// Lamp power, W. The light curve (physics.light_distance_mm) is khepera.md's table for a
+  /// 50 W lamp; another power scales its distances by sqrt(power_w / 50) (inverse square).
+  double power_w = 50;
 };
 
 /// The table: a rectangle with walls; the goal is the right wall (x = width_mm).

@@ -89,6 +89,8 @@ struct world::impl {
   std::vector<fired_event> fired;
   double radius_u = 0;    ///< robot radius, units
   double half_base_u = 0; ///< half the wheel base, units
+  /// Light curve distance scale: sqrt(lamp.power_w / 50), the curve being for 50 W.
+  double light_scale = 1;
 
   // Light occlusion: robots sorted by their bearing from the lamp, built once per cycle.
   struct bearing {
@@ -124,7 +126,8 @@ struct world::impl {
 class sim_robot final : public sbs::robot {
  public:
   sim_robot(world::impl& w, std::size_t index, std::string name, b2Body* body, std::uint64_t seed)
-      : w_(w), index_(index), name_(std::move(name)), body_(body), noise_(seed) {}
+      : w_(w), index_(index), name_(std::move(name)), body_(body), noise_(seed),
+        wheel_rng_(seed ^ 0x77686565'6c6e6f69ULL) {}
 
   sensor_frame read_sensors() override {
     if (cache_cycle_ != w_.cycle) {
@@ -150,7 +153,8 @@ class sim_robot final : public sbs::robot {
     const double omega = body_->GetAngularVelocity();
     const double vf = b2Dot(v, fwd), vlat = b2Dot(v, left);
     const double b = w_.half_base_u;
-    const double cmd_l = units::len(cmd_[0]), cmd_r = units::len(cmd_[1]);
+    const double cmd_l = units::len(cmd_[0] * (1 + wheel_err_[0]));
+    const double cmd_r = units::len(cmd_[1] * (1 + wheel_err_[1]));
     // A wheel servo that removes `response` of its velocity error per substep when free:
     // common mode through the mass, differential mode through the inertia, each wheel's
     // force then limited by traction. Tied to dt, so the explicit step stays stable.
@@ -183,6 +187,17 @@ class sim_robot final : public sbs::robot {
                                      static_cast<float>(fwd.y * (fl + fr) + left.y * flat)),
                               true);
     body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
+  }
+
+  /// Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
+  /// Its own stream, so sensor noise is the same with or without it; none drawn at 0.
+  void drift_wheels() {
+    const auto& p = w_.p;
+    if (p.wheel_speed_noise_relative <= 0) return;
+    const double a = p.wheel_speed_noise_time_s > 0
+                         ? std::exp(-p.control_cycle_s / p.wheel_speed_noise_time_s) : 0.0;
+    const double k = std::sqrt(1 - a * a) * p.wheel_speed_noise_relative;
+    for (auto& e : wheel_err_) e = std::clamp(a * e + k * wheel_rng_.normal(), -0.9, 0.9);
   }
 
   /// Encoders count the real travel of each wheel's contact point during the substep
@@ -242,6 +257,9 @@ class sim_robot final : public sbs::robot {
     mix(h, cmd_[0]);
     mix(h, cmd_[1]);
     mix(h, noise_.state_word());
+    mix(h, wheel_err_[0]);
+    mix(h, wheel_err_[1]);
+    mix(h, wheel_rng_.state_word());
   }
 
   const std::string& name() const { return name_; }
@@ -273,6 +291,8 @@ class sim_robot final : public sbs::robot {
   std::string name_;
   b2Body* body_;
   rng noise_;
+  rng wheel_rng_;                       ///< wheel speed drift only
+  std::array<double, 2> wheel_err_{0, 0};  ///< relative speed error of each wheel
   robot_state state_ = robot_state::active;
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped
@@ -464,7 +484,7 @@ void sim_robot::compute_frame() {
       }
       if (!occluded)
         light = light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading,
-                               units::mm(dist_u), cosang);
+                               units::mm(dist_u) / w_.light_scale, cosang);
     }
     light *= 1.0 + p.light_noise_relative * noise_.normal();
     frame_.light[s] = to_count(light);
@@ -655,6 +675,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   auto& m = *impl_;
   m.radius_u = units::len(m.p.robot_diameter_mm / 2);
   m.half_base_u = units::len(m.p.wheel_base_mm / 2);
+  m.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
   m.build_table();
   m.width_u = units::len(m.sc.arena.width_mm);
   m.height_u = units::len(m.sc.arena.height_mm);
@@ -705,6 +726,7 @@ void world::step() {
   }
   const double dt = m.p.control_cycle_s / n;
   box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
+  for (auto& r : m.robots) r->drift_wheels();
   for (int k = 0; k < n; ++k) {
     for (auto& r : m.robots) r->apply_drive(dt);
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);

@@ -58,7 +58,10 @@ TEST_CASE("a robot driving into a heavy box stalls and its encoders stop (AS-2)"
 }
 
 TEST_CASE("the encoders count the real wheel travel in free space") {
-  world w(parse_scenario("[[robots]]\nx_mm = 200\ny_mm = 450\nheading_deg = 0\n", "t.toml"), 1);
+  // Ideal wheels: with speed noise the two wheels differ and the path bends, so a wheel's
+  // travel is no longer the body's x travel (the encoders still count it; noise is tested in
+  // sim_wheel_light_test.cpp).
+  world w(parse_scenario("[physics]\nwheel_speed_noise_relative = 0\n[[robots]]\nx_mm = 200\ny_mm = 450\nheading_deg = 0\n", "t.toml"), 1);
   drive(w, 1);
   auto e0 = w.robot(0).read_sensors().encoders;
   const double x0 = w.robot_pose(0).x_mm;
