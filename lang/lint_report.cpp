@@ -1,20 +1,10 @@
 #include "lint_report.hpp"
 
+#include "diagnostic_printer.hpp"
+
 #include <fmt/format.h>
 
 namespace sbs {
-
-namespace {
-const char* severity_name(severity s) {
-  switch (s) {
-    case severity::error: return "error";
-    case severity::warning: return "warning";
-    case severity::note: return "note";
-  }
-  return "error";
-}
-
-}  // namespace
 
 nlohmann::json count_json(lint_bdd::count_t n) {
   if (n <= static_cast<lint_bdd::count_t>(UINT64_MAX)) return static_cast<std::uint64_t>(n);
