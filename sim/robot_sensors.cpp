@@ -1,0 +1,186 @@
+// What a simulated Khepera senses: one broad-phase query per read, then analytic rays against
+// the nearby walls, boxes and robots (sim/proximity_sensor.hpp), and the lamp through
+// everything but robots (sim/light_sensor.hpp).
+#include "sim/world_impl.hpp"
+
+namespace sbs::sim {
+
+namespace {
+
+/// Distance along a ray (origin o, unit direction d) to a disc; -1 if missed within max.
+inline double ray_disc(b2Vec2 o, b2Vec2 d, b2Vec2 c, double r, double max) {
+  const double fx = c.x - o.x, fy = c.y - o.y;
+  const double tc = fx * d.x + fy * d.y;
+  const double dist2 = fx * fx + fy * fy - tc * tc;
+  if (dist2 > r * r || tc < -r) return -1;
+  const double t = tc - std::sqrt(r * r - dist2);
+  if (t > max) return -1;
+  return t < 0 ? 0 : t;
+}
+
+/// Distance along a ray to an oriented rectangle (centre c, rotation q, half sizes hx, hy).
+inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2Vec2 hi, double max) {
+  const b2Vec2 ol = b2MulT(xf, o);
+  const b2Vec2 dl = b2MulT(xf.q, d);
+  double t0 = 0, t1 = max;
+  const double oc[2] = {ol.x, ol.y}, dc[2] = {dl.x, dl.y}, lc[2] = {lo.x, lo.y}, hc[2] = {hi.x, hi.y};
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(dc[k]) < 1e-12) {
+      if (oc[k] < lc[k] || oc[k] > hc[k]) return -1;
+      continue;
+    }
+    double ta = (lc[k] - oc[k]) / dc[k], tb = (hc[k] - oc[k]) / dc[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return -1;
+  }
+  return t0;
+}
+
+}  // namespace
+
+void sim_robot::gather_near(double reach) const {
+  near_.clear();
+  near_query q;
+  q.out = &w_.fixtures_scratch;
+  q.self = body_;
+  w_.fixtures_scratch.clear();
+  const b2Vec2 c = body_->GetPosition();
+  const float rf = static_cast<float>(reach);
+  b2AABB box;
+  box.lowerBound = c - b2Vec2(rf, rf);
+  box.upperBound = c + b2Vec2(rf, rf);
+  w_.w.QueryAABB(&q, box);
+  walls_near_ = 0;
+  for (b2Fixture* f : w_.fixtures_scratch) {
+    if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
+    near_body n;
+    const b2Shape* s = f->GetShape();
+    n.xf = f->GetBody()->GetTransform();
+    if (s->GetType() == b2Shape::e_circle) {
+      n.disc = true;
+      n.r = static_cast<const b2CircleShape*>(s)->m_radius;
+    } else {
+      const auto* poly = static_cast<const b2PolygonShape*>(s);
+      n.lo = n.hi = poly->m_vertices[0];
+      for (int i = 1; i < poly->m_count; ++i) {
+        n.lo = b2Min(n.lo, poly->m_vertices[i]);
+        n.hi = b2Max(n.hi, poly->m_vertices[i]);
+      }
+      // A bounding disc, to skip the slab test for rays that pass far from the box.
+      n.r = 0.5 * (n.hi - n.lo).Length();
+      n.centre = b2Mul(n.xf, 0.5 * (n.lo + n.hi));
+    }
+    near_.push_back(n);
+  }
+  // Which of the table's inner faces are within reach (bit 0 left, 1 right, 2 bottom, 3 top).
+  if (c.x - rf < 0) walls_near_ |= 1;
+  if (c.x + rf > w_.width_u) walls_near_ |= 2;
+  if (c.y - rf < 0) walls_near_ |= 4;
+  if (c.y + rf > w_.height_u) walls_near_ |= 8;
+}
+
+void sim_robot::compute_frame() {
+  const auto& p = w_.p;
+  frame_.time_s = w_.time_s();
+  frame_.encoders = {wrap(travel_[0]), wrap(travel_[1])};
+  if (!body_) {  // removed: nothing to sense
+    frame_.proximity.fill(0);
+    frame_.light.fill(static_cast<int>(std::lround(p.light_dark_reading)));
+    return;
+  }
+  const b2Transform xf = body_->GetTransform();
+  const double range_mm = p.proximity_distance_mm.back();
+  // Rays start this far inside the body so an object touching the sensor is still hit.
+  constexpr double back_mm = 6;
+  const double max_u = units::len(range_mm + back_mm);
+  gather_near(w_.radius_u + max_u);
+  const double back_u = units::len(back_mm);
+
+  w_.build_bearings();
+  const b2Vec2 lamp = w_.lamp_u;
+  const b2Vec2 c = xf.p;
+  const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
+  const double my_rho = (c - lamp).Length();
+  // Occluder candidates: robots nearer the lamp whose bearing is close to ours.
+  double window = pi;
+  if (w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
+    window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
+             std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
+  auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), my_phi - window,
+                             [](const world::impl::bearing& b, double v) { return b.phi < v; });
+  auto hi = std::upper_bound(lo, w_.bearings.end(), my_phi + window,
+                             [](double v, const world::impl::bearing& b) { return v < b.phi; });
+  const double r2 = w_.radius_u * w_.radius_u;
+
+  for (std::size_t s = 0; s < 8; ++s) {
+    const auto& m = w_.mounts[s];
+    const b2Vec2 pos = b2Mul(xf, m.pos);
+    // Proximity: the best of three rays; a ray's hit counts at its distance along the axis.
+    double nearest = 1e301;
+    if (!near_.empty() || walls_near_) {
+      for (int k = 0; k < 3; ++k) {
+        const b2Vec2 dir = b2Mul(xf.q, m.ray[k]);
+        const b2Vec2 origin = pos - static_cast<float>(back_u) * dir;
+        double t = -1;
+        for (const auto& n : near_) {
+          double tk;
+          if (n.disc)
+            tk = ray_disc(origin, dir, n.xf.p, n.r, max_u);
+          else
+            tk = ray_disc(origin, dir, n.centre, n.r, max_u) < 0 ? -1
+                                                              : ray_rect(origin, dir, n.xf, n.lo, n.hi, max_u);
+          if (tk >= 0 && (t < 0 || tk < t)) t = tk;
+        }
+        if (walls_near_) {
+          // The inner faces of the walls: x = 0, x = W, y = 0, y = H.
+          double tw = -1;
+          if ((walls_near_ & 1) && dir.x < 0) tw = std::max(0.0, -static_cast<double>(origin.x) / dir.x);
+          if ((walls_near_ & 2) && dir.x > 0) tw = std::max(0.0, (w_.width_u - origin.x) / dir.x);
+          if ((walls_near_ & 4) && dir.y < 0) {
+            const double ty = std::max(0.0, -static_cast<double>(origin.y) / dir.y);
+            tw = tw < 0 ? ty : std::min(tw, ty);
+          }
+          if ((walls_near_ & 8) && dir.y > 0) {
+            const double ty = std::max(0.0, (w_.height_u - origin.y) / dir.y);
+            tw = tw < 0 ? ty : std::min(tw, ty);
+          }
+          if (tw >= 0 && tw <= max_u && (t < 0 || tw < t)) t = tw;
+        }
+        if (t < 0) continue;
+        const double along = std::max(0.0, units::mm(t) - back_mm) * m.ray_cos[k];
+        nearest = std::min(nearest, along);
+      }
+    }
+    // The response falls with distance, so the best ray is the nearest hit.
+    const double best =
+        nearest < 1e300 ? proximity_response(p.proximity_distance_mm, p.proximity_reading, nearest) : 0.0;
+    frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal());
+
+    // Light: cosine law toward the lamp, dark if a robot stands in between.
+    const b2Vec2 axis = b2Mul(xf.q, m.axis);
+    const b2Vec2 d = lamp - pos;
+    const double dd = b2Dot(d, d);
+    const double dist_u = std::sqrt(dd);
+    const double cosang = b2Dot(axis, d) / std::max(dist_u, 1e-9);
+    double light = p.light_dark_reading;
+    if (cosang > 0) {
+      bool occluded = false;
+      for (auto it = lo; it != hi && !occluded; ++it) {
+        if (it->index == index_ || it->rho > my_rho + w_.radius_u) continue;
+        // Segment pos -> lamp against the other robot's disc.
+        const double fx = it->c.x - pos.x, fy = it->c.y - pos.y;
+        const double t = std::clamp((fx * d.x + fy * d.y) / dd, 0.0, 1.0);
+        const double ex = fx - t * d.x, ey = fy - t * d.y;
+        occluded = ex * ex + ey * ey < r2;
+      }
+      if (!occluded)
+        light = light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading,
+                               units::mm(dist_u) / w_.light_scale, cosang);
+    }
+    light *= 1.0 + p.light_noise_relative * noise_.normal();
+    frame_.light[s] = to_count(light);
+  }
+}
+}  // namespace sbs::sim
