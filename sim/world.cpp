@@ -242,9 +242,9 @@ void world::step() {
   box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
   for (int k = 0; k < n; ++k) {
-    for (auto& r : m.robots) r->apply_drive(dt);
+    for (auto& r : m.robots) r->apply_drive(dt), r->mark_substep();
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
-    for (auto& r : m.robots) r->count_encoders(dt);
+    for (auto& r : m.robots) r->hold_lateral(dt), r->count_encoders(dt);
   }
   ++m.cycle;
 }

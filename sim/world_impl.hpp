@@ -194,6 +194,54 @@ class sim_robot final : public sbs::robot {
     body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
   }
 
+  /// Before b2World::Step: where the body stands, to measure the substep's sideways slide.
+  void mark_substep() {
+    if (!body_) return;
+    mark_pos_ = body_->GetPosition();
+    mark_left_ = body_->GetWorldVector(b2Vec2(0, 1));
+  }
+
+  /// After b2World::Step: no sideways slip (AS-2). The contact solver resolves a robot
+  /// pressed into a wall at a slant by sliding it along the wall, sideways to its wheels; the
+  /// lateral force of apply_drive, applied before the step, cannot see that within a 50 ms
+  /// substep, so the robot would skid along the wall with its wheels turning. Real wheels
+  /// grip: the sideways part of the substep's motion is taken back (position and velocity),
+  /// except where taking it back would press into what the robot touches, and only as much
+  /// as the wheels' lateral friction can stop in one substep.
+  void hold_lateral(double dt) {
+    if (!body_) return;
+    const b2Vec2 pos = body_->GetPosition();
+    const b2Vec2 d = pos - mark_pos_;
+    const float lat = b2Dot(d, mark_left_);  // world units
+    if (std::abs(lat) < 1e-4f) return;
+    const b2Vec2 fwd(mark_left_.y, -mark_left_.x);
+    const double dv_max = w_.p.wheel_lateral_friction * w_.p.gravity_m_s2 * 100.0 * dt;  // units/s
+    const double v_lat = std::abs(lat) / dt;
+    const float held = static_cast<float>(v_lat > dv_max ? dv_max / v_lat : 1.0);
+    // Along the heading as far as the solver moved it, but no further into anything touched
+    // than the solver left it: each touching normal n bounds s * (fwd . n) >= d . n.
+    float s = b2Dot(d, fwd), lo = -b2_maxFloat, hi = b2_maxFloat;
+    for (b2ContactEdge* ce = body_->GetContactList(); ce; ce = ce->next) {
+      b2Contact* c = ce->contact;
+      if (!c->IsTouching()) continue;
+      b2WorldManifold wm;
+      c->GetWorldManifold(&wm);
+      // wm.normal points from fixture A to fixture B: make it point away from the other body.
+      const b2Vec2 n = c->GetFixtureA()->GetBody() == body_ ? -wm.normal : wm.normal;
+      const float fn = b2Dot(fwd, n), dn = b2Dot(d, n);
+      if (fn < -1e-3f) hi = std::min(hi, dn / fn);
+      else if (fn > 1e-3f) lo = std::max(lo, dn / fn);
+    }
+    if (lo > hi) return;  // wedged both ways: leave the solver's answer
+    // Never further than the solver moved the body: a grazing normal would allow any s.
+    const float reach = d.Length();
+    s = std::clamp(std::clamp(s, lo, hi), -reach, reach);
+    body_->SetTransform(mark_pos_ + s * fwd + ((1 - held) * lat) * mark_left_, body_->GetAngle());
+    // The velocity to match, so that the encoders (count_encoders) see what the wheels did.
+    const b2Vec2 v = body_->GetLinearVelocity();
+    body_->SetLinearVelocity(static_cast<float>(s / dt) * fwd + ((1 - held) * b2Dot(v, mark_left_)) * mark_left_);
+  }
+
   /// Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
   /// Its own stream, so sensor noise is the same with or without it; none drawn at 0.
   void drift_wheels() {
@@ -298,6 +346,7 @@ class sim_robot final : public sbs::robot {
   rng noise_;
   rng wheel_rng_;                       ///< wheel speed drift only
   std::array<double, 2> wheel_err_{0, 0};  ///< relative speed error of each wheel
+  b2Vec2 mark_pos_{0, 0}, mark_left_{0, 1};  ///< body position and left axis at substep start
   robot_state state_ = robot_state::active;
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped

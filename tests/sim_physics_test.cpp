@@ -109,6 +109,29 @@ TEST_CASE("a robot driving into a wall stops, its encoders too") {
   CHECK(w.robot(0).read_sensors().proximity[2] > 900);
 }
 
+TEST_CASE("a robot pressed into a wall at a slant stalls: it does not skid along it (AS-2)") {
+  // 45 deg into the bottom wall, 60 mm/s on both wheels: without the wheels' grip the contact
+  // slid it along the wall at ~80 mm/s with its wheels turning, and the recognizer took the
+  // wall for a pushable box.
+  for (double heading : {-45.0, -135.0, -20.0}) {
+    CAPTURE(heading);
+    world w(parse_scenario("[[robots]]\nx_mm = 550\ny_mm = 80\nheading_deg = " + std::to_string(heading) + "\n",
+                           "t.toml"),
+            1);
+    drive(w, 3, 60);
+    const auto before = w.robot_pose(0);
+    const auto a = w.robot(0).read_sensors().encoders;
+    drive(w, 2, 60);
+    const auto after = w.robot(0).read_sensors().encoders;
+    const auto p = w.robot_pose(0);
+    CHECK(p.y_mm == doctest::Approx(27.5).epsilon(0.05));
+    CHECK(std::abs(p.x_mm - before.x_mm) < 5);                // not along the wall
+    // The wheels do not both advance (a shallow one may turn square to the wall, its wheels
+    // counting opposite ways): under 30 pulses (2.4 mm) of common travel in 2 s.
+    CHECK(std::abs((after[0] - a[0]) + (after[1] - a[1])) / 2 < 30);
+  }
+}
+
 TEST_CASE("no body leaves the table in an hour of random driving") {
   // 4 robots, a light and a heavy box, random poses; each robot picks a random command every
   // 2 s, sometimes at full speed (1016 mm/s) straight into whatever is in front.
@@ -131,8 +154,11 @@ TEST_CASE("no body leaves the table in an hour of random driving") {
     }
     w.step();
     // Contacts are discrete: a body may sink a little into a wall before it is pushed back
-    // (about the travel of one substep, physics.max_substep_travel_mm); never through.
-    const double sink = s.physics.max_substep_travel_mm + 1, lo = 27.5 - sink;
+    // (about the travel of one substep, physics.max_substep_travel_mm); never through. The
+    // wheels' grip (no sideways slip) lets a wall push a robot out only along its heading,
+    // so one backing into a wall at a slant while turning sinks a little deeper (measured:
+    // 7.9 mm at 100 mm/s, against 6.5 mm without the grip).
+    const double sink = s.physics.max_substep_travel_mm + 3, lo = 27.5 - sink;
     for (std::size_t i = 0; i < w.robot_count(); ++i) {
       auto p = w.robot_pose(i);
       if (p.x_mm < lo || p.x_mm > 1100 - lo || p.y_mm < lo || p.y_mm > 900 - lo) ++outside;
