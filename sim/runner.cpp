@@ -2,11 +2,14 @@
 
 #include <cmath>
 
+#include "sim/rng.hpp"
+
 namespace sbs::sim {
 namespace {
 
 struct robot_slot {
   std::unique_ptr<controller> ctl;
+  double start_s = 0;  ///< switched on at (placement.start_spread_s)
   std::string last_situation_name;
   std::vector<long> fired;  ///< per behavior index of the present rules; back() = default
 };
@@ -34,10 +37,14 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   // Centre to centre distance at which another robot is within the IR's ~50 mm reach.
   const double near_mm = scen.physics.robot_diameter_mm + 50;
   std::vector<robot_slot> slots;
+  // Switch-on times: their own stream, so the world's draws are the same with or without.
+  rng start_rng(seed ^ 0x73746172'74757073ULL);
   auto grow = [&] {
     while (slots.size() < w.robot_count()) {
       robot_slot s;
       s.ctl = std::make_unique<controller>(rules);
+      s.start_s = w.time_s() + (scen.placement.start_spread_s > 0
+                                    ? start_rng.uniform(0, scen.placement.start_spread_s) : 0.0);
       s.fired.assign(rules->model.behaviors.size() + 1, 0);
       slots.push_back(std::move(s));
       robot_summary sum;
@@ -68,6 +75,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
     for (size_t i = 0; i < slots.size(); ++i) {
       if (w.state(i) != robot_state::active) continue;
       auto& s = slots[i];
+      if (w.time_s() < s.start_s - 1e-9) continue;  // not switched on yet: stands still
       auto& sum = res.robots[i];
       pose where = w.robot_pose(i);
       auto rec = run_cycle(w.robot(i), *s.ctl);

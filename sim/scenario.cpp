@@ -361,11 +361,13 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   if (auto* n = root.get("physics")) physics(table(*n, "physics"));
   if (auto* n = root.get("placement")) {
     auto& t = table(*n, "placement");
-    only(t, "placement", {"clearance_mm", "wall_clearance_mm", "box_goal_clearance_mm", "max_attempts"});
+    only(t, "placement", {"clearance_mm", "wall_clearance_mm", "box_goal_clearance_mm", "max_attempts",
+                          "start_spread_s"});
     num(t, "placement", "clearance_mm", s_.placement.clearance_mm, 0, 1e5);
     num(t, "placement", "wall_clearance_mm", s_.placement.wall_clearance_mm, 0, 1e5);
     num(t, "placement", "box_goal_clearance_mm", s_.placement.box_goal_clearance_mm, 0, 1e6);
     integer(t, "placement", "max_attempts", s_.placement.max_attempts, 1, 100000000);
+    num(t, "placement", "start_spread_s", s_.placement.start_spread_s, 0, 1e6);
   }
   if (auto* n = root.get("robots")) robots(*n);
   if (auto* n = root.get("boxes")) boxes(*n);

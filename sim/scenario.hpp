@@ -148,6 +148,11 @@ struct placement_spec {
   /// Boxes are not placed closer than this to the goal wall (so a run is not won at t=0).
   double box_goal_clearance_mm = 150;
   int max_attempts = 10000;       ///< then the load fails with a message
+  /// Robots are switched on one after another: each robot's controller starts at a time
+  /// drawn uniformly from [0, this], s (seeded with the run); until then it stands still.
+  /// Real robots are never started in the same 100 ms, and robots started together would
+  /// keep their recognizer pauses in step, so that none ever sees another move. 0 = all at 0.
+  double start_spread_s = 0;
 };
 
 /// A whole scenario file.

@@ -3,6 +3,7 @@
 // Also: the same seed gives the same run; hot reload through run_scenario's hook.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -45,6 +46,37 @@ TEST_CASE("S1 from a fixed start: S4 -> S1, the box reaches the goal") {
   sim::write_trajectory_svg(svg, scen, r);
   CHECK(svg.str().find("<svg") == 0);
   CHECK(svg.str().find("robot in S1") != std::string::npos);
+}
+
+TEST_CASE("robots switched on one after another (placement.start_spread_s)") {
+  auto rules = paper_rules();
+  auto scen = sim::parse_scenario("[placement]\nstart_spread_s = 20\n[[robots]]\ncount = 4\n", "t.toml");
+  sim::run_options o;
+  o.time_limit_s = 25;
+  o.keep_paths = true;
+  std::vector<double> first_cycle(4, -1);
+  o.on_cycle = [&](const sim::cycle_view& v) {
+    if (first_cycle[v.robot] < 0) first_cycle[v.robot] = v.record.time_s;
+  };
+  auto r = sim::run_scenario(rules, scen, 3, o);
+  std::sort(first_cycle.begin(), first_cycle.end());
+  CHECK(first_cycle.front() >= 0);
+  CHECK(first_cycle.back() <= 20);
+  CHECK(first_cycle.back() - first_cycle.front() > 1);  // 4 draws in [0, 20] s
+  // Until its start a robot stands where it was placed.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& path = r.robot_paths[i];
+    REQUIRE(!path.empty());
+    CHECK(r.robots[i].active_s <= 25 - path.front().time_s + 1e-6);
+  }
+  // The same seed, the same start times.
+  std::vector<double> again(4, -1);
+  o.on_cycle = [&](const sim::cycle_view& v) {
+    if (again[v.robot] < 0) again[v.robot] = v.record.time_s;
+  };
+  sim::run_scenario(rules, scen, 3, o);
+  std::sort(again.begin(), again.end());
+  CHECK(again == first_cycle);
 }
 
 TEST_CASE("same seed, same run; another seed, another run") {

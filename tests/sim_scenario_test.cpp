@@ -82,6 +82,8 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
   CHECK(error_of("[arena]\nwidth_mm = \"wide\"\n") == "bad.toml:2:12: key 'arena.width_mm': expected a number, found a string");
   CHECK(error_of("[[robots]]\n[[robots]]\nx_mm = 100\nheadin_deg = 3\n") ==
         "bad.toml:4:14: key 'robots[1].headin_deg': unknown key");
+  CHECK(error_of("[placement]\nstart_spread_s = -1\n") ==
+        "bad.toml:2:18: key 'placement.start_spread_s': -1 is out of range [0, 1000000]");
   CHECK(error_of("[physics]\nsubsteps = 0\n") == "bad.toml:2:12: key 'physics.substeps': 0 is out of range [1, 1000]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
