@@ -171,7 +171,9 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
   run_options o;
   o.stop_at_success = false;
   o.on_cycle = [&](const cycle_view& v) {
-    if (v.record.time_s + 1e-9 < t.change_s) return;
+    // Events at change_s fire in the step that follows the cycles read at change_s: a robot
+    // removed by them still runs that cycle. Only cycles after it count.
+    if (v.record.time_s <= t.change_s + 1e-9) return;
     if (v.robot >= present.size()) {
       present.resize(v.robot + 1, 0);
       when.resize(v.robot + 1, -1);
@@ -185,8 +187,8 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
     if (when[v.robot] < 0 && v.record.situation == target && target >= 0)
       when[v.robot] = v.record.time_s - t.change_s;
   };
-  // A robot removed at the change runs no cycle after it: only cycles at or after the change
-  // mark robots present. Stop one cycle after everyone present recognized `to`.
+  // A robot removed at the change runs no cycle after it: only cycles after the change mark
+  // robots present. Stop one cycle after everyone present recognized `to`.
   o.after_step = [&](double now) {
     if (last_cycle_s < t.change_s || now < t.change_s + 2 * scen.physics.control_cycle_s)
       return true;

@@ -75,3 +75,14 @@ TEST_CASE("a change run reports every robot present after the change") {
   for (const auto& [name, s] : t.robot_seconds) CHECK(s <= 18 + 1e-9);
   CHECK(t.recognized == (t.seconds >= 0));
 }
+
+TEST_CASE("a change run does not wait for robots the change removed") {
+  auto rules = paper_rules();
+  auto scen = load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s3-to-s1.toml");
+  for (auto& e : scen.events) e.time_s = 2;
+  scen.time_limit_s = 20;
+  auto t = run_transition(*rules, scen, "S3", "S1", 5);
+  // r2..r4 ran their last cycle at the change itself (the events fire in the step after it).
+  CHECK(t.robot_seconds.size() == 1);
+  CHECK(t.robot_seconds.count("r1") == 1);
+}
