@@ -4,7 +4,9 @@
 // drift toward the light), so sensors, servos and contacts all cost what they cost in a run.
 // Prints the median of several runs and the split physics / sensors.
 //
-//   bench_sim_bench [--seconds S] [--repeats N] [SCENARIO.toml ...]
+//   bench_sim_bench [--seconds S] [--repeats N] [--hashes] [SCENARIO.toml ...]
+// --hashes also prints each seed's final world::state_hash(), to check that a change kept the
+// trajectories bit for bit.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -25,6 +27,7 @@ struct figures {
   double ratio;         ///< simulated s / wall s
   double cpu_ratio;     ///< simulated s / CPU s of this process (what an idle core would give)
   double sensor_share;  ///< share of wall time in read_sensors
+  std::uint64_t hash;   ///< world::state_hash() at the end (same build, same seed: same hash)
 };
 
 double cpu_now() {
@@ -61,7 +64,7 @@ figures run(const scenario& s, double seconds, std::uint64_t seed) {
   const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
   const double cpu = cpu_now() - c0;
   if (sink == 42) fmt::print("");  // keep the reads
-  return {w.time_s() / wall, w.time_s() / cpu, sensor_s / wall};
+  return {w.time_s() / wall, w.time_s() / cpu, sensor_s / wall, w.state_hash()};
 }
 
 }  // namespace
@@ -69,6 +72,7 @@ figures run(const scenario& s, double seconds, std::uint64_t seed) {
 int main(int argc, char** argv) {
   double seconds = 0;
   int repeats = 5;
+  bool hashes = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -76,6 +80,8 @@ int main(int argc, char** argv) {
       seconds = std::atof(argv[++i]);
     else if (a == "--repeats" && i + 1 < argc)
       repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--hashes")
+      hashes = true;
     else
       files.push_back(a);
   }
@@ -99,6 +105,8 @@ int main(int argc, char** argv) {
     const double secs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 60 : 3600);
     std::vector<figures> fs;
     for (int r = 0; r < repeats; ++r) fs.push_back(run(s, secs, 1 + static_cast<std::uint64_t>(r)));
+    if (hashes)  // in seed order: compare builds to see whether trajectories changed
+      for (int r = 0; r < repeats; ++r) fmt::print("{} seed {} hash {:016x}\n", s.name, r + 1, fs[static_cast<std::size_t>(r)].hash);
     std::sort(fs.begin(), fs.end(), [](auto& a, auto& b) { return a.ratio < b.ratio; });
     const auto& med = fs[fs.size() / 2];
     std::vector<double> cpu;

@@ -1,28 +1,41 @@
 // See sim/box2d_clock.hpp. This object is part of the link whenever world.cpp is (world.cpp
-// uses box2d_clock_mute), so the executable's gettimeofday() is the one libbox2d.so binds to.
+// uses box2d_clock_mute), so the executable's b2Timer members are the ones libbox2d.so binds
+// to: Box2D 2.4.1 calls them through its PLT (b2World::Step, b2World::Solve, b2Island::Solve),
+// so a definition in the executable interposes the library's.
 #include "sim/box2d_clock.hpp"
 
+#include <box2d/b2_timer.h>
 #include <sys/time.h>
-#include <time.h>
 
 namespace sbs::sim {
 namespace {
-thread_local int mute_depth = 0;
+thread_local int mute_depth = 0;  // experiments step worlds on several threads
 }
 box2d_clock_mute::box2d_clock_mute() { ++mute_depth; }
 box2d_clock_mute::~box2d_clock_mute() { --mute_depth; }
 bool box2d_clock_muted() { return mute_depth > 0; }
 }  // namespace sbs::sim
 
-extern "C" int gettimeofday(struct timeval* __restrict tv, void* __restrict /*tz*/) noexcept {
+// Box2D's own Linux timer (b2_timer.cpp, 2.4.1), with the clock read skipped while muted.
+b2Timer::b2Timer() { Reset(); }
+
+void b2Timer::Reset() {
   if (sbs::sim::box2d_clock_muted()) {
-    tv->tv_sec = 0;
-    tv->tv_usec = 0;
-    return 0;
+    m_start_sec = 0;
+    m_start_usec = 0;
+    return;
   }
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  tv->tv_sec = ts.tv_sec;
-  tv->tv_usec = static_cast<suseconds_t>(ts.tv_nsec / 1000);
-  return 0;
+  timeval t;
+  gettimeofday(&t, nullptr);
+  m_start_sec = static_cast<unsigned long long>(t.tv_sec);
+  m_start_usec = static_cast<unsigned long long>(t.tv_usec);
+}
+
+float b2Timer::GetMilliseconds() const {
+  if (sbs::sim::box2d_clock_muted()) return 0.0f;
+  timeval t;
+  gettimeofday(&t, nullptr);
+  const double sec = static_cast<double>(t.tv_sec) - static_cast<double>(m_start_sec);
+  const double usec = static_cast<double>(t.tv_usec) - static_cast<double>(m_start_usec);
+  return static_cast<float>(1000.0 * sec + 0.001 * usec);
 }
