@@ -113,6 +113,11 @@ void sim_robot::compute_frame() {
   auto hi = std::upper_bound(lo, w_.bearings.end(), my_phi + window,
                              [](double v, const world::impl::bearing& b) { return v < b.phi; });
   const double r2 = w_.radius_u * w_.radius_u;
+  // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
+  auto& occluders = w_.occluders_scratch;
+  occluders.clear();
+  for (auto it = lo; it != hi; ++it)
+    if (it->index != index_ && !(it->rho > my_rho + w_.radius_u)) occluders.push_back(it->c);
 
   for (std::size_t s = 0; s < 8; ++s) {
     const auto& m = w_.mounts[s];
@@ -154,8 +159,7 @@ void sim_robot::compute_frame() {
       }
     }
     // The response falls with distance, so the best ray is the nearest hit.
-    const double best =
-        nearest < 1e300 ? proximity_response(p.proximity_distance_mm, p.proximity_reading, nearest) : 0.0;
+    const double best = nearest < 1e300 ? w_.proximity_curve(nearest) : 0.0;  // proximity_response
     frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal());
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
@@ -167,17 +171,18 @@ void sim_robot::compute_frame() {
     double light = p.light_dark_reading;
     if (cosang > 0) {
       bool occluded = false;
-      for (auto it = lo; it != hi && !occluded; ++it) {
-        if (it->index == index_ || it->rho > my_rho + w_.radius_u) continue;
+      for (std::size_t o = 0; o < occluders.size() && !occluded; ++o) {
         // Segment pos -> lamp against the other robot's disc.
-        const double fx = it->c.x - pos.x, fy = it->c.y - pos.y;
+        const double fx = occluders[o].x - pos.x, fy = occluders[o].y - pos.y;
         const double t = std::clamp((fx * d.x + fy * d.y) / dd, 0.0, 1.0);
         const double ex = fx - t * d.x, ey = fy - t * d.y;
         occluded = ex * ex + ey * ey < r2;
       }
-      if (!occluded)
-        light = light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading,
-                               units::mm(dist_u) / w_.light_scale, cosang);
+      // light_response (sim/sensor_curves.cpp), with the curve's bucket index.
+      if (!occluded && cosang > 1e-9) {
+        const double d_eq = (units::mm(dist_u) / w_.light_scale) / std::sqrt(std::min(1.0, cosang));
+        light = std::min(p.light_dark_reading, w_.light_curve(d_eq));
+      }
     }
     light *= 1.0 + p.light_noise_relative * noise_.normal();
     frame_.light[s] = to_count(light);

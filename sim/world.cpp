@@ -207,6 +207,8 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
       mt.ray_cos[j] = std::cos((j - 1) * half);
     }
   }
+  m.proximity_curve.build(m.p.proximity_distance_mm, m.p.proximity_reading, 0.0);
+  m.light_curve.build(m.p.light_distance_mm, m.p.light_reading, m.p.light_dark_reading);
   // Random poses keep clear of the fixed ones, whatever the file order.
   auto reserve = [&](const auto& spec, double half) {
     if (spec.x_mm && spec.y_mm) m.reserved.push_back({*spec.x_mm, *spec.y_mm, half});

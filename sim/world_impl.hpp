@@ -50,12 +50,54 @@ struct near_query final : b2QueryCallback {
   }
 };
 
-/// A reading rounded to the nearest count and clamped to 0..1023.
+/// A reading rounded to the nearest count and clamped to 0..1023 (NaN: 0). Branch-free: the
+/// noise makes the clamps unpredictable.
 inline int to_count(double v) {
-  if (!(v > 0)) return 0;
-  if (v >= 1023) return 1023;
+  v = v > 0 ? v : 0.0;
+  v = v < 1023 ? v : 1023.0;
   return static_cast<int>(v + 0.5);
 }
+
+/// A response curve with a bucket index over its segments: the same points and the same
+/// arithmetic as interpolate_curve (sim/sensor_curves.cpp), so the same value bit for bit,
+/// without the binary search (two readings per sensor per cycle).
+struct fast_curve {
+  std::vector<double> xs, ys;
+  double past_end = 0;
+  double x0 = 0, inv_w = 0;
+  /// Per bucket: a segment index i >= 1 with xs[i-1] <= every x that falls in the bucket.
+  std::vector<std::uint8_t> start;
+
+  void build(const std::vector<double>& x, const std::vector<double>& y, double past) {
+    xs = x;
+    ys = y;
+    past_end = past;
+    start.clear();
+    if (xs.size() < 2 || xs.size() > 255 || !(xs.back() > xs.front())) return;  // the slow path
+    constexpr int buckets = 128;
+    x0 = xs.front();
+    const double w = (xs.back() - x0) / buckets;
+    inv_w = 1 / w;
+    for (int b = 0; b < buckets; ++b) {
+      const double edge = x0 + b * w - 1e-6 * w;  // below any x the bucket can receive
+      std::size_t i = 1;
+      while (i + 1 < xs.size() && xs[i] <= edge) ++i;
+      start.push_back(static_cast<std::uint8_t>(i));
+    }
+  }
+
+  double operator()(double x) const {
+    if (start.empty()) return interpolate_curve(xs, ys, x, past_end);
+    if (x <= xs.front()) return ys.front();
+    if (!(x < xs.back())) return x == xs.back() ? ys.back() : past_end;
+    std::size_t b = static_cast<std::size_t>((x - x0) * inv_w);
+    if (b >= start.size()) b = start.size() - 1;
+    std::size_t i = start[b];
+    while (xs[i] <= x) ++i;
+    const double t = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+    return ys[i - 1] + t * (ys[i] - ys[i - 1]);
+  }
+};
 
 /// A sensor's mount in the robot frame, Box2D units, with its three ray directions.
 struct mount {
@@ -108,6 +150,8 @@ struct world::impl {
   b2Vec2 lamp_u;                        ///< lamp position, units
   double width_u = 0, height_u = 0;     ///< the table, units
   std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
+  std::vector<b2Vec2> occluders_scratch;     ///< reused: one robot's light occluder candidates
+  fast_curve proximity_curve, light_curve;   ///< physics.proximity_* / light_* points
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
   double rho_min = 0;
