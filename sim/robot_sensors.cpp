@@ -3,6 +3,8 @@
 // everything but robots (sim/light_sensor.hpp).
 #include "sim/world_impl.hpp"
 
+#include <limits>
+
 namespace sbs::sim {
 
 namespace {
@@ -108,16 +110,29 @@ void sim_robot::compute_frame() {
   if (w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
     window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
              std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
-  auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), my_phi - window,
-                             [](const world::impl::bearing& b, double v) { return b.phi < v; });
-  auto hi = std::upper_bound(lo, w_.bearings.end(), my_phi + window,
-                             [](double v, const world::impl::bearing& b) { return v < b.phi; });
   const double r2 = w_.radius_u * w_.radius_u;
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
   auto& occluders = w_.occluders_scratch;
   occluders.clear();
-  for (auto it = lo; it != hi; ++it)
-    if (it->index != index_ && !(it->rho > my_rho + w_.radius_u)) occluders.push_back(it->c);
+  auto take = [&](double from, double to) {
+    auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), from,
+                               [](const world::impl::bearing& b, double v) { return b.phi < v; });
+    auto hi = std::upper_bound(lo, w_.bearings.end(), to,
+                               [](double v, const world::impl::bearing& b) { return v < b.phi; });
+    for (auto it = lo; it != hi; ++it)
+      if (it->index != index_ && !(it->rho > my_rho + w_.radius_u)) occluders.push_back(it->c);
+  };
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (window >= pi) {
+    take(-inf, inf);
+  } else {
+    take(my_phi - window, my_phi + window);
+    // Bearings are cut at +-pi (atan2): the part of the window past the cut is at the other
+    // end. (The lamp usually stands beyond a wall, so robots on either side of its horizontal
+    // line have bearings near +pi and -pi: without this they never shade each other.)
+    if (my_phi - window < -pi) take(my_phi - window + 2 * pi, inf);
+    if (my_phi + window > pi) take(-inf, my_phi + window - 2 * pi);
+  }
 
   for (std::size_t s = 0; s < 8; ++s) {
     const auto& m = w_.mounts[s];
