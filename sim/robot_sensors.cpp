@@ -44,16 +44,30 @@ inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2V
 
 void sim_robot::gather_near(double reach) const {
   near_.clear();
-  near_query q;
-  q.out = &w_.fixtures_scratch;
-  q.self = body_;
   w_.fixtures_scratch.clear();
   const b2Vec2 c = body_->GetPosition();
   const float rf = static_cast<float>(reach);
   b2AABB box;
   box.lowerBound = c - b2Vec2(rf, rf);
   box.upperBound = c + b2Vec2(rf, rf);
-  w_.w.QueryAABB(&q, box);
+  if (w_.robots.size() + w_.boxes.size() <= world::impl::scan_bodies_max) {
+    // A small table: test every robot and box against the box directly, by its fixture's
+    // swept AABB (which holds the shape now); cheaper than the broad-phase tree walk. The rays
+    // can only hit shapes inside the box, and they take the nearest hit, so the set's order
+    // and the bodies the tree's fatter AABBs add change no reading.
+    auto consider = [&](b2Body* b) {
+      if (!b || b == body_) return;
+      b2Fixture* f = b->GetFixtureList();
+      if (f && b2TestOverlap(f->GetAABB(0), box)) w_.fixtures_scratch.push_back(f);
+    };
+    for (auto& r : w_.robots) consider(r->body());
+    for (auto& b : w_.boxes) consider(b.body);
+  } else {
+    near_query q;
+    q.out = &w_.fixtures_scratch;
+    q.self = body_;
+    w_.w.QueryAABB(&q, box);
+  }
   walls_near_ = 0;
   for (b2Fixture* f : w_.fixtures_scratch) {
     if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
@@ -103,13 +117,7 @@ void sim_robot::compute_frame() {
   w_.build_bearings();
   const b2Vec2 lamp = w_.lamp_u;
   const b2Vec2 c = xf.p;
-  const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
   const double my_rho = (c - lamp).Length();
-  // Occluder candidates: robots nearer the lamp whose bearing is close to ours.
-  double window = pi;
-  if (w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
-    window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
-             std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
   const double r2 = w_.radius_u * w_.radius_u;
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
   auto& occluders = w_.occluders_scratch;
@@ -123,9 +131,15 @@ void sim_robot::compute_frame() {
       if (it->index != index_ && !(it->rho > my_rho + w_.radius_u)) occluders.push_back(it->c);
   };
   constexpr double inf = std::numeric_limits<double>::infinity();
+  // Otherwise robots nearer the lamp whose bearing from it is close to ours.
+  double window = pi;
+  if (!w_.bearings_all && w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
+    window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
+             std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
   if (window >= pi) {
     take(-inf, inf);
   } else {
+    const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
     take(my_phi - window, my_phi + window);
     // Bearings are cut at +-pi (atan2): the part of the window past the cut is at the other
     // end. (The lamp usually stands beyond a wall, so robots on either side of its horizontal

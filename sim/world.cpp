@@ -11,14 +11,17 @@ void world::impl::build_bearings() {
   bearings.clear();
   const double lx = units::len(sc.lamp.x_mm), ly = units::len(sc.lamp.y_mm);
   rho_min = 1e300;
+  // A few robots: every sensor tests them all (no bearings, no sort, no atan2).
+  bearings_all = robots.size() <= bearings_all_max;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     b2Body* b = robots[i]->body();
     if (!b) continue;
     const b2Vec2 c = b->GetPosition();
     const double rho = std::hypot(c.x - lx, c.y - ly);
-    bearings.push_back({std::atan2(c.y - ly, c.x - lx), rho, c, i});
+    bearings.push_back({bearings_all ? 0.0 : std::atan2(c.y - ly, c.x - lx), rho, c, i});
     rho_min = std::min(rho_min, rho);
   }
+  if (bearings_all) return;
   std::sort(bearings.begin(), bearings.end(),
             [](const bearing& a, const bearing& b) { return a.phi < b.phi || (a.phi == b.phi && a.index < b.index); });
 }

@@ -154,6 +154,14 @@ struct world::impl {
   fast_curve proximity_curve, light_curve;   ///< physics.proximity_* / light_* points
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
+  /// Up to this many robots the occluder search tests them all (bearings unsorted, phi 0):
+  /// cheaper than atan2, asin and the binary search, and the same candidates after the
+  /// exact segment test (the bearing window is conservative).
+  static constexpr std::size_t bearings_all_max = 16;
+  bool bearings_all = false;
+  /// Up to this many robots + boxes a sensor read tests them all instead of querying Box2D's
+  /// broad-phase tree (sim_robot::gather_near).
+  static constexpr std::size_t scan_bodies_max = 32;
   double rho_min = 0;
 
   impl(const scenario& s, std::uint64_t seed_)
