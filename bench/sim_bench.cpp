@@ -43,10 +43,10 @@ figures run(const scenario& s, double seconds, std::uint64_t seed) {
   const auto t0 = clock_type::now();
   const double c0 = cpu_now();
   const int cycles = static_cast<int>(seconds / w.cycle_s());
+  std::vector<sbs::sensor_frame> frames;  // reused: the bench's own allocations stay out of the figure
   for (int c = 0; c < cycles; ++c) {
     const auto a = clock_type::now();
-    std::vector<sbs::sensor_frame> frames;
-    frames.reserve(w.robot_count());
+    frames.clear();
     for (std::size_t i = 0; i < w.robot_count(); ++i) frames.push_back(w.robot(i).read_sensors());
     sensor_s += std::chrono::duration<double>(clock_type::now() - a).count();
     for (std::size_t i = 0; i < w.robot_count(); ++i) {

@@ -193,6 +193,9 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.radius_u = units::len(m.p.robot_diameter_mm / 2);
   m.half_base_u = units::len(m.p.wheel_base_mm / 2);
   m.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
+  m.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
+                        ? std::exp(-m.p.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
+  m.wheel_drift_k = std::sqrt(1 - m.wheel_drift_a * m.wheel_drift_a) * m.p.wheel_speed_noise_relative;
   m.build_table();
   m.width_u = units::len(m.sc.arena.width_mm);
   m.height_u = units::len(m.sc.arena.height_mm);

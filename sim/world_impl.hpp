@@ -138,6 +138,8 @@ struct world::impl {
   double half_base_u = 0; ///< half the wheel base, units
   /// Light curve distance scale: sqrt(lamp.power_w / 50), the curve being for 50 W.
   double light_scale = 1;
+  /// Wheel speed drift, AR(1) per control cycle: e = a * e + k * N(0, 1) (sim_robot::drift_wheels).
+  double wheel_drift_a = 0, wheel_drift_k = 0;
 
   // Light occlusion: robots sorted by their bearing from the lamp, built once per cycle.
   struct bearing {
@@ -219,6 +221,30 @@ class sim_robot final : public sbs::robot {
     const double resp = p.wheel_servo_response;
     const double fc = resp * m * (0.5 * (cmd_l + cmd_r) - vf) / dt;
     const double torque = resp * inertia * ((cmd_r - cmd_l) / (2 * b) - omega) / dt;
+    if (dt != drive_dt_) cache_drive(dt);  // the gains below depend on dt only
+    const double fmax = drive_fmax_, ki = drive_ki_, lag_cap = drive_lag_cap_;
+    const double vl = vf - omega * b, vr = vf + omega * b;
+    lag_[0] = std::clamp(lag_[0] + (cmd_l - vl) * dt, -lag_cap, lag_cap);
+    lag_[1] = std::clamp(lag_[1] + (cmd_r - vr) * dt, -lag_cap, lag_cap);
+    const double fl = std::clamp(0.5 * fc - torque / (2 * b) + ki * lag_[0], -fmax, fmax);
+    const double fr = std::clamp(0.5 * fc + torque / (2 * b) + ki * lag_[1], -fmax, fmax);
+    // No sideways slip: a lateral force that cancels the sideways velocity in one substep,
+    // bounded by the wheels' lateral friction.
+    const double flat_max = drive_flat_max_;
+    const double flat = std::clamp(-m * vlat / dt, -flat_max, flat_max);
+    const bool idle = fl == 0 && fr == 0 && flat == 0;
+    if (idle) return;  // lets a still robot sleep
+    body_->ApplyForceToCenter(b2Vec2(static_cast<float>(fwd.x * (fl + fr) + left.x * flat),
+                                     static_cast<float>(fwd.y * (fl + fr) + left.y * flat)),
+                              true);
+    body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
+  }
+
+  /// apply_drive's gains for a substep of dt (the same for every substep of that length).
+  void cache_drive(double dt) {
+    const auto& p = w_.p;
+    const double m = body_->GetMass(), inertia = body_->GetInertia();
+    const double b = w_.half_base_u;
     const double fmax = units::force(p.wheel_force_max_n);
     // The integral part (the Khepera's PID has one): each wheel's lag behind its commanded
     // travel, mm, turns into force, ki N/mm, so a stalled wheel pushes up to its traction
@@ -229,21 +255,11 @@ class sim_robot final : public sbs::robot {
     const double ki = std::min({units::force(p.wheel_servo_ki_n_per_mm) / units::len(1.0),
                                 0.5 * m / (dt * dt), 0.5 * inertia / (b * b * dt * dt)});
     const double lag_cap = ki > 0 ? fmax / ki : 0;
-    const double vl = vf - omega * b, vr = vf + omega * b;
-    lag_[0] = std::clamp(lag_[0] + (cmd_l - vl) * dt, -lag_cap, lag_cap);
-    lag_[1] = std::clamp(lag_[1] + (cmd_r - vr) * dt, -lag_cap, lag_cap);
-    const double fl = std::clamp(0.5 * fc - torque / (2 * b) + ki * lag_[0], -fmax, fmax);
-    const double fr = std::clamp(0.5 * fc + torque / (2 * b) + ki * lag_[1], -fmax, fmax);
-    // No sideways slip: a lateral force that cancels the sideways velocity in one substep,
-    // bounded by the wheels' lateral friction.
-    const double flat_max = p.wheel_lateral_friction * m * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
-    const double flat = std::clamp(-m * vlat / dt, -flat_max, flat_max);
-    const bool idle = fl == 0 && fr == 0 && flat == 0;
-    if (idle) return;  // lets a still robot sleep
-    body_->ApplyForceToCenter(b2Vec2(static_cast<float>(fwd.x * (fl + fr) + left.x * flat),
-                                     static_cast<float>(fwd.y * (fl + fr) + left.y * flat)),
-                              true);
-    body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
+    drive_dt_ = dt;
+    drive_fmax_ = fmax;
+    drive_ki_ = ki;
+    drive_lag_cap_ = lag_cap;
+    drive_flat_max_ = p.wheel_lateral_friction * m * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
   }
 
   /// Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
@@ -251,9 +267,7 @@ class sim_robot final : public sbs::robot {
   void drift_wheels() {
     const auto& p = w_.p;
     if (p.wheel_speed_noise_relative <= 0) return;
-    const double a = p.wheel_speed_noise_time_s > 0
-                         ? std::exp(-p.control_cycle_s / p.wheel_speed_noise_time_s) : 0.0;
-    const double k = std::sqrt(1 - a * a) * p.wheel_speed_noise_relative;
+    const double a = w_.wheel_drift_a, k = w_.wheel_drift_k;
     for (auto& e : wheel_err_) e = std::clamp(a * e + k * wheel_rng_.normal(), -0.9, 0.9);
   }
 
@@ -354,6 +368,8 @@ class sim_robot final : public sbs::robot {
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped
   std::array<double, 2> lag_{0, 0};     ///< servo integral: wheel lag behind command, units
+  double drive_dt_ = -1;                 ///< the substep cache_drive computed the gains for
+  double drive_fmax_ = 0, drive_ki_ = 0, drive_lag_cap_ = 0, drive_flat_max_ = 0;
   pose last_{};
   sensor_frame frame_{};
   std::int64_t cache_cycle_ = -1;
