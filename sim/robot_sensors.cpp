@@ -122,13 +122,24 @@ void sim_robot::compute_frame() {
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
   auto& occluders = w_.occluders_scratch;
   occluders.clear();
+  // Every sensor's segment to the lamp lies within mount_reach_u of the segment c -> lamp, so
+  // a robot whose centre is farther than radius + mount_reach_u from it shades none of them.
+  const double lx = static_cast<double>(lamp.x) - c.x, ly = static_cast<double>(lamp.y) - c.y;
+  const double ll = lx * lx + ly * ly;
+  const double shade = w_.radius_u + w_.mount_reach_u + 0.01, shade2 = shade * shade;
+  auto consider = [&](const world::impl::bearing& b) {
+    if (b.index == index_ || b.rho > my_rho + w_.radius_u) return;
+    const double fx = static_cast<double>(b.c.x) - c.x, fy = static_cast<double>(b.c.y) - c.y;
+    const double t = ll > 0 ? std::clamp((fx * lx + fy * ly) / ll, 0.0, 1.0) : 0.0;
+    const double ex = fx - t * lx, ey = fy - t * ly;
+    if (ex * ex + ey * ey < shade2) occluders.push_back(b.c);
+  };
   auto take = [&](double from, double to) {
     auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), from,
                                [](const world::impl::bearing& b, double v) { return b.phi < v; });
     auto hi = std::upper_bound(lo, w_.bearings.end(), to,
                                [](double v, const world::impl::bearing& b) { return v < b.phi; });
-    for (auto it = lo; it != hi; ++it)
-      if (it->index != index_ && !(it->rho > my_rho + w_.radius_u)) occluders.push_back(it->c);
+    for (auto it = lo; it != hi; ++it) consider(*it);
   };
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Otherwise robots nearer the lamp whose bearing from it is close to ours.
@@ -137,7 +148,7 @@ void sim_robot::compute_frame() {
     window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
              std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
   if (window >= pi) {
-    take(-inf, inf);
+    for (const auto& b : w_.bearings) consider(b);
   } else {
     const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
     take(my_phi - window, my_phi + window);

@@ -205,6 +205,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
     const auto& src = khepera_sensors[k];
     auto& mt = m.mounts[k];
     mt.pos.Set(static_cast<float>(units::len(src.x_mm)), static_cast<float>(units::len(src.y_mm)));
+    m.mount_reach_u = std::max(m.mount_reach_u, static_cast<double>(mt.pos.Length()));
     const double a = units::rad(src.dir_deg);
     mt.axis.Set(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
     for (int j = 0; j < 3; ++j) {

@@ -150,6 +150,7 @@ struct world::impl {
   std::vector<bearing> bearings;
   std::array<mount, 8> mounts;          ///< the 8 sensors, from khepera_geometry.hpp
   b2Vec2 lamp_u;                        ///< lamp position, units
+  double mount_reach_u = 0;             ///< the farthest sensor mount from a robot's centre, units
   double width_u = 0, height_u = 0;     ///< the table, units
   std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
   std::vector<b2Vec2> occluders_scratch;     ///< reused: one robot's light occluder candidates
