@@ -66,19 +66,37 @@ struct physics_params {
   /// a = exp(-dt / this). 2 s: about one straight leg of a wander. 0 = a fresh draw a cycle.
   double wheel_speed_noise_time_s = 2;
   double robot_restitution = 0.0;
-  double robot_friction = 0.3;     ///< body-to-body contact friction (robot vs box/wall/robot)
+  /// Body-to-body contact friction of the robot (vs box/wall/robot). Box2D mixes a pair as
+  /// sqrt(a * b): with box_friction 0.6, robot-box and robot-wall are 0.77 (hard plastic on
+  /// acrylic, static ~0.8), robot-robot 1.0 (the Khepera's rim with its sensor bumps). Why so
+  /// high (S1, 9 seeds x 40 trials, docs/simulator.md): a round pusher on a flat face keeps
+  /// the box only while the contact angle's tangent is below this; 0.3 lost most off-centre
+  /// pushes (S1 19%), 0.77 keeps them (with the box values below, ~70%).
+  double robot_friction = 1.0;
 
   // --- boxes (axis sizes: x = along the table's length, toward the goal) ---
   double light_box_size_x_mm = 70, light_box_size_y_mm = 70;
-  double light_box_mass_g = 50;
+  /// 20 g: a thin clear plastic box (paper II-A: "made of clear plastic boards"), five 70 mm
+  /// faces of 0.6 mm PET. Table friction 0.08 N, a quarter of one robot's 0.30 N, so a
+  /// robot still pushes it while turning (push-clockwise/counterclockwise); at 50 g turning
+  /// pushes lost the box more often (S1 57% vs 63% at 30 g, 41% at 65 g).
+  double light_box_mass_g = 20;
   double heavy_box_size_x_mm = 90, heavy_box_size_y_mm = 170;
   double heavy_box_mass_g = 115;
   /// Box-on-table sliding friction coefficient: max friction force = mu * m * g.
-  /// Light: 0.4*0.05*9.81 = 0.20 N < one robot (0.30 N). Heavy: 0.45 N, between one and two.
+  /// Light: 0.4*0.02*9.81 = 0.08 N < one robot (0.30 N). Heavy: 0.45 N, between one and two.
   double box_table_friction = 0.4;
   /// Rotational friction of a box on the table: max torque = mu * m * g * this radius, mm.
-  double box_torque_radius_mm = 25;
-  double box_friction = 0.3;       ///< box contact friction (box vs robot/wall/box)
+  /// 40: a box of boards rests on its rim, where the mean distance of the contact from the
+  /// centre is 0.57 * side (40 mm for 70 mm; uniform pressure would give 0.38 * side, 27).
+  /// Box2D's friction joint limits force and torque independently, so a push whose line
+  /// passes within this of the centre slides the box without turning it. S1: 25 -> 40
+  /// raised 19% to 33% (frictions 0.3), 41% to 43% (0.6).
+  double box_torque_radius_mm = 40;
+  /// Box contact friction (box vs robot/wall/box; the walls use it too): 0.6, acrylic on
+  /// acrylic or on the walls' plastic boards (kinetic ~0.5, static ~0.8). With robot_friction
+  /// see there for the pairs.
+  double box_friction = 0.6;
   /// A box is at the goal when its nearest point is within this of the goal (right) wall.
   double goal_tolerance_mm = 1.0;
 
