@@ -3,6 +3,8 @@
 // everything but robots (sim/light_sensor.hpp).
 #include "sim/world_impl.hpp"
 
+#include <limits>
+
 namespace sbs::sim {
 
 namespace {
@@ -42,16 +44,30 @@ inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2V
 
 void sim_robot::gather_near(double reach) const {
   near_.clear();
-  near_query q;
-  q.out = &w_.fixtures_scratch;
-  q.self = body_;
   w_.fixtures_scratch.clear();
   const b2Vec2 c = body_->GetPosition();
   const float rf = static_cast<float>(reach);
   b2AABB box;
   box.lowerBound = c - b2Vec2(rf, rf);
   box.upperBound = c + b2Vec2(rf, rf);
-  w_.w.QueryAABB(&q, box);
+  if (w_.robots.size() + w_.boxes.size() <= world::impl::scan_bodies_max) {
+    // A small table: test every robot and box against the box directly, by its fixture's
+    // swept AABB (which holds the shape now); cheaper than the broad-phase tree walk. The rays
+    // can only hit shapes inside the box, and they take the nearest hit, so the set's order
+    // and the bodies the tree's fatter AABBs add change no reading.
+    auto consider = [&](b2Body* b) {
+      if (!b || b == body_) return;
+      b2Fixture* f = b->GetFixtureList();
+      if (f && b2TestOverlap(f->GetAABB(0), box)) w_.fixtures_scratch.push_back(f);
+    };
+    for (auto& r : w_.robots) consider(r->body());
+    for (auto& b : w_.boxes) consider(b.body);
+  } else {
+    near_query q;
+    q.out = &w_.fixtures_scratch;
+    q.self = body_;
+    w_.w.QueryAABB(&q, box);
+  }
   walls_near_ = 0;
   for (b2Fixture* f : w_.fixtures_scratch) {
     if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
@@ -101,18 +117,47 @@ void sim_robot::compute_frame() {
   w_.build_bearings();
   const b2Vec2 lamp = w_.lamp_u;
   const b2Vec2 c = xf.p;
-  const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
   const double my_rho = (c - lamp).Length();
-  // Occluder candidates: robots nearer the lamp whose bearing is close to ours.
+  const double r2 = w_.radius_u * w_.radius_u;
+  // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
+  auto& occluders = w_.occluders_scratch;
+  occluders.clear();
+  // Every sensor's segment to the lamp lies within mount_reach_u of the segment c -> lamp, so
+  // a robot whose centre is farther than radius + mount_reach_u from it shades none of them.
+  const double lx = static_cast<double>(lamp.x) - c.x, ly = static_cast<double>(lamp.y) - c.y;
+  const double ll = lx * lx + ly * ly;
+  const double shade = w_.radius_u + w_.mount_reach_u + 0.01, shade2 = shade * shade;
+  auto consider = [&](const world::impl::bearing& b) {
+    if (b.index == index_ || b.rho > my_rho + w_.radius_u) return;
+    const double fx = static_cast<double>(b.c.x) - c.x, fy = static_cast<double>(b.c.y) - c.y;
+    const double t = ll > 0 ? std::clamp((fx * lx + fy * ly) / ll, 0.0, 1.0) : 0.0;
+    const double ex = fx - t * lx, ey = fy - t * ly;
+    if (ex * ex + ey * ey < shade2) occluders.push_back(b.c);
+  };
+  auto take = [&](double from, double to) {
+    auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), from,
+                               [](const world::impl::bearing& b, double v) { return b.phi < v; });
+    auto hi = std::upper_bound(lo, w_.bearings.end(), to,
+                               [](double v, const world::impl::bearing& b) { return v < b.phi; });
+    for (auto it = lo; it != hi; ++it) consider(*it);
+  };
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Otherwise robots nearer the lamp whose bearing from it is close to ours.
   double window = pi;
-  if (w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
+  if (!w_.bearings_all && w_.rho_min > 2 * w_.radius_u && my_rho > 1.05 * w_.radius_u)
     window = std::asin(std::min(1.0, w_.radius_u / w_.rho_min)) +
              std::asin(std::min(1.0, 1.05 * w_.radius_u / my_rho)) + 1e-6;
-  auto lo = std::lower_bound(w_.bearings.begin(), w_.bearings.end(), my_phi - window,
-                             [](const world::impl::bearing& b, double v) { return b.phi < v; });
-  auto hi = std::upper_bound(lo, w_.bearings.end(), my_phi + window,
-                             [](double v, const world::impl::bearing& b) { return v < b.phi; });
-  const double r2 = w_.radius_u * w_.radius_u;
+  if (window >= pi) {
+    for (const auto& b : w_.bearings) consider(b);
+  } else {
+    const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
+    take(my_phi - window, my_phi + window);
+    // Bearings are cut at +-pi (atan2): the part of the window past the cut is at the other
+    // end. (The lamp usually stands beyond a wall, so robots on either side of its horizontal
+    // line have bearings near +pi and -pi: without this they never shade each other.)
+    if (my_phi - window < -pi) take(my_phi - window + 2 * pi, inf);
+    if (my_phi + window > pi) take(-inf, my_phi + window - 2 * pi);
+  }
 
   for (std::size_t s = 0; s < 8; ++s) {
     const auto& m = w_.mounts[s];
@@ -154,8 +199,7 @@ void sim_robot::compute_frame() {
       }
     }
     // The response falls with distance, so the best ray is the nearest hit.
-    const double best =
-        nearest < 1e300 ? proximity_response(p.proximity_distance_mm, p.proximity_reading, nearest) : 0.0;
+    const double best = nearest < 1e300 ? w_.proximity_curve(nearest) : 0.0;  // proximity_response
     frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal());
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
@@ -167,17 +211,18 @@ void sim_robot::compute_frame() {
     double light = p.light_dark_reading;
     if (cosang > 0) {
       bool occluded = false;
-      for (auto it = lo; it != hi && !occluded; ++it) {
-        if (it->index == index_ || it->rho > my_rho + w_.radius_u) continue;
+      for (std::size_t o = 0; o < occluders.size() && !occluded; ++o) {
         // Segment pos -> lamp against the other robot's disc.
-        const double fx = it->c.x - pos.x, fy = it->c.y - pos.y;
+        const double fx = occluders[o].x - pos.x, fy = occluders[o].y - pos.y;
         const double t = std::clamp((fx * d.x + fy * d.y) / dd, 0.0, 1.0);
         const double ex = fx - t * d.x, ey = fy - t * d.y;
         occluded = ex * ex + ey * ey < r2;
       }
-      if (!occluded)
-        light = light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading,
-                               units::mm(dist_u) / w_.light_scale, cosang);
+      // light_response (sim/sensor_curves.cpp), with the curve's bucket index.
+      if (!occluded && cosang > 1e-9) {
+        const double d_eq = (units::mm(dist_u) / w_.light_scale) / std::sqrt(std::min(1.0, cosang));
+        light = std::min(p.light_dark_reading, w_.light_curve(d_eq));
+      }
     }
     light *= 1.0 + p.light_noise_relative * noise_.normal();
     frame_.light[s] = to_count(light);

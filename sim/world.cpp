@@ -11,14 +11,17 @@ void world::impl::build_bearings() {
   bearings.clear();
   const double lx = units::len(sc.lamp.x_mm), ly = units::len(sc.lamp.y_mm);
   rho_min = 1e300;
+  // A few robots: every sensor tests them all (no bearings, no sort, no atan2).
+  bearings_all = robots.size() <= bearings_all_max;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     b2Body* b = robots[i]->body();
     if (!b) continue;
     const b2Vec2 c = b->GetPosition();
     const double rho = std::hypot(c.x - lx, c.y - ly);
-    bearings.push_back({std::atan2(c.y - ly, c.x - lx), rho, c, i});
+    bearings.push_back({bearings_all ? 0.0 : std::atan2(c.y - ly, c.x - lx), rho, c, i});
     rho_min = std::min(rho_min, rho);
   }
+  if (bearings_all) return;
   std::sort(bearings.begin(), bearings.end(),
             [](const bearing& a, const bearing& b) { return a.phi < b.phi || (a.phi == b.phi && a.index < b.index); });
 }
@@ -190,6 +193,9 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.radius_u = units::len(m.p.robot_diameter_mm / 2);
   m.half_base_u = units::len(m.p.wheel_base_mm / 2);
   m.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
+  m.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
+                        ? std::exp(-m.p.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
+  m.wheel_drift_k = std::sqrt(1 - m.wheel_drift_a * m.wheel_drift_a) * m.p.wheel_speed_noise_relative;
   m.build_table();
   m.width_u = units::len(m.sc.arena.width_mm);
   m.height_u = units::len(m.sc.arena.height_mm);
@@ -199,6 +205,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
     const auto& src = khepera_sensors[k];
     auto& mt = m.mounts[k];
     mt.pos.Set(static_cast<float>(units::len(src.x_mm)), static_cast<float>(units::len(src.y_mm)));
+    m.mount_reach_u = std::max(m.mount_reach_u, static_cast<double>(mt.pos.Length()));
     const double a = units::rad(src.dir_deg);
     mt.axis.Set(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
     for (int j = 0; j < 3; ++j) {
@@ -207,6 +214,8 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
       mt.ray_cos[j] = std::cos((j - 1) * half);
     }
   }
+  m.proximity_curve.build(m.p.proximity_distance_mm, m.p.proximity_reading, 0.0);
+  m.light_curve.build(m.p.light_distance_mm, m.p.light_reading, m.p.light_dark_reading);
   // Random poses keep clear of the fixed ones, whatever the file order.
   auto reserve = [&](const auto& spec, double half) {
     if (spec.x_mm && spec.y_mm) m.reserved.push_back({*spec.x_mm, *spec.y_mm, half});

@@ -50,12 +50,54 @@ struct near_query final : b2QueryCallback {
   }
 };
 
-/// A reading rounded to the nearest count and clamped to 0..1023.
+/// A reading rounded to the nearest count and clamped to 0..1023 (NaN: 0). Branch-free: the
+/// noise makes the clamps unpredictable.
 inline int to_count(double v) {
-  if (!(v > 0)) return 0;
-  if (v >= 1023) return 1023;
+  v = v > 0 ? v : 0.0;
+  v = v < 1023 ? v : 1023.0;
   return static_cast<int>(v + 0.5);
 }
+
+/// A response curve with a bucket index over its segments: the same points and the same
+/// arithmetic as interpolate_curve (sim/sensor_curves.cpp), so the same value bit for bit,
+/// without the binary search (two readings per sensor per cycle).
+struct fast_curve {
+  std::vector<double> xs, ys;
+  double past_end = 0;
+  double x0 = 0, inv_w = 0;
+  /// Per bucket: a segment index i >= 1 with xs[i-1] <= every x that falls in the bucket.
+  std::vector<std::uint8_t> start;
+
+  void build(const std::vector<double>& x, const std::vector<double>& y, double past) {
+    xs = x;
+    ys = y;
+    past_end = past;
+    start.clear();
+    if (xs.size() < 2 || xs.size() > 255 || !(xs.back() > xs.front())) return;  // the slow path
+    constexpr int buckets = 128;
+    x0 = xs.front();
+    const double w = (xs.back() - x0) / buckets;
+    inv_w = 1 / w;
+    for (int b = 0; b < buckets; ++b) {
+      const double edge = x0 + b * w - 1e-6 * w;  // below any x the bucket can receive
+      std::size_t i = 1;
+      while (i + 1 < xs.size() && xs[i] <= edge) ++i;
+      start.push_back(static_cast<std::uint8_t>(i));
+    }
+  }
+
+  double operator()(double x) const {
+    if (start.empty()) return interpolate_curve(xs, ys, x, past_end);
+    if (x <= xs.front()) return ys.front();
+    if (!(x < xs.back())) return x == xs.back() ? ys.back() : past_end;
+    std::size_t b = static_cast<std::size_t>((x - x0) * inv_w);
+    if (b >= start.size()) b = start.size() - 1;
+    std::size_t i = start[b];
+    while (xs[i] <= x) ++i;
+    const double t = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+    return ys[i - 1] + t * (ys[i] - ys[i - 1]);
+  }
+};
 
 /// A sensor's mount in the robot frame, Box2D units, with its three ray directions.
 struct mount {
@@ -96,6 +138,8 @@ struct world::impl {
   double half_base_u = 0; ///< half the wheel base, units
   /// Light curve distance scale: sqrt(lamp.power_w / 50), the curve being for 50 W.
   double light_scale = 1;
+  /// Wheel speed drift, AR(1) per control cycle: e = a * e + k * N(0, 1) (sim_robot::drift_wheels).
+  double wheel_drift_a = 0, wheel_drift_k = 0;
 
   // Light occlusion: robots sorted by their bearing from the lamp, built once per cycle.
   struct bearing {
@@ -106,10 +150,21 @@ struct world::impl {
   std::vector<bearing> bearings;
   std::array<mount, 8> mounts;          ///< the 8 sensors, from khepera_geometry.hpp
   b2Vec2 lamp_u;                        ///< lamp position, units
+  double mount_reach_u = 0;             ///< the farthest sensor mount from a robot's centre, units
   double width_u = 0, height_u = 0;     ///< the table, units
   std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
+  std::vector<b2Vec2> occluders_scratch;     ///< reused: one robot's light occluder candidates
+  fast_curve proximity_curve, light_curve;   ///< physics.proximity_* / light_* points
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
+  /// Up to this many robots the occluder search tests them all (bearings unsorted, phi 0):
+  /// cheaper than atan2, asin and the binary search, and the same candidates after the
+  /// exact segment test (the bearing window is conservative).
+  static constexpr std::size_t bearings_all_max = 16;
+  bool bearings_all = false;
+  /// Up to this many robots + boxes a sensor read tests them all instead of querying Box2D's
+  /// broad-phase tree (sim_robot::gather_near).
+  static constexpr std::size_t scan_bodies_max = 32;
   double rho_min = 0;
 
   impl(const scenario& s, std::uint64_t seed_)
@@ -167,6 +222,30 @@ class sim_robot final : public sbs::robot {
     const double resp = p.wheel_servo_response;
     const double fc = resp * m * (0.5 * (cmd_l + cmd_r) - vf) / dt;
     const double torque = resp * inertia * ((cmd_r - cmd_l) / (2 * b) - omega) / dt;
+    if (dt != drive_dt_) cache_drive(dt);  // the gains below depend on dt only
+    const double fmax = drive_fmax_, ki = drive_ki_, lag_cap = drive_lag_cap_;
+    const double vl = vf - omega * b, vr = vf + omega * b;
+    lag_[0] = std::clamp(lag_[0] + (cmd_l - vl) * dt, -lag_cap, lag_cap);
+    lag_[1] = std::clamp(lag_[1] + (cmd_r - vr) * dt, -lag_cap, lag_cap);
+    const double fl = std::clamp(0.5 * fc - torque / (2 * b) + ki * lag_[0], -fmax, fmax);
+    const double fr = std::clamp(0.5 * fc + torque / (2 * b) + ki * lag_[1], -fmax, fmax);
+    // No sideways slip: a lateral force that cancels the sideways velocity in one substep,
+    // bounded by the wheels' lateral friction.
+    const double flat_max = drive_flat_max_;
+    const double flat = std::clamp(-m * vlat / dt, -flat_max, flat_max);
+    const bool idle = fl == 0 && fr == 0 && flat == 0;
+    if (idle) return;  // lets a still robot sleep
+    body_->ApplyForceToCenter(b2Vec2(static_cast<float>(fwd.x * (fl + fr) + left.x * flat),
+                                     static_cast<float>(fwd.y * (fl + fr) + left.y * flat)),
+                              true);
+    body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
+  }
+
+  /// apply_drive's gains for a substep of dt (the same for every substep of that length).
+  void cache_drive(double dt) {
+    const auto& p = w_.p;
+    const double m = body_->GetMass(), inertia = body_->GetInertia();
+    const double b = w_.half_base_u;
     const double fmax = units::force(p.wheel_force_max_n);
     // The integral part (the Khepera's PID has one): each wheel's lag behind its commanded
     // travel, mm, turns into force, ki N/mm, so a stalled wheel pushes up to its traction
@@ -177,21 +256,11 @@ class sim_robot final : public sbs::robot {
     const double ki = std::min({units::force(p.wheel_servo_ki_n_per_mm) / units::len(1.0),
                                 0.5 * m / (dt * dt), 0.5 * inertia / (b * b * dt * dt)});
     const double lag_cap = ki > 0 ? fmax / ki : 0;
-    const double vl = vf - omega * b, vr = vf + omega * b;
-    lag_[0] = std::clamp(lag_[0] + (cmd_l - vl) * dt, -lag_cap, lag_cap);
-    lag_[1] = std::clamp(lag_[1] + (cmd_r - vr) * dt, -lag_cap, lag_cap);
-    const double fl = std::clamp(0.5 * fc - torque / (2 * b) + ki * lag_[0], -fmax, fmax);
-    const double fr = std::clamp(0.5 * fc + torque / (2 * b) + ki * lag_[1], -fmax, fmax);
-    // No sideways slip: a lateral force that cancels the sideways velocity in one substep,
-    // bounded by the wheels' lateral friction.
-    const double flat_max = p.wheel_lateral_friction * m * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
-    const double flat = std::clamp(-m * vlat / dt, -flat_max, flat_max);
-    const bool idle = fl == 0 && fr == 0 && flat == 0;
-    if (idle) return;  // lets a still robot sleep
-    body_->ApplyForceToCenter(b2Vec2(static_cast<float>(fwd.x * (fl + fr) + left.x * flat),
-                                     static_cast<float>(fwd.y * (fl + fr) + left.y * flat)),
-                              true);
-    body_->ApplyTorque(static_cast<float>((fr - fl) * b), true);
+    drive_dt_ = dt;
+    drive_fmax_ = fmax;
+    drive_ki_ = ki;
+    drive_lag_cap_ = lag_cap;
+    drive_flat_max_ = p.wheel_lateral_friction * m * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
   }
 
   /// Before b2World::Step: where the body stands, to measure the substep's sideways slide.
@@ -247,9 +316,7 @@ class sim_robot final : public sbs::robot {
   void drift_wheels() {
     const auto& p = w_.p;
     if (p.wheel_speed_noise_relative <= 0) return;
-    const double a = p.wheel_speed_noise_time_s > 0
-                         ? std::exp(-p.control_cycle_s / p.wheel_speed_noise_time_s) : 0.0;
-    const double k = std::sqrt(1 - a * a) * p.wheel_speed_noise_relative;
+    const double a = w_.wheel_drift_a, k = w_.wheel_drift_k;
     for (auto& e : wheel_err_) e = std::clamp(a * e + k * wheel_rng_.normal(), -0.9, 0.9);
   }
 
@@ -351,6 +418,8 @@ class sim_robot final : public sbs::robot {
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped
   std::array<double, 2> lag_{0, 0};     ///< servo integral: wheel lag behind command, units
+  double drive_dt_ = -1;                 ///< the substep cache_drive computed the gains for
+  double drive_fmax_ = 0, drive_ki_ = 0, drive_lag_cap_ = 0, drive_flat_max_ = 0;
   pose last_{};
   sensor_frame frame_{};
   std::int64_t cache_cycle_ = -1;
