@@ -109,6 +109,15 @@ TEST_CASE("light readings fall toward the lamp, pass through a box, rise behind 
   // ...but a robot off the line of sight does not.
   auto aside = frame_of(robot_at(700, 450, 0, "me") + robot_at(850, 650, 0, "other"));
   CHECK(aside.light[2] == mid.light[2]);
+  // The shade does not depend on which side of the lamp's level the two stand (bearings
+  // from the lamp wrap at +-180 deg just there: robots above and below it once missed
+  // each other).
+  auto alone = frame_of(robot_at(500, 460, 0));
+  for (double y : {440.0, 455.0, 465.0}) {
+    CAPTURE(y);
+    auto behind = frame_of(robot_at(500, 460, 0, "me") + robot_at(1000, y, 90, "other"));
+    CHECK(behind.light[2] + behind.light[3] > alone.light[2] + alone.light[3] + 40);
+  }
 }
 
 TEST_CASE("the noise sampler draws a standard normal, tails included, repeatably") {
