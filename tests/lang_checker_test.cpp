@@ -43,7 +43,7 @@ TEST_CASE("the paper's file: the model") {
   CHECK(b10.propositions.size() == 2);
   auto& pc = m.actions[m.find_action("push-clockwise")].steps.at(0);
   CHECK(pc.kind == primitive::drive);
-  CHECK(pc.left_mm_s > pc.right_mm_s);  // veers right: the box turns clockwise
+  CHECK(pc.left_mm_s < pc.right_mm_s);  // veers left, toward the light: the box turns clockwise
   CHECK(pc.duration_s == doctest::Approx(0.3));
   auto& sp = m.actions[m.find_action("side-push")].steps;
   REQUIRE(sp.size() == 4);

@@ -26,9 +26,10 @@ void write(const std::string& path, const std::string& text) {
   out << text;
 }
 std::string with_go_ahead(std::string text, int speed) {
-  auto at = text.find("go-ahead              = drive(60 mm/s, 60 mm/s)");
+  const std::string shipped = "go-ahead              = drive(300 mm/s, 300 mm/s)";
+  auto at = text.find(shipped);
   REQUIRE(at != std::string::npos);
-  text.replace(at, 48, "go-ahead              = drive(" + std::to_string(speed) + " mm/s, " + std::to_string(speed) + " mm/s)");
+  text.replace(at, shipped.size(), "go-ahead              = drive(" + std::to_string(speed) + " mm/s, " + std::to_string(speed) + " mm/s)");
   return text;
 }
 }  // namespace
@@ -82,8 +83,8 @@ TEST_CASE("rewriting the file mid-run swaps the tables at a cycle boundary; erro
   CHECK(recs[29].situation == s1);
   CHECK(recs[30].T);
   CHECK(recs[30].situation == c.rules().model.find_situation("S1"));
-  // go-ahead at 60 mm/s before, 100 after (also after the rejected rewrite).
-  CHECK(recs[29].command.left_mm_s == 60);
+  // go-ahead at 300 mm/s before, 100 after (also after the rejected rewrite).
+  CHECK(recs[29].command.left_mm_s == 300);
   CHECK(recs[30].command.left_mm_s == 100);
   CHECK(recs[59].command.left_mm_s == 100);
   std::filesystem::remove_all(dir);
