@@ -107,7 +107,7 @@ b2Body* world::impl::make_box_body(const sim_box& b, double x_mm, double y_mm, d
   jd.bodyB = body;
   jd.localAnchorA = body->GetPosition();
   jd.localAnchorB.SetZero();
-  const double fmax = p.box_table_friction * mass * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
+  const double fmax = units::force(p.box_table_friction * mass * p.gravity_m_s2);
   jd.maxForce = static_cast<float>(fmax);
   jd.maxTorque = static_cast<float>(fmax * units::len(p.box_torque_radius_mm));
   w.CreateJoint(&jd);

@@ -260,7 +260,7 @@ class sim_robot final : public sbs::robot {
     drive_fmax_ = fmax;
     drive_ki_ = ki;
     drive_lag_cap_ = lag_cap;
-    drive_flat_max_ = p.wheel_lateral_friction * m * p.gravity_m_s2 * 100.0;  // kg*cm/s^2
+    drive_flat_max_ = units::force(p.wheel_lateral_friction * m * p.gravity_m_s2);
   }
 
   /// Before b2World::Step: where the body stands, to measure the substep's sideways slide.
@@ -284,7 +284,8 @@ class sim_robot final : public sbs::robot {
     const float lat = b2Dot(d, mark_left_);  // world units
     if (std::abs(lat) < 1e-4f) return;
     const b2Vec2 fwd(mark_left_.y, -mark_left_.x);
-    const double dv_max = w_.p.wheel_lateral_friction * w_.p.gravity_m_s2 * 100.0 * dt;  // units/s
+    // The velocity change friction can give one kg in dt, units/s.
+    const double dv_max = units::force(w_.p.wheel_lateral_friction * w_.p.gravity_m_s2) * dt;
     const double v_lat = std::abs(lat) / dt;
     const float held = static_cast<float>(v_lat > dv_max ? dv_max / v_lat : 1.0);
     // Along the heading as far as the solver moved it, but no further into anything touched

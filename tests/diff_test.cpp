@@ -2,25 +2,17 @@
 // paper's file with one condition edited, and on random pairs of models.
 #include <doctest/doctest.h>
 
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include "lang/compile.hpp"
 #include "lang/reference.hpp"
 #include "lang/semantic_diff.hpp"
+#include "lang_test_util.hpp"
 #include "lint_model_gen.hpp"
 
 using namespace sbs;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 decision_ref decide(const model& m, int set, state_vector s) {
   int b = reference_decide(m, set, s);
   if (b < 0) return {"", m.actions[static_cast<std::size_t>(m.default_action)].name};
@@ -81,7 +73,7 @@ TEST_CASE("a file against itself: no change") {
 }
 
 TEST_CASE("editing one condition of the paper shows exactly the changed cubes") {
-  auto text = read(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  auto text = test::read_text(test::paper_path());
   auto a = compile_source(text, "old.sbs");
   std::string edited = text;
   std::string from = "B-18: if forward-robot and not forward-light then direction-change";

@@ -62,13 +62,19 @@ TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the who
   CHECK(format_table(merged) == format_table(one));
 }
 
-TEST_CASE("a change run reports every robot present after the change") {
-  auto rules = paper_rules();
-  auto scen = load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s1-to-s3.toml");
-  // Shortened: the change at 2 s and 20 s in all, enough to see who is on the table.
+namespace {
+/// The shipped change scenario from -> to, shortened: the change at 2 s and 20 s in all,
+/// enough to see who is on the table.
+transition_result short_change(const std::string& from, const std::string& to) {
+  auto scen = load_scenario(transition_scenario_path(std::string(SBS_SOURCE_DIR) + "/sim/scenarios", from, to));
   for (auto& e : scen.events) e.time_s = 2;
   scen.time_limit_s = 20;
-  auto t = run_transition(*rules, scen, "S1", "S3", 5);
+  return run_transition(*paper_rules(), scen, from, to, 5);
+}
+}  // namespace
+
+TEST_CASE("a change run reports every robot present after the change") {
+  auto t = short_change("S1", "S3");
   CHECK(t.change_s == 2);
   CHECK(t.scenario == "s1-to-s3");
   CHECK(t.robot_seconds.size() == 4);  // r1 and the three added
@@ -77,11 +83,7 @@ TEST_CASE("a change run reports every robot present after the change") {
 }
 
 TEST_CASE("a change run does not wait for robots the change removed") {
-  auto rules = paper_rules();
-  auto scen = load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s3-to-s1.toml");
-  for (auto& e : scen.events) e.time_s = 2;
-  scen.time_limit_s = 20;
-  auto t = run_transition(*rules, scen, "S3", "S1", 5);
+  auto t = short_change("S3", "S1");
   // r2..r4 ran their last cycle at the change itself (the events fire in the step after it).
   CHECK(t.robot_seconds.size() == 1);
   CHECK(t.robot_seconds.count("r1") == 1);

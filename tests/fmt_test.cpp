@@ -2,25 +2,18 @@
 // on the paper's file and on random files written with random layout and comments.
 #include <doctest/doctest.h>
 
-#include <fstream>
 #include <random>
 #include <sstream>
 
 #include "lang/compile.hpp"
 #include "lang/format.hpp"
 #include "lang/reference.hpp"
+#include "lang_test_util.hpp"
 #include "lint_model_gen.hpp"
 
 using namespace sbs;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::vector<std::string> comments_of(const std::string& text) {
   std::vector<std::string> cs;
   std::istringstream in(text);
@@ -159,7 +152,7 @@ std::string random_text(std::mt19937_64& rng, const model& m) {
 
 TEST_CASE("fmt on the paper's file: idempotent, comments kept, same tables") {
   std::string path = std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs";
-  check_fmt(read(path), path);
+  check_fmt(test::read_text(path), path);
 }
 
 TEST_CASE("fmt on random files") {

@@ -63,11 +63,11 @@ TEST_CASE("robots switched on one after another (placement.start_spread_s)") {
   CHECK(first_cycle.front() >= 0);
   CHECK(first_cycle.back() <= 20);
   CHECK(first_cycle.back() - first_cycle.front() > 1);  // 4 draws in [0, 20] s
-  // Until its start a robot stands where it was placed.
+  // A robot runs its controller from its start on, not before.
   for (std::size_t i = 0; i < 4; ++i) {
     const auto& path = r.robot_paths[i];
     REQUIRE(!path.empty());
-    CHECK(r.robots[i].active_s <= 25 - path.front().time_s + 1e-6);
+    CHECK(r.robots[i].active_s == doctest::Approx(25 - path.front().time_s));
   }
   // The same seed, the same start times.
   std::vector<double> again(4, -1);
