@@ -331,3 +331,47 @@ std::uint64_t world::state_hash() const {
 const scenario& world::scene() const { return impl_->sc; }
 
 }  // namespace sbs::sim
+
+// Box2D's broad-phase tree keeps each proxy in a "fat" AABB: the shape's AABB grown by
+// b2_aabbExtension, 0.1 unit (1 mm here: Box2D 2.4.1 as packaged is built for 1 unit = 1 m),
+// and stretched 4 times the step's displacement ahead. A proxy whose shape leaves its fat AABB
+// is removed from the tree and re-inserted, so at 1 mm a moving Khepera was re-filed nearly
+// every substep (a third of Box2D's time). This definition interposes the library's (it calls
+// b2DynamicTree::MoveProxy through its PLT from b2BroadPhase::MoveProxy) and is Box2D
+// 2.4.1's own with a wider margin, tree_margin_u. The margin only decides which pairs Box2D
+// tests in its narrow phase: a wider one tests more pairs that do not touch, and files
+// contacts earlier (so in another order: trajectories move in their last bits), but contacts
+// and forces come from the exact shapes as before. A larger scale (1 unit = 1 dm) would widen
+// the margin too but also Box2D's slop and skin, and that changed the pushing
+// (docs/simulator.md, Speed). Proxies are still created with Box2D's margin; the first move
+// widens them.
+namespace {
+constexpr float tree_margin_u = static_cast<float>(sbs::sim::units::len(10));  // 10 mm
+}
+
+bool b2DynamicTree::MoveProxy(int32 proxyId, const b2AABB& aabb, const b2Vec2& displacement) {
+  const b2Vec2 r(tree_margin_u, tree_margin_u);
+  b2AABB fat;
+  fat.lowerBound = aabb.lowerBound - r;
+  fat.upperBound = aabb.upperBound + r;
+  // Predict the motion: stretch ahead by b2_aabbMultiplier steps.
+  const b2Vec2 d = b2_aabbMultiplier * displacement;
+  if (d.x < 0.0f) fat.lowerBound.x += d.x;
+  else fat.upperBound.x += d.x;
+  if (d.y < 0.0f) fat.lowerBound.y += d.y;
+  else fat.upperBound.y += d.y;
+  const b2AABB& tree_aabb = m_nodes[proxyId].aabb;
+  if (tree_aabb.Contains(aabb)) {
+    // Still inside; re-filed only if its node has grown much larger than needed (it moved
+    // fast and then slowed down).
+    b2AABB huge;
+    huge.lowerBound = fat.lowerBound - 4.0f * r;
+    huge.upperBound = fat.upperBound + 4.0f * r;
+    if (huge.Contains(tree_aabb)) return false;
+  }
+  RemoveLeaf(proxyId);
+  m_nodes[proxyId].aabb = fat;
+  InsertLeaf(proxyId);
+  m_nodes[proxyId].moved = true;
+  return true;
+}
