@@ -44,19 +44,11 @@ class rng {
     const auto& t = inverse_cdf_table();
     const double u = uniform() * table_bins;
     const int i = static_cast<int>(u);
-    if (i > 0 && i < table_bins - 1) {
+    if (i > 0 && i < table_bins - 1) [[likely]] {
       const double f = u - i;
       return t[static_cast<std::size_t>(i)] + f * (t[static_cast<std::size_t>(i) + 1] - t[static_cast<std::size_t>(i)]);
     }
-    const double a = t[static_cast<std::size_t>(table_bins) - 1];  // the outer bins' inner edge
-    double x;
-    for (;;) {
-      double u1 = uniform();
-      while (u1 <= 0) u1 = uniform();
-      x = std::sqrt(a * a - 2.0 * std::log(u1));
-      if (uniform() * x < a) break;
-    }
-    return i == 0 ? -x : x;
+    return normal_tail(i == 0);
   }
   /// Polar-method normal (exact; slower): kept for checking the table.
   double normal_polar() {
@@ -72,6 +64,20 @@ class rng {
   std::uint64_t state_word() const { return s_[0] ^ rotl(s_[1], 16) ^ rotl(s_[2], 32) ^ rotl(s_[3], 48); }
 
  private:
+  /// normal() beyond the outer bins (1 draw in 2048): out of line, so that the common path
+  /// inlines into the sensor loop.
+  [[gnu::noinline]] double normal_tail(bool negative) {
+    const auto& t = inverse_cdf_table();
+    const double a = t[static_cast<std::size_t>(table_bins) - 1];  // the outer bins' inner edge
+    double x;
+    for (;;) {
+      double u1 = uniform();
+      while (u1 <= 0) u1 = uniform();
+      x = std::sqrt(a * a - 2.0 * std::log(u1));
+      if (uniform() * x < a) break;
+    }
+    return negative ? -x : x;
+  }
   static constexpr int table_bins = 4096;
   /// z_i = Phi^-1(i / bins), i = 1..bins-1 (entries 0 and bins unused), by bisection on erfc.
   static const std::array<double, table_bins + 1>& inverse_cdf_table() {
