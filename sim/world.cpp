@@ -339,14 +339,16 @@ const scenario& world::scene() const { return impl_->sc; }
 // every substep (a third of Box2D's time). This definition interposes the library's (it calls
 // b2DynamicTree::MoveProxy through its PLT from b2BroadPhase::MoveProxy) and is Box2D
 // 2.4.1's own with a wider margin, tree_margin_u. The margin only decides which pairs Box2D
-// tests in its narrow phase: a wider one tests more pairs that do not touch, and files
-// contacts earlier (so in another order: trajectories move in their last bits), but contacts
-// and forces come from the exact shapes as before. A larger scale (1 unit = 1 dm) would widen
-// the margin too but also Box2D's slop and skin, and that changed the pushing
-// (docs/simulator.md, Speed). Proxies are still created with Box2D's margin; the first move
-// widens them.
+// tests in its narrow phase: a wider one tests more pairs that do not touch, but contacts and
+// forces come from the exact shapes as before. It files some contacts earlier, so in another
+// order, and a run can part from the old one (s3 and swarm-400 in bench_sim_bench kept every
+// hash; an hour of 1 m/s random driving did not). A larger scale (1 unit = 1 dm) would widen
+// the margin too, but also Box2D's slop and skin, and that changed the pushing (sim/units.hpp).
+// Proxies are still created with Box2D's margin; the first move widens them.
 namespace {
-constexpr float tree_margin_u = static_cast<float>(sbs::sim::units::len(10));  // 10 mm
+/// The fat-AABB margin, units: 10 mm (5 mm cost 1% more instructions at s3, 20 mm saved 0.4%,
+/// 40 mm cost 2%).
+constexpr float tree_margin_u = static_cast<float>(sbs::sim::units::len(10));
 }
 
 bool b2DynamicTree::MoveProxy(int32 proxyId, const b2AABB& aabb, const b2Vec2& displacement) {
