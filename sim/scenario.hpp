@@ -81,10 +81,17 @@ struct physics_params {
   /// robot still pushes it while turning (push-clockwise/counterclockwise); at 50 g turning
   /// pushes lost the box more often (S1 57% vs 63% at 30 g, 41% at 65 g).
   double light_box_mass_g = 20;
+  /// 170 mm wide: two robots fit side by side. Kept: S3 (paper rules with a 20 s recognizer
+  /// pause, 90 g, seeds 1-6 x 30, 1200 s): 130 mm 29.4%, 170 mm 43.8%, 210 mm 35.5%.
   double heavy_box_size_x_mm = 90, heavy_box_size_y_mm = 170;
-  double heavy_box_mass_g = 115;
+  /// 90 g (table friction 0.4 x 90 g x g = 0.35 N): above one robot (0.30 N), well below two
+  /// (0.60 N): a margin for two robots that push at an angle or not quite in step.
+  /// Was 115 g (0.45 N), where two robots had to push nearly square. Paper rules, S3, 1200 s,
+  /// seeds 1-6 x 30: 115 g 20.0%, 100 g 27.7%, 90 g 34.4%, 80 g 29.4% (not explained);
+  /// S4 stays 0/180 at 80, 90 and 100 g.
+  double heavy_box_mass_g = 90;
   /// Box-on-table sliding friction coefficient: max friction force = mu * m * g.
-  /// Light: 0.4*0.02*9.81 = 0.08 N < one robot (0.30 N). Heavy: 0.45 N, between one and two.
+  /// Light: 0.4*0.02*9.81 = 0.08 N < one robot (0.30 N). Heavy: 0.35 N, between one and two.
   double box_table_friction = 0.4;
   /// Rotational friction of a box on the table: max torque = mu * m * g * this radius, mm.
   /// 40: a box of boards rests on its rim, where the mean distance of the contact from the
