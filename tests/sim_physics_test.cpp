@@ -2,6 +2,7 @@
 // cooperation on a heavy box, walls that hold, events, determinism.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -148,50 +149,54 @@ TEST_CASE("no body leaves the table in an hour of random driving") {
   scenario s = parse_scenario(
       "time_limit_s = 3600\n[[robots]]\ncount = 4\n[[boxes]]\nkind = \"light\"\n[[boxes]]\nkind = \"heavy\"\n",
       "t.toml");
-  // World seed 4. The check is marginal on many seeds: a body sinks past the tolerance
-  // below once or a few times in the hour. Over world seeds 1..20: 11 seeds with
-  // Box2D's 1 mm broad-phase margin (seed 3, the choice then, clean), 12 with the 10 mm one of
-  // sim/world.cpp (it files contacts in another order, so trajectories part after a while;
-  // seed 3 then sank 11 times). Seed 4 is clean with both.
-  world w(s, 4);
-  rng r(99);
-  int outside = 0;
-  std::array<std::array<double, 2>, 4> cmd{};
-  while (!w.time_up()) {
-    const bool pick = static_cast<long>(std::lround(w.time_s() * 10)) % 20 == 0;
-    for (std::size_t i = 0; i < w.robot_count(); ++i) {
-      if (pick) {
-        const double top = r.uniform() < 0.2 ? 1016 : 200;
-        cmd[i] = {r.uniform(-top, top), r.uniform(-top, top)};
-        if (r.uniform() < 0.5) cmd[i][1] = cmd[i][0];
-      }
-      w.robot(i).set_wheel_speeds(cmd[i][0], cmd[i][1]);
-    }
-    w.step();
-    // Contacts are discrete: a body may sink a little into a wall before it is pushed back
-    // (about the travel of one substep, physics.max_substep_travel_mm); never through. The
-    // wheels' grip (no sideways slip) lets a wall push a robot out only along its heading,
-    // so one backing into a wall at a slant while turning sinks a little deeper (measured:
-    // 7.9 mm at 100 mm/s, against 6.5 mm without the grip).
-    const double sink = s.physics.max_substep_travel_mm + 3, lo = 27.5 - sink;
-    for (std::size_t i = 0; i < w.robot_count(); ++i) {
-      auto p = w.robot_pose(i);
-      if (p.x_mm < lo || p.x_mm > 1100 - lo || p.y_mm < lo || p.y_mm > 900 - lo) ++outside;
-    }
-    for (std::size_t j = 0; j < w.box_count(); ++j) {
-      auto p = w.box_pose(j);
-      auto size = w.box_size_mm(j);
-      const double a = p.heading_deg * 3.141592653589793 / 180;
-      for (int cx = -1; cx <= 1; cx += 2)
-        for (int cy = -1; cy <= 1; cy += 2) {
-          const double x = p.x_mm + cx * size[0] / 2 * std::cos(a) - cy * size[1] / 2 * std::sin(a);
-          const double y = p.y_mm + cx * size[0] / 2 * std::sin(a) + cy * size[1] / 2 * std::cos(a);
-          if (x < -5 || x > 1105 || y < -5 || y > 905) ++outside;
+  // Contacts are discrete: a body may sink into a wall before it is pushed back (about the
+  // travel of one substep, physics.max_substep_travel_mm = 6), never through. The wheels'
+  // grip lets a wall push a robot out only along its heading, so one backing into a wall at
+  // a slant while turning sinks deeper. Measured over world seeds 1..60 (one hour each):
+  // robots at most 10.6 mm, box corners at most 6.8 mm past a wall, no centre ever outside.
+  // The bounds below hold with a margin on every one of those seeds; seeds 1 and 3 here are
+  // the worst of 1..20 (robot 10.1 mm, box 6.8 mm).
+  const double robot_sink_mm = 2 * s.physics.max_substep_travel_mm, box_out_mm = 8;
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    CAPTURE(seed);
+    world w(s, seed);
+    rng r(99);
+    int sunk = 0, outside = 0;
+    std::array<std::array<double, 2>, 4> cmd{};
+    while (!w.time_up()) {
+      const bool pick = static_cast<long>(std::lround(w.time_s() * 10)) % 20 == 0;
+      for (std::size_t i = 0; i < w.robot_count(); ++i) {
+        if (pick) {
+          const double top = r.uniform() < 0.2 ? 1016 : 200;
+          cmd[i] = {r.uniform(-top, top), r.uniform(-top, top)};
+          if (r.uniform() < 0.5) cmd[i][1] = cmd[i][0];
         }
+        w.robot(i).set_wheel_speeds(cmd[i][0], cmd[i][1]);
+      }
+      w.step();
+      const double lo = 27.5 - robot_sink_mm;
+      for (std::size_t i = 0; i < w.robot_count(); ++i) {
+        auto p = w.robot_pose(i);
+        if (p.x_mm < lo || p.x_mm > 1100 - lo || p.y_mm < lo || p.y_mm > 900 - lo) ++sunk;
+        if (p.x_mm < 0 || p.x_mm > 1100 || p.y_mm < 0 || p.y_mm > 900) ++outside;
+      }
+      for (std::size_t j = 0; j < w.box_count(); ++j) {
+        auto p = w.box_pose(j);
+        auto size = w.box_size_mm(j);
+        if (p.x_mm < 0 || p.x_mm > 1100 || p.y_mm < 0 || p.y_mm > 900) ++outside;
+        const double a = p.heading_deg * 3.141592653589793 / 180;
+        for (int cx = -1; cx <= 1; cx += 2)
+          for (int cy = -1; cy <= 1; cy += 2) {
+            const double x = p.x_mm + cx * size[0] / 2 * std::cos(a) - cy * size[1] / 2 * std::sin(a);
+            const double y = p.y_mm + cx * size[0] / 2 * std::sin(a) + cy * size[1] / 2 * std::cos(a);
+            if (x < -box_out_mm || x > 1100 + box_out_mm || y < -box_out_mm || y > 900 + box_out_mm) ++sunk;
+          }
+      }
     }
+    CHECK(w.time_s() == doctest::Approx(3600));
+    CHECK(outside == 0);
+    CHECK(sunk == 0);
   }
-  CHECK(w.time_s() == doctest::Approx(3600));
-  CHECK(outside == 0);
 }
 
 TEST_CASE("same scenario and seed give the same run, bit for bit; another seed another") {
