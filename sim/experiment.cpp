@@ -42,7 +42,11 @@ std::vector<std::pair<std::string, std::string>> all_transitions() {
 std::uint64_t derive_seed(std::uint64_t base, const std::string& name, int index) {
   std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a
   for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ull;
-  return splitmix64(splitmix64(base) ^ h ^ splitmix64(static_cast<std::uint64_t>(index) + 1));
+  // Chained, not a XOR of three mixes: splitmix64(base) ^ splitmix64(index + 1) was symmetric,
+  // so (seed a, trial b - 1) and (seed b, trial a - 1) were one world, and trial a - 1 of every
+  // seed a the same world. Now two worlds coincide only if the chained words differ by less
+  // than the trial count: about trials / 2^64.
+  return splitmix64(splitmix64(splitmix64(base) ^ h) + static_cast<std::uint64_t>(index));
 }
 
 std::pair<double, double> wilson_interval(int k, int n) {

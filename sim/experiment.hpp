@@ -82,8 +82,9 @@ struct experiment_data {
 /// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
 std::vector<std::pair<std::string, std::string>> all_transitions();
 
-/// Trial seed from (base, name, index) only: a SplitMix64 of the base mixed with an FNV-1a
-/// hash of the name and the index. Independent of thread count and shard.
+/// Trial seed from (base, name, index) only: SplitMix64 of the base, mixed with an FNV-1a
+/// hash of the name, mixed again after adding the index. Independent of thread count and
+/// shard; distinct bases give distinct trial worlds (no base/index symmetry).
 std::uint64_t derive_seed(std::uint64_t base, const std::string& name, int index);
 
 /// Wilson score interval for `k` successes out of `n` at 95% (z = 1.96); {0, 1} for n = 0.

@@ -92,6 +92,14 @@ TEST_CASE("seeds depend on base, name and index only, and differ between them") 
   CHECK(seen.size() == 400);
   CHECK(derive_seed(1, "S1", 3) == derive_seed(1, "S1", 3));
   CHECK(derive_seed(1, "S1", 3) != derive_seed(2, "S1", 3));
+  // Base and index are not interchangeable: with the old XOR of mixes, seed a trial b - 1 was
+  // seed b trial a - 1, so a batch on seed 100 repeated worlds of seeds 1..99.
+  CHECK(derive_seed(5, "S2", 9) != derive_seed(10, "S2", 4));
+  CHECK(derive_seed(1, "S2", 0) != derive_seed(5, "S2", 4));
+  std::set<std::uint64_t> across;
+  for (std::uint64_t base = 1; base <= 60; ++base)
+    for (int i = 0; i < 60; ++i) across.insert(derive_seed(base, "S2", i));
+  CHECK(across.size() == 3600);
 }
 
 TEST_CASE("batch tasks: 4 x N trials then the 12 changes; shards partition them") {
