@@ -106,6 +106,14 @@ class reader {
     out = static_cast<int>(i->get());
     return true;
   }
+  bool flag(const toml::table& t, const std::string& prefix, std::string_view k, bool& out) const {
+    auto* n = t.get(k);
+    if (!n) return false;
+    auto b = n->as_boolean();
+    if (!b) fail(n, join(prefix, k), fmt::format("expected true or false, found {}", type_name(*n)));
+    out = b->get();
+    return true;
+  }
   bool str(const toml::table& t, const std::string& prefix, std::string_view k, std::string& out) const {
     auto* n = t.get(k);
     if (!n) return false;
@@ -362,12 +370,13 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   if (auto* n = root.get("placement")) {
     auto& t = table(*n, "placement");
     only(t, "placement", {"clearance_mm", "wall_clearance_mm", "box_goal_clearance_mm", "max_attempts",
-                          "start_spread_s"});
+                          "start_spread_s", "replace_boxes_at_goal"});
     num(t, "placement", "clearance_mm", s_.placement.clearance_mm, 0, 1e5);
     num(t, "placement", "wall_clearance_mm", s_.placement.wall_clearance_mm, 0, 1e5);
     num(t, "placement", "box_goal_clearance_mm", s_.placement.box_goal_clearance_mm, 0, 1e6);
     integer(t, "placement", "max_attempts", s_.placement.max_attempts, 1, 100000000);
     num(t, "placement", "start_spread_s", s_.placement.start_spread_s, 0, 1e6);
+    flag(t, "placement", "replace_boxes_at_goal", s_.placement.replace_boxes_at_goal);
   }
   if (auto* n = root.get("robots")) robots(*n);
   if (auto* n = root.get("boxes")) boxes(*n);

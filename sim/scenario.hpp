@@ -178,6 +178,12 @@ struct placement_spec {
   /// Real robots are never started in the same 100 ms, and robots started together would
   /// keep their recognizer pauses in step, so that none ever sees another move. 0 = all at 0.
   double start_spread_s = 0;
+  /// A box that reaches the goal is put back on the table at once, at a random pose drawn
+  /// with the rules above (the experimenter keeps the task going). For the change runs: a
+  /// box at the goal is no task, so without this a robot that arrives after the boxes are
+  /// done can never recognize an easy task (S1, S2). Default false (a static trial ends when
+  /// its boxes are at the goal).
+  bool replace_boxes_at_goal = false;
 };
 
 /// A whole scenario file.

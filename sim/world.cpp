@@ -127,6 +127,21 @@ void world::impl::add_box(const box_spec& spec) {
   boxes.push_back(std::move(b));
 }
 
+void world::impl::replace_boxes_at_goal() {
+  for (auto& b : boxes) {
+    if (!b.body || !at_goal(b)) continue;
+    std::optional<double> x, y;
+    try {
+      place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + b.name + "'", 0);
+    } catch (const scenario_error&) {
+      continue;  // no room now (robots crowd the table): it stays at the goal, tried next cycle
+    }
+    w.DestroyBody(b.body);  // also destroys its friction joint
+    b.body = make_box_body(b, *x, *y, 0);
+    ++boxes_replaced;
+  }
+}
+
 void world::impl::add_robot(const robot_spec& spec) {
   std::optional<double> x = spec.x_mm, y = spec.y_mm;
   place(p.robot_diameter_mm / 2, false, x, y, "robot '" + spec.name + "'", spec.line);
@@ -255,6 +270,7 @@ void world::step() {
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
     for (auto& r : m.robots) r->hold_lateral(dt), r->count_encoders(dt);
   }
+  if (m.sc.placement.replace_boxes_at_goal) m.replace_boxes_at_goal();
   ++m.cycle;
 }
 
@@ -286,15 +302,10 @@ std::array<double, 2> world::box_size_mm(std::size_t j) const {
 
 bool world::box_at_goal(std::size_t j) const {
   auto& b = impl_->boxes.at(j);
-  if (!b.body) return false;
-  const auto* s = static_cast<const b2PolygonShape*>(b.body->GetFixtureList()->GetShape());
-  const b2Transform& xf = b.body->GetTransform();
-  double xmax = -1e300;
-  for (int i = 0; i < s->m_count; ++i) xmax = std::max(xmax, static_cast<double>(b2Mul(xf, s->m_vertices[i]).x));
-  // Box2D keeps bodies a polygon radius (0.1 mm) plus slop apart: allow that too.
-  return units::mm(xmax) >= impl_->sc.arena.width_mm - impl_->p.goal_tolerance_mm -
-                                 units::mm(b2_polygonRadius + b2_linearSlop);
+  return b.body && impl_->at_goal(b);
 }
+
+std::size_t world::boxes_replaced() const { return impl_->boxes_replaced; }
 
 bool world::all_boxes_at_goal() const {
   bool any = false;

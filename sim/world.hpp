@@ -86,6 +86,9 @@ class world {
   bool box_at_goal(std::size_t j) const;
   /// Every present box is at the goal (false when no box is present).
   bool all_boxes_at_goal() const;
+  /// How many times a box at the goal was put back on the table
+  /// (placement.replace_boxes_at_goal; 0 otherwise).
+  std::size_t boxes_replaced() const;
 
   /// The events that fired during the last step(), in order.
   const std::vector<fired_event>& events() const;

@@ -16,6 +16,7 @@
 #include "sim/box2d_clock.hpp"
 #include "sim/khepera_geometry.hpp"
 #include "sim/light_sensor.hpp"
+#include "sim/units.hpp"
 #include "sim/proximity_sensor.hpp"
 #include "sim/rng.hpp"
 #include "sim/units.hpp"
@@ -133,6 +134,7 @@ struct world::impl {
   std::map<std::string, std::size_t> robot_index, box_index;
   std::size_t next_event = 0;
   std::int64_t cycle = 0;
+  std::size_t boxes_replaced = 0;  ///< placement.replace_boxes_at_goal count
   std::vector<fired_event> fired;
   double radius_u = 0;    ///< robot radius, units
   double half_base_u = 0; ///< half the wheel base, units
@@ -175,6 +177,21 @@ struct world::impl {
   void build_table();
   b2Body* make_box_body(const sim_box& b, double x_mm, double y_mm, double angle_deg);
   void add_box(const box_spec& spec);
+  /// A box whose rightmost point is at or past this x, mm, touches the goal: within
+  /// goal_tolerance_mm, plus the polygon radius and slop Box2D keeps between bodies.
+  double goal_line_mm() const {
+    return sc.arena.width_mm - p.goal_tolerance_mm - units::mm(b2_polygonRadius + b2_linearSlop);
+  }
+  /// The (present) box touches the goal: its rightmost corner is at or past goal_line_mm().
+  bool at_goal(const sim_box& b) const {
+    const auto* s = static_cast<const b2PolygonShape*>(b.body->GetFixtureList()->GetShape());
+    const b2Transform& xf = b.body->GetTransform();
+    double xmax = -1e300;
+    for (int i = 0; i < s->m_count; ++i) xmax = std::max(xmax, static_cast<double>(b2Mul(xf, s->m_vertices[i]).x));
+    return units::mm(xmax) >= goal_line_mm();
+  }
+  /// placement.replace_boxes_at_goal: boxes at the goal go back to random poses.
+  void replace_boxes_at_goal();
   void add_robot(const robot_spec& spec);
   void fire(const event_spec& e);
   void place(double half_extent_mm, bool is_box, std::optional<double>& x, std::optional<double>& y,

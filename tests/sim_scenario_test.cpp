@@ -84,6 +84,8 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
         "bad.toml:4:14: key 'robots[1].headin_deg': unknown key");
   CHECK(error_of("[placement]\nstart_spread_s = -1\n") ==
         "bad.toml:2:18: key 'placement.start_spread_s': -1 is out of range [0, 1000000]");
+  CHECK(error_of("[placement]\nreplace_boxes_at_goal = 1\n") ==
+        "bad.toml:2:25: key 'placement.replace_boxes_at_goal': expected true or false, found an integer");
   CHECK(error_of("[physics]\nsubsteps = 0\n") == "bad.toml:2:12: key 'physics.substeps': 0 is out of range [1, 1000]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
@@ -96,4 +98,34 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
   CHECK(error_of("include = \"nowhere.toml\"\n").find("bad.toml:1:11: key 'include': cannot open") == 0);
   CHECK_THROWS_WITH_AS(load_scenario("/nonexistent/x.toml"), doctest::Contains("/nonexistent/x.toml: cannot open"),
                        scenario_error);
+}
+
+TEST_CASE("with replace_boxes_at_goal a box at the goal goes back onto the table") {
+  // A light box touching the goal wall (70 mm wide, centre 35 mm from it), a robot far off.
+  const std::string text =
+      "[[robots]]\nx_mm = 200\ny_mm = 450\nheading_deg = 0\n"
+      "[[boxes]]\nkind = \"light\"\nx_mm = 1065\ny_mm = 450\n";
+  world kept(parse_scenario(text, "t.toml"), 3);
+  kept.step();
+  CHECK(kept.box_at_goal(0));
+  CHECK(kept.boxes_replaced() == 0);
+
+  world put_back(parse_scenario(text + "[placement]\nreplace_boxes_at_goal = true\n", "t.toml"), 3);
+  put_back.step();
+  REQUIRE(put_back.box_present(0));
+  CHECK_FALSE(put_back.box_at_goal(0));
+  CHECK(put_back.boxes_replaced() == 1);
+  // Placed like any random box: box_goal_clearance_mm (150) from the goal, 40 mm from the
+  // other walls (on its half-diagonal, 49.5 mm), 30 mm from the robot.
+  const pose b = put_back.box_pose(0);
+  const double half = 0.5 * std::hypot(70.0, 70.0);
+  CHECK(b.x_mm + half <= 1100 - 150 + 1e-9);
+  CHECK(b.x_mm - half >= 40 - 1e-9);
+  CHECK(b.y_mm - half >= 40 - 1e-9);
+  CHECK(b.y_mm + half <= 900 - 40 + 1e-9);
+  const pose r = put_back.robot_pose(0);
+  CHECK(std::hypot(b.x_mm - r.x_mm, b.y_mm - r.y_mm) >= half + 27.5 + 30 - 1e-6);
+  // It is pushed and counted again like any box: a second step leaves it alone.
+  put_back.step();
+  CHECK(put_back.boxes_replaced() == 1);
 }
