@@ -16,7 +16,6 @@
 #include "sim/box2d_clock.hpp"
 #include "sim/khepera_geometry.hpp"
 #include "sim/light_sensor.hpp"
-#include "sim/units.hpp"
 #include "sim/proximity_sensor.hpp"
 #include "sim/rng.hpp"
 #include "sim/units.hpp"

@@ -54,12 +54,19 @@ TEST_CASE("robots switched on one after another (placement.start_spread_s)") {
   sim::run_options o;
   o.time_limit_s = 25;
   o.keep_paths = true;
-  std::vector<double> first_cycle(4, -1);
-  o.on_cycle = [&](const sim::cycle_view& v) {
-    if (first_cycle[v.robot] < 0) first_cycle[v.robot] = v.record.time_s;
+  // Each robot's first controller cycle, sorted.
+  auto first_cycles = [&](sim::run_result* kept) {
+    std::vector<double> first(4, -1);
+    o.on_cycle = [&](const sim::cycle_view& v) {
+      if (first[v.robot] < 0) first[v.robot] = v.record.time_s;
+    };
+    auto r = sim::run_scenario(rules, scen, 3, o);
+    if (kept) *kept = std::move(r);
+    std::sort(first.begin(), first.end());
+    return first;
   };
-  auto r = sim::run_scenario(rules, scen, 3, o);
-  std::sort(first_cycle.begin(), first_cycle.end());
+  sim::run_result r;
+  const auto first_cycle = first_cycles(&r);
   CHECK(first_cycle.front() >= 0);
   CHECK(first_cycle.back() <= 20);
   CHECK(first_cycle.back() - first_cycle.front() > 1);  // 4 draws in [0, 20] s
@@ -70,13 +77,7 @@ TEST_CASE("robots switched on one after another (placement.start_spread_s)") {
     CHECK(r.robots[i].active_s == doctest::Approx(25 - path.front().time_s));
   }
   // The same seed, the same start times.
-  std::vector<double> again(4, -1);
-  o.on_cycle = [&](const sim::cycle_view& v) {
-    if (again[v.robot] < 0) again[v.robot] = v.record.time_s;
-  };
-  sim::run_scenario(rules, scen, 3, o);
-  std::sort(again.begin(), again.end());
-  CHECK(again == first_cycle);
+  CHECK(first_cycles(nullptr) == first_cycle);
 }
 
 TEST_CASE("same seed, same run; another seed, another run") {

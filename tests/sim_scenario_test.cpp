@@ -25,7 +25,7 @@ std::string error_of(const std::string& text) {
 TEST_CASE("every shipped scenario loads and builds a world") {
   int n = 0;
   for (auto& e : std::filesystem::directory_iterator(SBS_SOURCE_DIR "/sim/scenarios")) {
-    if (e.path().extension() != ".toml" || e.path().stem() == "base") continue;
+    if (e.path().extension() != ".toml" || e.path().stem() == "base" || e.path().stem() == "change-base") continue;
     CAPTURE(e.path().string());
     ++n;
     scenario s = load_scenario(e.path().string());
