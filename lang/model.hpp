@@ -81,6 +81,10 @@ struct recognizer_params {
   /// checked while the wheels are still). 0 = never (the paper's robots as written).
   double pause_every_s = 0;         ///< s between pauses; typical 5-20 s; 0 = off
   double pause_s = 0.5;             ///< s a pause lasts; typical 0.3-1 s
+  /// Raw ambient-light change in one cycle, wheels still, that reveals another robot: a robot
+  /// crossing between the lamp and a sensor shades it (robots are opaque, AS-1: nothing else
+  /// moves). 0 = off (M from the proximity sensors only). Typical 100-200 (noise ~3%).
+  double light_change_threshold = 0;
 };
 
 /// A situation: an expression over M and T (variables var_M, var_T) and the set it activates.

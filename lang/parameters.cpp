@@ -37,6 +37,8 @@ const parameter_info table[] = {
    "the recognizer's own pause, to check M with still wheels, every this long (0 s = off)"},
   {"pause-for", unit_class::duration, &P::pause_s,
    "how long the recognizer's pause lasts (typical 300 ms - 1 s)"},
+  {"light-change-threshold", unit_class::raw, &P::light_change_threshold,
+   "ambient-light change in one cycle, wheels still, that reveals a robot shading the lamp (0 = off; typical 100-200)"},
 };
 // clang-format on
 

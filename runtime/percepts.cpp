@@ -93,6 +93,12 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
   }
   if (strongest >= 0) last_robot_group_ = strongest;
 
+  // A shadow: a robot crossing the line from the lamp to one of our sensors while we stand
+  // still (same stillness rule as above).
+  if (p.light_change_threshold > 0 && prev_ && r.wheels_still && still_before_)
+    for (size_t i = 0; i < 8; ++i)
+      if (std::abs(f.light[i] - prev_->light[i]) >= p.light_change_threshold) r.light_changed = true;
+
   for (size_t s = 0; s < m.states.size() && s < 64; ++s) {
     const auto& st = m.states[s];
     bool v = false;

@@ -21,6 +21,9 @@ struct percept_result {
   bool motors_commanded = false;         ///< the command in force since the previous frame was not 0, 0
   bool stalled = false;                  ///< no-rotation: commanded to move, wheels still
   bool robot_appeared = false;           ///< some robot(g) turned true this cycle (the recognizer's M)
+  /// An ambient-light reading changed by light-change-threshold or more while the wheels were
+  /// still: a robot crossed the lamp's line to that sensor (also the recognizer's M).
+  bool light_changed = false;
   int forward_max = 0;                   ///< highest proximity reading of the forward group, raw
   /// Lowest reading of the forward group's sensors that face within 30 deg of straight ahead
   /// (2 and 3 on a Khepera): a pushed box (70 mm wide) covers both; a wall met at a slant,

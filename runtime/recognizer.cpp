@@ -19,9 +19,9 @@ void recognizer::reset(const model& m, double t_s) {
 recognizer_events recognizer::update(const recognizer_params& p, const percept_result& r,
                                      double t_s, double mm_per_pulse) {
   recognizer_events e;
-  // M: a reading changed while our wheels were still (percepts saw a robot appear). not-M:
-  // t_M without that since M was last set.
-  if (r.robot_appeared) {
+  // M: a reading changed while our wheels were still (percepts saw a robot appear, or a
+  // shadow cross the lamp). not-M: t_M without that since M was last set.
+  if (r.robot_appeared || r.light_changed) {
     e.M_set = true;
     s_.M = true;
     s_.last_M_s = t_s;

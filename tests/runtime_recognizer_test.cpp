@@ -76,6 +76,31 @@ TEST_CASE("M comes from a reading that changed while the wheels were still, not 
   CHECK_FALSE(noise.rz.M());
 }
 
+TEST_CASE("a shadow on a light sensor while the wheels are still sets M, and no robot(g)") {
+  // One cycle with sensor 2 shaded (400 -> 500 raw) after `still` still cycles, driving
+  // (dl = dr) or not; the threshold is light-change-threshold.
+  auto shaded = [](double threshold, int still, int pulses, int to = 500) {
+    feeder fd;
+    fd.m.params.light_change_threshold = threshold;
+    for (int i = 0; i < still; ++i) fd.step(empty, pulses, pulses, pulses ? 80 : 0, pulses ? 80 : 0);
+    fd.f.light[2] = to;
+    fd.step(empty, pulses, pulses, pulses ? 80 : 0, pulses ? 80 : 0);
+    return fd;
+  };
+  auto seen = shaded(100, 2, 0);
+  CHECK(seen.last.light_changed);
+  CHECK(seen.ev.M_set);
+  CHECK(seen.rz.M());
+  for (const char* s : {"forward-robot", "back-robot", "left-robot", "right-robot"})
+    CHECK_FALSE(seen.state(s));
+
+  CHECK_FALSE(shaded(0, 2, 0).rz.M());         // off by default: the paper's recognizer
+  CHECK_FALSE(shaded(100, 2, 0, 499).rz.M());  // a change of 99 < 100: noise
+  CHECK(shaded(100, 2, 0, 300).rz.M());        // brighter counts too: a shadow leaving
+  CHECK_FALSE(shaded(100, 1, 0).rz.M());       // still for one cycle only: an impact
+  CHECK_FALSE(shaded(100, 3, 100).rz.M());     // driving: our own motion turns the sensors
+}
+
 TEST_CASE("robot-leaving holds for leaving-window cycles after robot turns false") {
   feeder fd;
   fd.m.params.leaving_window = 3;
