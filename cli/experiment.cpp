@@ -17,6 +17,7 @@
 #include "diagnostics_output.hpp"
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
+#include "sim/replay_html.hpp"
 #include "sim/trajectory_svg.hpp"
 
 namespace sbs::cli {
@@ -152,8 +153,16 @@ int run_experiment_command(const experiment_options& o) {
           return exit_usage;
         }
         sim::write_trajectory_svg(svg, scen, res);
-        fmt::print(stderr, "sbs experiment: {} trial {} (seed {}) plotted in {}\n", s, first->index,
-                   first->seed, path);
+        std::string replay_path = (fs::path(o.svg_dir) / (s + ".html")).string();
+        std::ofstream html(replay_path, std::ios::binary);
+        if (!html) {
+          fmt::print(stderr, "sbs experiment: cannot write '{}'\n", replay_path);
+          return exit_usage;
+        }
+        sim::write_replay_html(html, scen, res,
+                               fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed));
+        fmt::print(stderr, "sbs experiment: {} trial {} (seed {}) plotted in {} and {}\n", s, first->index,
+                   first->seed, path, replay_path);
       } catch (const std::exception& e) {
         fmt::print(stderr, "sbs experiment: plot of {}: {}\n", s, e.what());
         return exit_failure;
@@ -181,7 +190,7 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--svg-dir", o->svg_dir, "write one trajectory plot per situation (its first trial)");
+  cmd->add_option("--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)");
   cmd->callback([&result, o] { result = run_experiment_command(*o); });
 }};
 

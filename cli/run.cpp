@@ -1,4 +1,4 @@
-// `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG] [--watch]`:
+// `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG] [--html HTML] [--watch]`:
 // the rules on the simulator; `sbs run FILE --robot DEVICE [--baud B]`: on a real Khepera.
 #include <atomic>
 #include <chrono>
@@ -19,6 +19,7 @@
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
+#include "sim/replay_html.hpp"
 #include "sim/trajectory_svg.hpp"
 
 namespace sbs::cli {
@@ -70,7 +71,7 @@ int run_on_simulator(const run_options& o) {
 
   sim::run_options ro;
   ro.time_limit_s = o.time_s;
-  ro.keep_paths = !o.svg.empty();
+  ro.keep_paths = !o.svg.empty() || !o.replay.empty();
   ro.stop = &g_stop;
   if (trace)
     ro.on_cycle = [&](const sim::cycle_view& v) {
@@ -127,6 +128,15 @@ int run_on_simulator(const run_options& o) {
     }
     sim::write_trajectory_svg(svg, scen, res);
   }
+  if (!o.replay.empty()) {
+    std::ofstream html(o.replay, std::ios::binary);
+    if (!html) {
+      fmt::print(stderr, "sbs run: cannot write the replay '{}'\n", o.replay);
+      return exit_usage;
+    }
+    sim::write_replay_html(html, scen, res,
+                           fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed));
+  }
 
   fmt::print("scenario {} seed {}: {} of {} boxes at the goal after {:.1f} s{}\n", scen.name, seed,
              res.boxes_at_goal, res.boxes_present, res.end_s,
@@ -158,6 +168,7 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--trace", o->trace, "write a CSV trace, one row per robot per cycle");
   cmd->add_option("--svg", o->svg, "write a trajectory plot")->needs(scen);
+  cmd->add_option("--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
   cmd->add_option("--baud", o->baud, "serial speed")->check(CLI::IsMember({9600, 19200, 38400}))->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
   cmd->add_option("--time-scale", o->time_scale, "robot time runs this many times faster than the wall clock (emulated robots)")

@@ -16,6 +16,7 @@ struct run_options {
                                     ///< (on a robot: 0 = until Ctrl-C)
   std::string trace;                ///< --trace CSV: per robot per cycle trace ("" = none)
   std::string svg;                  ///< --svg SVG: trajectory plot ("" = none)
+  std::string replay;               ///< --html HTML: a replay a browser plays ("" = none)
   bool watch = false;               ///< --watch: reload FILE when it changes
   // serial robot
   std::string robot;                ///< --robot DEVICE, e.g. /dev/ttyUSB0 or a pty of `sbs emulate`

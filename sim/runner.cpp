@@ -49,6 +49,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       slots.push_back(std::move(s));
       robot_summary sum;
       sum.name = w.robot_name(slots.size() - 1);
+      sum.added_s = w.time_s();
       res.robots.push_back(std::move(sum));
       if (o.keep_paths) res.robot_paths.emplace_back();
     }
@@ -100,7 +101,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
         ++sum.near_cycles;
         if (rec.wheels_still) ++sum.near_still_cycles;
       }
-      if (o.keep_paths) res.robot_paths[i].push_back({rec.time_s, where, rec.situation});
+      if (o.keep_paths) res.robot_paths[i].push_back({rec.time_s, where, rec.situation, rec.pause ? -2 : rec.behavior});
       if (o.on_cycle) o.on_cycle(cycle_view{i, w.robot_name(i), rec, *s.ctl, where});
     }
     if (o.keep_paths)
@@ -122,6 +123,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   for (size_t i = 0; i < slots.size(); ++i) {
     flush_fired(slots[i], res.robots[i], slots[i].ctl->rules());
     w.robot(i).stop();
+    res.robots[i].on_table_at_end = w.state(i) != robot_state::removed;
   }
   res.end_s = w.time_s();
   for (size_t j = 0; j < w.box_count(); ++j) {
@@ -137,6 +139,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
     for (size_t j = 0; j < w.box_count(); ++j)
       if (w.box_present(j)) res.box_paths[j].push_back({w.time_s(), w.box_pose(j), -1});
   for (auto& s : rules->model.situations) res.situation_names.push_back(s.name);
+  for (auto& b : rules->model.behaviors) res.behavior_ids.push_back(b.id);
   for (size_t j = 0; j < w.box_count(); ++j) res.box_sizes_mm.push_back(w.box_size_mm(j));
   return res;
 }

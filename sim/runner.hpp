@@ -59,6 +59,8 @@ struct situation_change {
 struct robot_summary {
   std::string name;
   double active_s = 0;                          ///< time its controller ran, s
+  double added_s = 0;                           ///< when it was put on the table, s (0 or an event's time)
+  bool on_table_at_end = true;                  ///< false if a timed event removed it
   std::map<std::string, double> situation_s;    ///< time spent in each situation, s
   std::vector<situation_change> changes;        ///< in order; the first entry's `from` is ""
   std::map<std::string, long> behavior_fired;   ///< selections per behavior ID ("default" too)
@@ -79,6 +81,9 @@ struct path_point {
   double time_s = 0;
   pose where;
   int situation = -1;  ///< robots: index into the rules' situations (-1 for boxes)
+  /// Robots: the behavior whose action ran, index into run_result::behavior_ids; -1 the
+  /// default action, -2 the recognizer's pause (boxes: -1).
+  int behavior = -1;
 };
 
 /// What a run gives.
@@ -91,6 +96,7 @@ struct run_result {
   std::size_t boxes_present = 0, boxes_at_goal = 0;
   std::vector<robot_summary> robots;
   std::vector<std::string> situation_names;  ///< of the rules at the end, index = path_point::situation
+  std::vector<std::string> behavior_ids;     ///< of the rules at the end, index = path_point::behavior
   /// keep_paths only: per robot / per box, one point per cycle.
   std::vector<std::vector<path_point>> robot_paths, box_paths;
   std::vector<std::array<double, 2>> box_sizes_mm;  ///< per box, its size (for plots)

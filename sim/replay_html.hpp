@@ -1,0 +1,18 @@
+#pragma once
+// A replay of one simulated run that a browser plays: one self-contained HTML file (no
+// network, no library) holding the run's poses, one per robot and box per 100 ms cycle, and
+// a small player: play / pause, speed, a time slider, each robot coloured by its situation
+// with the behavior that ran, boxes turning, the lamp and the goal wall, trails.
+#include <ostream>
+
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+
+namespace sbs::sim {
+
+/// Writes the replay of `r` (run with run_options::keep_paths) on `s`'s table. `title` heads
+/// the page (e.g. "S3, trial 0, seed 123"). About 25 bytes a body a cycle: 1800 s with four
+/// robots and a box is ~2 MB.
+void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title);
+
+}  // namespace sbs::sim

@@ -1,0 +1,131 @@
+// The browser replay (sim/replay_html.*): the data the player reads is the run, frame for
+// frame; bodies that events add or take away say so; nothing in the data can end the script.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "lang/compile.hpp"
+#include "sim/replay_html.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+
+using namespace sbs;
+
+namespace {
+// The JSON block the player parses, between its script tags.
+nlohmann::json replay_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"run\">";
+  auto a = html.find(open);
+  REQUIRE(a != std::string::npos);
+  a += open.size();
+  auto b = html.find("</script>", a);
+  REQUIRE(b != std::string::npos);
+  return nlohmann::json::parse(html.substr(a, b - a));
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// `sbs run ARGS` as a user types it: the exit code and stderr.
+std::pair<int, std::string> sbs_run(const std::string& args) {
+  auto err = (std::filesystem::temp_directory_path() / "sbs_replay_err.txt").string();
+  std::string cmd = std::string(SBS_BINARY_DIR) + "/sbs run " + args + " >/dev/null 2>" + err;
+  int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_all(err)};
+}
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("the replay holds every cycle of the run, and the bodies events add and remove") {
+  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  REQUIRE(out.rules);
+  auto rules = std::make_shared<const compiled_rules>(std::move(*out.rules));
+  // S4 -> S2: at 120 s the heavy box goes, two light boxes and a robot come.
+  auto scen = sim::load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s4-to-s2.toml");
+  sim::run_options o;
+  o.keep_paths = true;
+  o.time_limit_s = 200;
+  auto r = sim::run_scenario(rules, scen, 7, o);
+
+  std::ostringstream html;
+  sim::write_replay_html(html, scen, r, "S4 to S2 </script><b>");
+  const std::string page = html.str();
+  // The title's "</script>" is escaped in the page and in the data: only the two real ones.
+  CHECK(count(page, "</script>") == 2);
+  CHECK(page.find("id=\"view\"") != std::string::npos);
+  CHECK(page.find("requestAnimationFrame") != std::string::npos);
+
+  auto d = replay_data(page);
+  CHECK(d["title"] == "S4 to S2 </script><b>");
+  CHECK(d["end_s"].get<double>() == doctest::Approx(r.end_s).epsilon(1e-3));
+  CHECK(d["arena"]["w"].get<double>() == scen.arena.width_mm);
+  CHECK(d["situations"].size() == r.situation_names.size());
+  CHECK(d["behaviors"].size() == r.behavior_ids.size());
+
+  REQUIRE(d["robots"].size() == 2);
+  for (size_t i = 0; i < 2; ++i) {
+    const auto& jr = d["robots"][i];
+    const auto& path = r.robot_paths[i];
+    REQUIRE(!path.empty());
+    CHECK(jr["name"] == r.robots[i].name);
+    REQUIRE(jr["k"].size() == path.size());
+    REQUIRE(jr["f"].size() == 5 * path.size());
+    for (size_t q = 0; q < path.size(); q += 97) {
+      CHECK(jr["k"][q].get<long>() == std::lround(path[q].time_s / scen.physics.control_cycle_s));
+      CHECK(std::abs(jr["f"][5 * q].get<double>() - path[q].where.x_mm) <= 0.05 + 1e-9);  // 0.1 mm
+      CHECK(std::abs(jr["f"][5 * q + 1].get<double>() - path[q].where.y_mm) <= 0.05 + 1e-9);
+      CHECK(jr["f"][5 * q + 3].get<int>() == path[q].situation);
+      int beh = jr["f"][5 * q + 4].get<int>();
+      CHECK(beh == path[q].behavior);
+      CHECK((beh >= -2 && beh < static_cast<int>(r.behavior_ids.size())));
+    }
+    for (size_t q = 1; q < path.size(); ++q) REQUIRE(jr["k"][q].get<long>() > jr["k"][q - 1].get<long>());
+  }
+  CHECK(d["robots"][0]["added_s"].get<double>() == 0);
+  // Put on the table in the step that crosses the event's 120 s.
+  CHECK(d["robots"][1]["added_s"].get<double>() >= 120);
+  CHECK(d["robots"][1]["added_s"].get<double>() <= 120.2);
+  CHECK(d["robots"][1]["k"][0].get<long>() >= 1200);  // switched on at or after the event
+
+  REQUIRE(d["boxes"].size() == 3);
+  CHECK(d["boxes"][0]["on_table_at_end"] == false);  // the heavy box, taken away at 120 s
+  CHECK(d["boxes"][0]["w"].get<double>() == scen.physics.heavy_box_size_x_mm);
+  CHECK(d["boxes"][0]["k"].back().get<long>() <= 1200);
+  for (size_t j = 1; j < 3; ++j) {
+    CHECK(d["boxes"][j]["on_table_at_end"] == true);
+    CHECK(d["boxes"][j]["k"][0].get<long>() >= 1200);
+    CHECK(d["boxes"][j]["f"].size() == 3 * r.box_paths[j].size());
+  }
+}
+
+TEST_CASE("sbs run --html: the replay of the run; a path that cannot be written is exit 2") {
+  const std::string src = SBS_SOURCE_DIR;
+  const std::string args = src + "/rules/yamada-saito.sbs --scenario " + src + "/tests/scenarios/s1-fixed.toml";
+  auto path = (std::filesystem::temp_directory_path() / "sbs_replay_s1.html").string();
+  std::filesystem::remove(path);
+  auto [code, err] = sbs_run(args + " --html " + path);
+  CHECK(code == 0);  // the fixed S1 start brings its box to the goal
+  auto d = replay_data(read_all(path));
+  REQUIRE(d["robots"].size() == 1);
+  CHECK(d["robots"][0]["k"].size() > 10);
+  CHECK(d["success_s"].is_number());
+
+  auto [bad, bad_err] = sbs_run(args + " --html /nonexistent-dir/replay.html");
+  CHECK(bad == 2);
+  CHECK(bad_err.find("/nonexistent-dir/replay.html") != std::string::npos);
+}
