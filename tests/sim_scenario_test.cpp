@@ -24,7 +24,7 @@ std::string error_of(const std::string& text) {
 
 TEST_CASE("every shipped scenario loads and builds a world") {
   int n = 0;
-  for (auto& e : std::filesystem::directory_iterator(SBS_SOURCE_DIR "/sim/scenarios")) {
+  for (auto& e : std::filesystem::recursive_directory_iterator(SBS_SOURCE_DIR "/sim/scenarios")) {
     if (e.path().extension() != ".toml" || e.path().stem() == "base" || e.path().stem() == "change-base") continue;
     CAPTURE(e.path().string());
     ++n;
@@ -42,7 +42,7 @@ TEST_CASE("every shipped scenario loads and builds a world") {
       CHECK(p.x_mm < s.arena.width_mm - 27.5);
     }
   }
-  CHECK(n == 17);  // s1..s4, the 12 changes, swarm-400
+  CHECK(n == 19);  // s1..s4, the 12 changes, swarm-400, eight-robots/s2 and s3
 }
 
 TEST_CASE("the paper's situations have the paper's robots and boxes") {
