@@ -1,5 +1,7 @@
 #include "replay_html.hpp"
 
+#include "xml_escape.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <iterator>
@@ -19,17 +21,6 @@ std::string json_string(const std::string& s) {
     else o += static_cast<char>(ch);
   }
   return o + "\"";
-}
-
-std::string html_text(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    if (ch == '<') o += "&lt;";
-    else if (ch == '>') o += "&gt;";
-    else if (ch == '&') o += "&amp;";
-    else o += ch;
-  }
-  return o;
 }
 
 double heading_0_360(double deg) {
@@ -191,7 +182,7 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
                  "<input id=\"time\" type=\"range\" min=\"0\" value=\"0\"> <span id=\"clock\"></span> "
                  "<label><input id=\"trails\" type=\"checkbox\" checked> trails (20 s)</label></div>\n"
                  "<div id=\"legend\"></div><pre id=\"info\"></pre>\n",
-                 html_text(title));
+                 xml_escape(title));
   fmt::format_to(it, "<script type=\"application/json\" id=\"run\">{{");
   fmt::format_to(it, "\"title\":{},\"scenario\":{},\"cycle_s\":{},\"end_s\":{:.1f},\"success_s\":{},",
                  json_string(title), json_string(s.name), cycle_s, r.end_s,

@@ -1,5 +1,7 @@
 #include "trajectory_svg.hpp"
 
+#include "xml_escape.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -12,18 +14,6 @@ namespace {
 const char* situation_colour(int i) {
   static const char* c[] = {"#1f77b4", "#2ca02c", "#d62728", "#7f7f7f", "#9467bd", "#8c564b"};
   return i < 0 ? "#000000" : c[static_cast<size_t>(i) % 6];
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    if (ch == '<') o += "&lt;";
-    else if (ch == '>') o += "&gt;";
-    else if (ch == '&') o += "&amp;";
-    else if (ch == '"') o += "&quot;";
-    else o += ch;
-  }
-  return o;
 }
 
 }  // namespace
@@ -44,7 +34,7 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
                  "font-family=\"sans-serif\" font-size=\"12\">\n",
                  width, height);
-  fmt::format_to(it, "<title>{} - {:.1f} s{}</title>\n", escape(s.name), r.end_s,
+  fmt::format_to(it, "<title>{} - {:.1f} s{}</title>\n", xml_escape(s.name), r.end_s,
                  r.success ? ", task done" : "");
   // table and walls; the goal wall in heavy red
   fmt::format_to(it, "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#fbfaf5\" stroke=\"#333\" stroke-width=\"3\"/>\n",
@@ -102,19 +92,19 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     double hx = std::cos(z.heading_deg * M_PI / 180) * rr, hy = std::sin(z.heading_deg * M_PI / 180) * rr;
     fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-width=\"2\"/>\n",
                    X(z.x_mm), Y(z.y_mm), X(z.x_mm) + hx, Y(z.y_mm) - hy);
-    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", X(a.x_mm) + rr + 2, Y(a.y_mm) - rr, escape(name));
+    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", X(a.x_mm) + rr + 2, Y(a.y_mm) - rr, xml_escape(name));
   }
 
   // legend
   double lx = margin * 2 + (W + lamp_extra) * scale, ly = margin + 10;
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", lx, ly, escape(s.name));
+  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", lx, ly, xml_escape(s.name));
   ly += 18;
   fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{:.1f} s, {} of {} boxes at goal</text>\n", lx, ly, r.end_s, r.boxes_at_goal, r.boxes_present);
   ly += 22;
   for (size_t k = 0; k < r.situation_names.size(); ++k) {
     fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"3\"/>\n", lx, ly - 4, lx + 24, ly - 4,
                    situation_colour(static_cast<int>(k)));
-    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">robot in {}</text>\n", lx + 30, ly, escape(r.situation_names[k]));
+    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">robot in {}</text>\n", lx + 30, ly, xml_escape(r.situation_names[k]));
     ly += 18;
   }
   fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#8b5a2b\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n", lx, ly - 4, lx + 24, ly - 4);
