@@ -129,3 +129,28 @@ TEST_CASE("sbs run --html: the replay of the run; a path that cannot be written 
   CHECK(bad == 2);
   CHECK(bad_err.find("/nonexistent-dir/replay.html") != std::string::npos);
 }
+
+TEST_CASE("the replay keeps a broken robot on the table and lets a removed one go") {
+  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  REQUIRE(out.rules);
+  auto rules = std::make_shared<const compiled_rules>(std::move(*out.rules));
+  auto scen = sim::parse_scenario(
+      "[[robots]]\nname = \"a\"\nx_mm = 200\ny_mm = 200\nheading_deg = 0\n"
+      "[[robots]]\nname = \"b\"\nx_mm = 200\ny_mm = 600\nheading_deg = 0\n"
+      "[[events]]\ntime_s = 1\naction = \"break_robot\"\nrobot = \"a\"\n"
+      "[[events]]\ntime_s = 2\naction = \"remove_robot\"\nrobot = \"b\"\n",
+      "t.toml");
+  sim::run_options o;
+  o.keep_paths = true;
+  o.time_limit_s = 5;
+  auto r = sim::run_scenario(rules, scen, 1, o);
+  std::ostringstream html;
+  sim::write_replay_html(html, scen, r, "break and remove");
+  auto d = replay_data(html.str());
+  REQUIRE(d["robots"].size() == 2);
+  CHECK(d["robots"][0]["on_table_at_end"] == true);   // broken: an obstacle where it stopped
+  CHECK(d["robots"][1]["on_table_at_end"] == false);  // removed
+  CHECK(d["robots"][0]["k"].back().get<long>() <= 10);
+  CHECK(d["robots"][1]["k"].back().get<long>() <= 20);
+  CHECK(d["robots"][1]["k"].back().get<long>() > 10);
+}
