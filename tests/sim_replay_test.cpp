@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "lang/compile.hpp"
+#include "lang_test_util.hpp"
 #include "sim/replay_html.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -31,9 +31,22 @@ nlohmann::json replay_data(const std::string& html) {
   return nlohmann::json::parse(html.substr(a, b - a));
 }
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+std::shared_ptr<const compiled_rules> paper_rules() {
+  auto out = compile_file(test::paper_path());
+  REQUIRE(out.rules);
+  return std::make_shared<const compiled_rules>(std::move(*out.rules));
+}
+
+// Runs the paper's rules on `scen` for `seconds` with paths kept; the run and its replay page.
+std::pair<sim::run_result, std::string> replay_of(const sim::scenario& scen, double seconds,
+                                                  std::uint64_t seed, const std::string& title) {
+  sim::run_options o;
+  o.keep_paths = true;
+  o.time_limit_s = seconds;
+  auto r = sim::run_scenario(paper_rules(), scen, seed, o);
+  std::ostringstream html;
+  sim::write_replay_html(html, scen, r, title);
+  return {std::move(r), html.str()};
 }
 
 // `sbs run ARGS` as a user types it: the exit code and stderr.
@@ -41,7 +54,7 @@ std::pair<int, std::string> sbs_run(const std::string& args) {
   auto err = (std::filesystem::temp_directory_path() / "sbs_replay_err.txt").string();
   std::string cmd = std::string(SBS_BINARY_DIR) + "/sbs run " + args + " >/dev/null 2>" + err;
   int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_all(err)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_text(err)};
 }
 
 size_t count(const std::string& s, const std::string& what) {
@@ -52,19 +65,9 @@ size_t count(const std::string& s, const std::string& what) {
 }  // namespace
 
 TEST_CASE("the replay holds every cycle of the run, and the bodies events add and remove") {
-  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
-  REQUIRE(out.rules);
-  auto rules = std::make_shared<const compiled_rules>(std::move(*out.rules));
   // S4 -> S2: at 120 s the heavy box goes, two light boxes and a robot come.
   auto scen = sim::load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s4-to-s2.toml");
-  sim::run_options o;
-  o.keep_paths = true;
-  o.time_limit_s = 200;
-  auto r = sim::run_scenario(rules, scen, 7, o);
-
-  std::ostringstream html;
-  sim::write_replay_html(html, scen, r, "S4 to S2 </script><b>");
-  const std::string page = html.str();
+  const auto [r, page] = replay_of(scen, 200, 7, "S4 to S2 </script><b>");
   // The title's "</script>" is escaped in the page and in the data: only the two real ones.
   CHECK(count(page, "</script>") == 2);
   CHECK(page.find("id=\"view\"") != std::string::npos);
@@ -120,7 +123,7 @@ TEST_CASE("sbs run --html: the replay of the run; a path that cannot be written 
   std::filesystem::remove(path);
   auto [code, err] = sbs_run(args + " --html " + path);
   CHECK(code == 0);  // the fixed S1 start brings its box to the goal
-  auto d = replay_data(read_all(path));
+  auto d = replay_data(test::read_text(path));
   REQUIRE(d["robots"].size() == 1);
   CHECK(d["robots"][0]["k"].size() > 10);
   CHECK(d["success_s"].is_number());
@@ -131,22 +134,13 @@ TEST_CASE("sbs run --html: the replay of the run; a path that cannot be written 
 }
 
 TEST_CASE("the replay keeps a broken robot on the table and lets a removed one go") {
-  auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
-  REQUIRE(out.rules);
-  auto rules = std::make_shared<const compiled_rules>(std::move(*out.rules));
   auto scen = sim::parse_scenario(
       "[[robots]]\nname = \"a\"\nx_mm = 200\ny_mm = 200\nheading_deg = 0\n"
       "[[robots]]\nname = \"b\"\nx_mm = 200\ny_mm = 600\nheading_deg = 0\n"
       "[[events]]\ntime_s = 1\naction = \"break_robot\"\nrobot = \"a\"\n"
       "[[events]]\ntime_s = 2\naction = \"remove_robot\"\nrobot = \"b\"\n",
       "t.toml");
-  sim::run_options o;
-  o.keep_paths = true;
-  o.time_limit_s = 5;
-  auto r = sim::run_scenario(rules, scen, 1, o);
-  std::ostringstream html;
-  sim::write_replay_html(html, scen, r, "break and remove");
-  auto d = replay_data(html.str());
+  auto d = replay_data(replay_of(scen, 5, 1, "break and remove").second);
   REQUIRE(d["robots"].size() == 2);
   CHECK(d["robots"][0]["on_table_at_end"] == true);   // broken: an obstacle where it stopped
   CHECK(d["robots"][1]["on_table_at_end"] == false);  // removed
