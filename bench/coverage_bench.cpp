@@ -13,7 +13,7 @@
 
 #include <fmt/core.h>
 
-#include "lang/compile.hpp"
+#include "bench/batch_setup.hpp"
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
 
@@ -21,15 +21,9 @@ int main(int argc, char** argv) {
   std::string rules_file = argc > 1 ? argv[1] : "rules/yamada-saito.sbs";
   int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   unsigned jobs = argc > 3 ? static_cast<unsigned>(std::atoi(argv[3])) : 2;
-  auto out = sbs::compile_file(rules_file);
-  if (!out.rules) {
-    fmt::print(stderr, "{}: does not compile\n", rules_file);
-    return 1;
-  }
-  auto rules = std::make_shared<const sbs::compiled_rules>(std::move(*out.rules));
-  sbs::sim::experiment_config c;
-  c.rules_file = rules_file;
-  c.scenario_dir = "sim/scenarios";
+  auto rules = sbs::bench::compile_rules(rules_file);
+  if (!rules) return 1;
+  auto c = sbs::bench::default_batch(rules_file);
   std::vector<double> off, on, cpu_off, cpu_on;  // wall s; process CPU s (less hit by other load)
   std::string table_off, table_on;
   for (int r = 0; r < repeats; ++r)

@@ -11,7 +11,7 @@
 
 #include <fmt/core.h>
 
-#include "lang/compile.hpp"
+#include "bench/batch_setup.hpp"
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
 
@@ -21,17 +21,11 @@ int main(int argc, char** argv) {
   unsigned jobs = argc > 3 ? static_cast<unsigned>(std::atoi(argv[3])) : 2;
   std::uint64_t seed = argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 1;
   std::string situation = argc > 5 ? argv[5] : "all";
-  auto out = sbs::compile_file(rules_file);
-  if (!out.rules) {
-    fmt::print(stderr, "{}: does not compile\n", rules_file);
-    return 1;
-  }
-  auto rules = std::make_shared<const sbs::compiled_rules>(std::move(*out.rules));
-  sbs::sim::experiment_config c;
-  c.rules_file = rules_file;
+  auto rules = sbs::bench::compile_rules(rules_file);
+  if (!rules) return 1;
+  auto c = sbs::bench::default_batch(rules_file);
   c.trials = trials;
   c.seed = seed;
-  c.scenario_dir = "sim/scenarios";
   if (situation != "all") {
     c.situations = {situation};
     c.transitions = false;

@@ -38,7 +38,7 @@ struct diagnostic {
   std::string subject;                 ///< behavior ID or name the finding is about
   std::vector<diagnostic_note> notes;  ///< related places, printed under the finding
   bool exact = true;                   ///< false: lint gave up on the analysis behind it
-  std::optional<diagnostic_estimate> estimate;  ///< the sampled share, when not exact
+  std::optional<diagnostic_estimate> estimate = std::nullopt;  ///< the sampled share, when not exact
 };
 
 using diagnostics = std::vector<diagnostic>;

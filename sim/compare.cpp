@@ -12,7 +12,6 @@ namespace {
 
 std::string pct(double x) { return fmt::format("{:.1f}%", 100 * x); }
 std::string signed_pct(double x) { return fmt::format("{:+.1f}", 100 * x); }
-nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 std::optional<double> median_success(const std::vector<const trial_result*>& v) {
   std::vector<double> t;
