@@ -13,6 +13,7 @@ import argparse
 import json
 import os
 import shutil
+import socket
 import subprocess
 import sys
 import tempfile
@@ -46,6 +47,13 @@ def eventually(what, cond, bound=BOUND_S):
 
 
 def browser(out):
+    # Selenium polls chromedriver at localhost and chromedriver opens Chromium's DevTools socket
+    # at ws://localhost:PORT: without a name for it both only time out, after 30 s.
+    try:
+        socket.getaddrinfo("localhost", None)
+    except OSError as e:
+        fail("'localhost' does not resolve (%s): chromedriver needs it; add '127.0.0.1 localhost' "
+             "to /etc/hosts (script/bootstrap does)" % e)
     o = webdriver.ChromeOptions()
     o.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
     for a in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
