@@ -7,6 +7,7 @@ namespace sbs {
 
 /// `deg` wrapped into (-180, 180].
 inline double normalize_deg(double deg) {
+  if (deg > -180 && deg <= 180) return deg == 0 ? 0.0 : deg;  // fmod's answer, without the call
   if (!std::isfinite(deg)) return deg;
   double d = std::fmod(deg, 360.0);  // (-360, 360)
   if (d > 180) d -= 360;

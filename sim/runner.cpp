@@ -1,5 +1,6 @@
 #include "runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -22,6 +23,77 @@ void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules)
   if (!s.fired.empty() && s.fired.back()) sum.behavior_fired["default"] += s.fired.back();
   s.fired.assign(rules.model.behaviors.size() + 1, 0);
 }
+
+/// The robots' poses at a cycle's start and a grid of cells near_mm wide over them, so that
+/// "is another robot within near_mm" costs a few cells, not every robot (swarm-10k: 10^8
+/// pairs a cycle). The same exact test on the same poses as a scan of every robot.
+struct near_index {
+  double near_mm;
+  std::vector<pose> poses;        ///< per robot index, world::robot_pose
+  std::vector<char> present;      ///< not removed
+  std::vector<std::size_t> cell;  ///< per robot: its cell (present ones)
+  std::vector<std::size_t> start, members;  ///< cell c's robots: members[start[c] .. start[c+1])
+  long nx = 1, ny = 1;
+  double x0 = 0, y0 = 0;
+  /// Up to this many robots, the scan of them all is cheaper than the grid.
+  static constexpr std::size_t scan_max = 32;
+
+  explicit near_index(double near) : near_mm(near) {}
+
+  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / near_mm)), 0L, nx - 1); }
+  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / near_mm)), 0L, ny - 1); }
+
+  void build(const world& w, std::size_t n) {
+    poses.resize(n);
+    present.resize(n);
+    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300;
+    for (std::size_t k = 0; k < n; ++k) {
+      poses[k] = w.robot_pose(k);
+      present[k] = w.state(k) != robot_state::removed;
+      if (!present[k]) continue;
+      xlo = std::min(xlo, poses[k].x_mm), xhi = std::max(xhi, poses[k].x_mm);
+      ylo = std::min(ylo, poses[k].y_mm), yhi = std::max(yhi, poses[k].y_mm);
+    }
+    if (n <= scan_max || !(xhi >= xlo) || !(yhi >= ylo)) return;
+    // Cells near_mm wide (clamped at the edges: a robot within near_mm is still in one of the
+    // 3 x 3 cells around), at most about 4 per robot.
+    x0 = xlo, y0 = ylo;
+    nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / near_mm) + 1, 2L * static_cast<long>(n)));
+    ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / near_mm) + 1, 2L * static_cast<long>(n)));
+    const std::size_t cells = static_cast<std::size_t>(nx * ny);
+    start.assign(cells + 1, 0);
+    cell.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (present[k]) ++start[(cell[k] = static_cast<std::size_t>(cy(poses[k].y_mm) * nx + cx(poses[k].x_mm))) + 1];
+    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+    members.resize(start[cells]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      if (present[k]) members[fill[cell[k]]++] = k;
+  }
+
+  bool close(std::size_t i, std::size_t k) const {
+    return std::hypot(poses[k].x_mm - poses[i].x_mm, poses[k].y_mm - poses[i].y_mm) <= near_mm;
+  }
+
+  /// Another robot on the table (not removed) within near_mm of robot i's centre.
+  bool any_near(std::size_t i) const {
+    const std::size_t n = poses.size();
+    if (n <= scan_max) {
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != i && present[k] && close(i, k)) return true;
+      return false;
+    }
+    const long x = cx(poses[i].x_mm), y = cy(poses[i].y_mm);
+    for (long yy = std::max(0L, y - 1); yy <= std::min(ny - 1, y + 1); ++yy)
+      for (long xx = std::max(0L, x - 1); xx <= std::min(nx - 1, x + 1); ++xx) {
+        const std::size_t c = static_cast<std::size_t>(yy * nx + xx);
+        for (std::size_t m = start[c]; m < start[c + 1]; ++m)
+          if (members[m] != i && close(i, members[m])) return true;
+      }
+    return false;
+  }
+};
 
 }  // namespace
 
@@ -49,6 +121,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   // Centre to centre distance at which another robot is within the IR's ~50 mm reach.
   const double near_mm = scen.physics.robot.body_diameter_mm + 50;
   std::vector<robot_slot> slots;
+  near_index nearby(near_mm);
   // Switch-on times: their own stream, so the world's draws are the same with or without.
   rng start_rng(seed ^ 0x73746172'74757073ULL);
   auto grow = [&] {
@@ -87,12 +160,13 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
         rules = next;
       }
     }
+    nearby.build(w, slots.size());
     for (size_t i = 0; i < slots.size(); ++i) {
       if (w.state(i) != robot_state::active) continue;
       auto& s = slots[i];
       if (w.time_s() < s.start_s - 1e-9) continue;  // not switched on yet: stands still
       auto& sum = res.robots[i];
-      pose where = w.robot_pose(i);
+      const pose where = nearby.poses[i];  // = w.robot_pose(i): nothing moves within the loop
       auto rec = run_cycle(w.robot(i), *s.ctl);
       const auto& m = s.ctl->rules().model;
       sum.active_s += cycle;
@@ -105,13 +179,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       if (rec.selected) ++s.fired[rec.behavior >= 0 ? static_cast<size_t>(rec.behavior) : s.fired.size() - 1];
       if (rec.pause) ++sum.pause_cycles;
       if (rec.wheels_still) ++sum.still_cycles;
-      bool near = false;
-      for (size_t k = 0; k < slots.size() && !near; ++k) {
-        if (k == i || w.state(k) == robot_state::removed) continue;
-        pose other = w.robot_pose(k);
-        near = std::hypot(other.x_mm - where.x_mm, other.y_mm - where.y_mm) <= near_mm;
-      }
-      if (near) {
+      if (nearby.any_near(i)) {
         ++sum.near_cycles;
         if (rec.wheels_still) ++sum.near_still_cycles;
       }

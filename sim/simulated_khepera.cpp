@@ -206,6 +206,8 @@ void simulated_khepera::hash(std::uint64_t& h) const {
 std::int32_t simulated_khepera::wrap(double pulses) {
   // Signed 32-bit counter that wraps like the robot's.
   const double f = std::floor(pulses);
+  // Within +-2^62 the integer's low 32 bits are fmod's (below); no call.
+  if (std::abs(f) < 4.6e18) return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::int64_t>(f)));
   const auto i = static_cast<std::int64_t>(std::fmod(f, 4294967296.0));
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(i));
 }
