@@ -6,3 +6,17 @@ foreach(src ${sbs_bench_sources})
   target_link_libraries(bench_${name} PRIVATE sbs_lang sbs_runtime sbs_sim sbs_robot sbs_studio fmt::fmt)
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+
+# bench_sim_bench runs Enki (Debian's libenki-dev, script/bootstrap) beside sbs for the speed
+# ratio. Found by hand: enki's own CMake config also looks for Qt5 (its viewer), noisily.
+find_path(SBS_ENKI_INCLUDE_DIR enki/PhysicalEngine.h)
+find_library(SBS_ENKI_LIBRARY enki)
+if(SBS_ENKI_INCLUDE_DIR AND SBS_ENKI_LIBRARY)
+  target_include_directories(bench_sim_bench SYSTEM PRIVATE ${SBS_ENKI_INCLUDE_DIR})
+  target_link_libraries(bench_sim_bench PRIVATE ${SBS_ENKI_LIBRARY})
+  target_compile_definitions(bench_sim_bench PRIVATE SBS_HAVE_ENKI=1)
+else()
+  message(STATUS "libenki-dev not found: bench_sim_bench runs without Enki")
+  target_compile_definitions(bench_sim_bench PRIVATE SBS_HAVE_ENKI=0)
+endif()
+target_compile_definitions(bench_sim_bench PRIVATE SBS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,22 +1,41 @@
-// Simulator speed: simulated seconds per wall second on one core, for the paper's arena with
-// 4 Kheperas (sim/scenarios/s3.toml) and for 400 (swarm-400.toml), at 10 Hz sensing/control.
-// Each robot runs a small reactive wander (read all sensors, turn from what the front sees,
-// drift toward the light), so sensors, servos and contacts all cost what they cost in a run.
-// Prints the median of several runs and the split physics / sensors.
+// Simulator speed, as users get it: the shipped rule files (rules/*.sbs) run by
+// sim::run_scenario (what `sbs run` and `sbs experiment` call) on the shipped scenarios, s3.toml
+// (the paper's table, 4 Kheperas and a heavy box, 3600 simulated s) and swarm-400.toml (400
+// Kheperas on an 11 m x 9 m table, 120 s); then, as a second line, a synthetic wander (every
+// robot reads all its sensors every cycle, turns from what its front sees and drifts toward the
+// light) on the same worlds; then Enki (Debian's libenki, its Khepera model) on the same arenas
+// with the same wander, so that the sbs / Enki ratio comes from one run on one machine.
+// Prints simulated seconds per wall second and per CPU second of this process (median of N
+// seeds). --curve adds the scaling curve n = 4, 40, 400, 4000, 10000 robots at swarm-400's
+// density with the paper's rules (robot-seconds simulated per wall second).
 //
-//   bench_sim_bench [--seconds S] [--repeats N] [--hashes] [SCENARIO.toml ...]
-// --hashes also prints each seed's final world::state_hash(), to check that a change kept the
-// trajectories bit for bit.
+//   bench_sim_bench [--seconds S] [--repeats N] [--threads N] [--hashes] [--curve] [--no-enki]
+//                   [--only rules|wander|enki] [SCENARIO.toml ...]
+// --seconds overrides every line's simulated time; --threads is run_options::threads (sensor
+// threads; the same hashes for any count); --hashes prints each seed's final
+// world::state_hash(), to check that a change kept the trajectories bit for bit.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
+#include <cmath>
 #include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "lang/compile.hpp"
+#include "sim/rng.hpp"
+#include "sim/runner.hpp"
 #include "sim/world.hpp"
+
+#if SBS_HAVE_ENKI
+#include <enki/PhysicalEngine.h>
+#include <enki/robots/khepera/Khepera.h>
+#endif
 
 using namespace sbs::sim;
 using clock_type = std::chrono::steady_clock;
@@ -24,10 +43,12 @@ using clock_type = std::chrono::steady_clock;
 namespace {
 
 struct figures {
-  double ratio;         ///< simulated s / wall s
-  double cpu_ratio;     ///< simulated s / CPU s of this process (what an idle core would give)
-  double sensor_share;  ///< share of wall time in read_sensors
-  std::uint64_t hash;   ///< world::state_hash() at the end (same build, same seed: same hash)
+  double sim_s = 0;     ///< simulated time
+  double wall_s = 0;    ///< wall time of the run
+  double cpu_s = 0;     ///< CPU time of this process during the run (all threads)
+  std::uint64_t hash = 0;
+  double ratio() const { return sim_s / wall_s; }
+  double cpu_ratio() const { return sim_s / cpu_s; }
 };
 
 double cpu_now() {
@@ -36,43 +57,204 @@ double cpu_now() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-figures run(const scenario& s, double seconds, std::uint64_t seed) {
-  world w(s, seed);
-  double sensor_s = 0;
-  std::uint64_t sink = 0;
+/// Times `body` (which returns the simulated time and the final hash).
+figures timed(const std::function<std::pair<double, std::uint64_t>()>& body) {
   const auto t0 = clock_type::now();
   const double c0 = cpu_now();
-  const int cycles = static_cast<int>(seconds / w.cycle_s());
+  auto [sim, hash] = body();
+  figures f;
+  f.sim_s = sim;
+  f.wall_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+  f.cpu_s = cpu_now() - c0;
+  f.hash = hash;
+  return f;
+}
+
+/// The shipped rules on a scenario, as `sbs run` runs them (also after success, so every seed
+/// simulates the same time).
+figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const scenario& s, double seconds,
+                  std::uint64_t seed, int threads) {
+  std::uint64_t hash = 0;
+  return timed([&] {
+    run_options o;
+    o.time_limit_s = seconds;
+    o.stop_at_success = false;
+    o.threads = threads;
+    o.on_step = [&](world& w) { hash = w.state_hash(); };
+    auto r = run_scenario(rules, s, seed, o);
+    return std::pair{r.end_s, hash};
+  });
+}
+
+/// The synthetic wander, on the sbs world alone (no runtime).
+figures run_wander(const scenario& s, double seconds, std::uint64_t seed) {
+  world w(s, seed);
+  std::uint64_t sink = 0;
+  const int cycles = static_cast<int>(std::lround(seconds / w.cycle_s()));
   std::vector<sbs::sensor_frame> frames;  // reused: the bench's own allocations stay out of the figure
-  for (int c = 0; c < cycles; ++c) {
-    const auto a = clock_type::now();
-    frames.clear();
-    for (std::size_t i = 0; i < w.robot_count(); ++i) frames.push_back(w.robot(i).read_sensors());
-    sensor_s += std::chrono::duration<double>(clock_type::now() - a).count();
-    for (std::size_t i = 0; i < w.robot_count(); ++i) {
-      const auto& f = frames[i];
-      sink += static_cast<std::uint64_t>(f.proximity[2] + f.light[2]);
-      const int left = f.proximity[0] + f.proximity[1] + f.proximity[2];
-      const int right = f.proximity[3] + f.proximity[4] + f.proximity[5];
-      if (left + right > 600)
-        w.robot(i).set_wheel_speeds(left > right ? 80 : -80, left > right ? -80 : 80);
-      else  // toward the brighter side (lower reading)
-        w.robot(i).set_wheel_speeds(f.light[0] < f.light[5] ? 100 : 130, f.light[0] < f.light[5] ? 130 : 100);
+  figures f = timed([&] {
+    for (int c = 0; c < cycles; ++c) {
+      frames.clear();
+      for (std::size_t i = 0; i < w.robot_count(); ++i) frames.push_back(w.robot(i).read_sensors());
+      for (std::size_t i = 0; i < w.robot_count(); ++i) {
+        const auto& fr = frames[i];
+        sink += static_cast<std::uint64_t>(fr.proximity[2] + fr.light[2]);
+        const int left = fr.proximity[0] + fr.proximity[1] + fr.proximity[2];
+        const int right = fr.proximity[3] + fr.proximity[4] + fr.proximity[5];
+        if (left + right > 600)
+          w.robot(i).set_wheel_speeds(left > right ? 80 : -80, left > right ? -80 : 80);
+        else  // toward the brighter side (lower reading)
+          w.robot(i).set_wheel_speeds(fr.light[0] < fr.light[5] ? 100 : 130, fr.light[0] < fr.light[5] ? 130 : 100);
+      }
+      w.step();
     }
-    w.step();
-  }
-  const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
-  const double cpu = cpu_now() - c0;
+    return std::pair{w.time_s(), w.state_hash()};
+  });
   if (sink == 42) fmt::print("");  // keep the reads
-  return {w.time_s() / wall, w.time_s() / cpu, sensor_s / wall, w.state_hash()};
+  return f;
+}
+
+#if SBS_HAVE_ENKI
+/// The same arena in Enki (cm): square walls, the scenario's robots as Enki Kheperas and its
+/// boxes as rectangles of their size and mass, random poses with the same clearances (drawn by
+/// our generator: Enki has no placement), and the same wander at the same 100 ms cycle. Enki
+/// has no light sensor: the wander's drift toward the light uses the lamp's bearing from the
+/// robot's pose. Enki's IR response peaks near 3731 (Khepera.cpp); scaled to 0..1023 for the
+/// same threshold. physicsOversampling = the substeps sbs takes at these speeds (3: 130 mm/s
+/// plus the turn, see docs/simulator.md), so both engines step contacts equally often.
+figures run_enki(const scenario& s, double seconds, std::uint64_t seed, unsigned oversampling) {
+  const double W = s.arena.width_mm / 10, H = s.arena.height_mm / 10;
+  Enki::World world(W, H);
+  world.setRandomSeed(static_cast<unsigned long>(seed));
+  rng place(seed ^ 0x656e6b69ULL);
+  struct placed { double x, y, r; };
+  std::vector<placed> taken;
+  const double clear = s.placement.clearance_mm / 10, wall = s.placement.wall_clearance_mm / 10;
+  auto spot = [&](double r) {
+    for (int a = 0; a < 100000; ++a) {
+      const double x = place.uniform(wall + r, W - wall - r), y = place.uniform(wall + r, H - wall - r);
+      bool ok = true;
+      for (auto& t : taken)
+        if ((t.x - x) * (t.x - x) + (t.y - y) * (t.y - y) < (t.r + r + clear) * (t.r + r + clear)) { ok = false; break; }
+      if (ok) { taken.push_back({x, y, r}); return std::pair{x, y}; }
+    }
+    return std::pair{W / 2, H / 2};
+  };
+  const auto& p = s.physics;
+  for (auto& b : s.boxes) {
+    const bool heavy = b.kind == box_kind::heavy;
+    const double sx = (heavy ? p.heavy_box_size_x_mm : p.light_box_size_x_mm) / 10;
+    const double sy = (heavy ? p.heavy_box_size_y_mm : p.light_box_size_y_mm) / 10;
+    auto* o = new Enki::PhysicalObject;
+    o->setRectangular(sx, sy, 5, (heavy ? p.heavy_box_mass_g : p.light_box_mass_g) / 1000);
+    auto [x, y] = spot(0.5 * std::hypot(sx, sy));
+    o->pos = Enki::Point(x, y);
+    world.addObject(o);
+  }
+  std::vector<Enki::Khepera*> robots;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    auto* k = new Enki::Khepera;
+    auto [x, y] = spot(p.robot.body_radius_mm() / 10);
+    k->pos = Enki::Point(x, y);
+    k->angle = place.uniform(-M_PI, M_PI);
+    world.addObject(k);
+    robots.push_back(k);
+  }
+  const double lx = s.lamp.x_mm / 10, ly = s.lamp.y_mm / 10;
+  const int cycles = static_cast<int>(std::lround(seconds / 0.1));
+  double sink = 0;
+  figures f = timed([&] {
+    for (int c = 0; c < cycles; ++c) {
+      for (auto* k : robots) {
+        const double ir[6] = {k->infraredSensor0.getValue(), k->infraredSensor1.getValue(),
+                              k->infraredSensor2.getValue(), k->infraredSensor3.getValue(),
+                              k->infraredSensor4.getValue(), k->infraredSensor5.getValue()};
+        const double back = k->infraredSensor6.getValue() + k->infraredSensor7.getValue();
+        sink += back;
+        const double scale = 1023.0 / 3731;
+        const double left = (ir[0] + ir[1] + ir[2]) * scale, right = (ir[3] + ir[4] + ir[5]) * scale;
+        if (left + right > 600) {
+          k->leftSpeed = left > right ? 8 : -8;
+          k->rightSpeed = left > right ? -8 : 8;
+        } else {  // toward the lamp: is it to the left of the heading?
+          const double cross = std::cos(k->angle) * (ly - k->pos.y) - std::sin(k->angle) * (lx - k->pos.x);
+          k->leftSpeed = cross > 0 ? 10 : 13;
+          k->rightSpeed = cross > 0 ? 13 : 10;
+        }
+      }
+      world.step(0.1, oversampling);
+    }
+    return std::pair{cycles * 0.1, static_cast<std::uint64_t>(sink)};
+  });
+  return f;
+}
+#endif
+
+/// swarm-400 scaled to n robots at the same density: lengths times sqrt(n / 400), boxes n/10
+/// light and n/20 heavy (swarm-10k.toml is this at n = 10000).
+scenario at_density(const scenario& swarm400, int n) {
+  scenario s = swarm400;
+  const double f = std::sqrt(n / 400.0);
+  s.name = fmt::format("density-{}", n);
+  s.arena.width_mm *= f;
+  s.arena.height_mm *= f;
+  s.lamp.x_mm = s.arena.width_mm + (swarm400.lamp.x_mm - swarm400.arena.width_mm) * f;
+  s.lamp.y_mm *= f;
+  for (auto& d : s.physics.light_distance_mm) d *= f;
+  s.placement.box_goal_clearance_mm *= f;
+  s.robots.assign(static_cast<std::size_t>(n), robot_spec{});
+  for (int i = 0; i < n; ++i) s.robots[static_cast<std::size_t>(i)].name = fmt::format("r{}", i + 1);
+  s.boxes.clear();
+  const int light = static_cast<int>(std::lround(n / 10.0)), heavy = static_cast<int>(std::lround(n / 20.0));
+  for (int i = 0; i < light + heavy; ++i) {
+    box_spec b;
+    b.name = fmt::format("b{}", i + 1);
+    b.kind = i < light ? box_kind::light : box_kind::heavy;
+    s.boxes.push_back(b);
+  }
+  return s;
+}
+
+struct line_stats {
+  double wall_med = 0, cpu_med = 0, lo = 0, hi = 0;
+  std::size_t n = 0;
+};
+
+line_stats stats(std::vector<figures> fs) {
+  line_stats st;
+  std::vector<double> wall, cpu;
+  for (auto& f : fs) wall.push_back(f.ratio()), cpu.push_back(f.cpu_ratio());
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  st.n = fs.size();
+  st.wall_med = wall[wall.size() / 2];
+  st.cpu_med = cpu[cpu.size() / 2];
+  st.lo = wall.front();
+  st.hi = wall.back();
+  return st;
+}
+
+void print_line(const std::string& what, const std::string& scen, std::size_t robots, double secs, const line_stats& st) {
+  fmt::print("{:<22} {:<12} {:>6} {:>7.0f} {:>12.1f}x {:>11.1f}x   (median of {}, wall {:.1f}-{:.1f})\n", what, scen,
+             robots, secs, st.wall_med, st.cpu_med, st.n, st.lo, st.hi);
+}
+
+std::shared_ptr<const sbs::compiled_rules> load_rules(const std::string& path) {
+  auto out = sbs::compile_file(path);
+  if (!out.rules) {
+    fmt::print(stderr, "bench_sim_bench: {} does not compile\n", path);
+    std::exit(2);
+  }
+  return std::make_shared<const sbs::compiled_rules>(std::move(*out.rules));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   double seconds = 0;
-  int repeats = 5;
-  bool hashes = false;
+  int repeats = 3, threads = 1;
+  bool hashes = false, curve = false, enki = true;
+  std::string only;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -80,41 +262,104 @@ int main(int argc, char** argv) {
       seconds = std::atof(argv[++i]);
     else if (a == "--repeats" && i + 1 < argc)
       repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--threads" && i + 1 < argc)
+      threads = std::max(1, std::atoi(argv[++i]));
     else if (a == "--hashes")
       hashes = true;
-    else
+    else if (a == "--curve")
+      curve = true;
+    else if (a == "--no-enki")
+      enki = false;
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
+    else if (!a.empty() && a[0] == '-') {
+      fmt::print(stderr, "bench_sim_bench: unknown option '{}'\n", a);
+      return 2;
+    } else
       files.push_back(a);
   }
-  if (files.empty()) {
-    // The scenarios beside this source file (bench/../sim/scenarios).
-    std::string dir = __FILE__;
-    dir = dir.substr(0, dir.find_last_of('/')) + "/../sim/scenarios";
-    files = {dir + "/s3.toml", dir + "/swarm-400.toml"};
-  }
-  fmt::print("{:<16} {:>7} {:>9} {:>14} {:>13} {:>9}\n", "scenario", "robots", "sim s", "sim s/wall s",
-             "sim s/CPU s", "sensors");
+  const std::string root = SBS_BENCH_SOURCE_DIR;  // the source tree (bench/CMakeLists.txt)
+  if (files.empty()) files = {root + "/sim/scenarios/s3.toml", root + "/sim/scenarios/swarm-400.toml"};
+  std::vector<scenario> scens;
   for (auto& f : files) {
-    scenario s;
     try {
-      s = load_scenario(f);
+      scens.push_back(load_scenario(f));
     } catch (const scenario_error& e) {
       fmt::print(stderr, "{}\n", e.what());
       return 2;
     }
-    // Long enough to be measurable, short enough to keep a run quick.
-    const double secs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 60 : 3600);
-    std::vector<figures> fs;
-    for (int r = 0; r < repeats; ++r) fs.push_back(run(s, secs, 1 + static_cast<std::uint64_t>(r)));
-    if (hashes)  // in seed order: compare builds to see whether trajectories changed
-      for (int r = 0; r < repeats; ++r) fmt::print("{} seed {} hash {:016x}\n", s.name, r + 1, fs[static_cast<std::size_t>(r)].hash);
-    std::sort(fs.begin(), fs.end(), [](auto& a, auto& b) { return a.ratio < b.ratio; });
-    const auto& med = fs[fs.size() / 2];
-    std::vector<double> cpu;
-    for (auto& x : fs) cpu.push_back(x.cpu_ratio);
-    std::sort(cpu.begin(), cpu.end());
-    fmt::print("{:<16} {:>7} {:>9.0f} {:>13.1f}x {:>12.1f}x {:>8.0f}%   (median of {}, wall range {:.1f}-{:.1f})\n",
-               s.name, s.robots.size(), secs, med.ratio, cpu[cpu.size() / 2], 100 * med.sensor_share, fs.size(),
-               fs.front().ratio, fs.back().ratio);
+  }
+  // What users run: s3 for an hour, swarm-400 for two minutes (issue 19's command lines).
+  auto secs_for = [&](const scenario& s) { return seconds > 0 ? seconds : (s.robots.size() > 50 ? 120.0 : 3600.0); };
+  std::vector<std::string> rule_files;
+  for (auto& e : std::filesystem::directory_iterator(root + "/rules"))
+    if (e.path().extension() == ".sbs") rule_files.push_back(e.path().string());
+  std::sort(rule_files.begin(), rule_files.end());
+
+  fmt::print("{:<22} {:<12} {:>6} {:>7} {:>13} {:>12}\n", "what", "scenario", "robots", "sim s", "sim s/wall s",
+             "sim s/CPU s");
+  std::vector<double> wander_med(scens.size(), 0);
+  for (std::size_t k = 0; k < scens.size(); ++k) {
+    const auto& s = scens[k];
+    const double secs = secs_for(s);
+    if (only.empty() || only == "rules")
+      for (auto& rf : rule_files) {
+        auto rules = load_rules(rf);
+        try {
+          check_cycle(*rules, s);
+        } catch (const cycle_mismatch&) {
+          continue;
+        }
+        std::vector<figures> fs;
+        for (int r = 0; r < repeats; ++r) fs.push_back(run_rules(rules, s, secs, 1 + static_cast<std::uint64_t>(r), threads));
+        if (hashes)
+          for (int r = 0; r < repeats; ++r)
+            fmt::print("  {} {} seed {} hash {:016x}\n", std::filesystem::path(rf).filename().string(), s.name, r + 1,
+                       fs[static_cast<std::size_t>(r)].hash);
+        print_line(std::filesystem::path(rf).filename().string(), s.name, s.robots.size(), secs, stats(fs));
+      }
+    if (only.empty() || only == "wander" || only == "enki") {
+      std::vector<figures> fs;
+      for (int r = 0; r < repeats; ++r) fs.push_back(run_wander(s, secs, 1 + static_cast<std::uint64_t>(r)));
+      if (hashes)
+        for (int r = 0; r < repeats; ++r)
+          fmt::print("  wander {} seed {} hash {:016x}\n", s.name, r + 1, fs[static_cast<std::size_t>(r)].hash);
+      const auto st = stats(fs);
+      wander_med[k] = st.cpu_med;
+      print_line("wander (synthetic)", s.name, s.robots.size(), secs, st);
+    }
+#if SBS_HAVE_ENKI
+    if (enki && (only.empty() || only == "enki")) {
+      // Enki is slower per robot at 400: a shorter run gives the same ratio.
+      const double esecs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 30.0 : 600.0);
+      std::vector<figures> fs;
+      for (int r = 0; r < repeats; ++r) fs.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r), 3));
+      const auto st = stats(fs);
+      print_line("Enki wander", s.name, s.robots.size(), esecs, st);
+      fmt::print("{:<22} {:<12} sbs wander / Enki wander = {:.2f} (per CPU s)\n", "", s.name, wander_med[k] / st.cpu_med);
+    }
+#else
+    if (enki && k == 0) fmt::print("(no Enki: libenki-dev was not found when this was built)\n");
+#endif
+  }
+
+  if (curve) {
+    // The paper's rules at swarm-400's density; n = 4 is s3.toml itself (the paper's table holds
+    // 4 robots at that density: 0.2475 m^2 each).
+    auto rules = load_rules(root + "/rules/yamada-saito.sbs");
+    const scenario swarm = load_scenario(root + "/sim/scenarios/swarm-400.toml");
+    fmt::print("\nscaling (rules/yamada-saito.sbs, swarm-400's density, {} thread(s))\n", threads);
+    fmt::print("{:>7} {:>7} {:>13} {:>12} {:>22}\n", "robots", "sim s", "sim s/wall s", "sim s/CPU s", "robot-s/wall s");
+    for (int n : {4, 40, 400, 4000, 10000}) {
+      const scenario s = n == 4 ? load_scenario(root + "/sim/scenarios/s3.toml")
+                                : n == 10000 ? load_scenario(root + "/sim/scenarios/swarm-10k.toml") : at_density(swarm, n);
+      const double secs = seconds > 0 ? seconds : std::max(10.0, 36000.0 / n);
+      std::vector<figures> fs;
+      const int reps = n >= 4000 ? 1 : repeats;
+      for (int r = 0; r < reps; ++r) fs.push_back(run_rules(rules, s, secs, 1 + static_cast<std::uint64_t>(r), threads));
+      const auto st = stats(fs);
+      fmt::print("{:>7} {:>7.0f} {:>12.1f}x {:>11.1f}x {:>22.0f}\n", n, secs, st.wall_med, st.cpu_med, st.wall_med * n);
+    }
   }
   return 0;
 }

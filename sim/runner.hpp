@@ -54,6 +54,10 @@ struct run_options {
   /// Called once with the world set up, before the first cycle (`sbs compare` fingerprints
   /// the start poses with it).
   std::function<void(const world&)> on_start;
+  /// Threads that compute the robots' sensor frames and run their controllers each cycle
+  /// (1 = the calling thread alone). Every outcome is the same for any count: each robot's
+  /// frame and decision depend only on the world at the cycle's start and its own state.
+  int threads = 1;
 };
 
 /// A situation change of one robot.
