@@ -1,5 +1,6 @@
 // `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG] [--html HTML] [--watch]`:
 // the rules on the simulator; `sbs run FILE --robot DEVICE [--baud B]`: on a real Khepera.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -76,6 +77,7 @@ int run_on_simulator(const run_options& o) {
   ro.time_limit_s = o.time_s;
   ro.keep_paths = !o.svg.empty() || !o.replay.empty();
   ro.stop = &g_stop;
+  ro.threads = o.jobs > 0 ? static_cast<int>(o.jobs) : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (trace)
     ro.on_cycle = [&](const sim::cycle_view& v) {
       trace->write(v.name, v.record, v.ctl.rules(),
@@ -173,6 +175,9 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   cmd->add_option("--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
   cmd->add_option("--baud", o->baud, "serial speed")->check(CLI::IsMember({9600, 19200, 38400}))->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
+  add_integer_option(cmd, "--jobs", o->jobs, 0, 1024,
+                     "threads for the robots' sensors and controllers (default 0: all cores; the same run for any N)")
+      ->needs(scen);
   add_positive_option(cmd, "--time-scale", o->time_scale,
                       "robot time runs this many times faster than the wall clock (emulated robots)", "X")
       ->needs(robot);

@@ -18,6 +18,7 @@ struct run_options {
   std::string svg;                  ///< --svg SVG: trajectory plot ("" = none)
   std::string replay;               ///< --html HTML: a replay a browser plays ("" = none)
   bool watch = false;               ///< --watch: reload FILE when it changes
+  unsigned jobs = 0;                ///< --jobs N: sensor/controller threads; 0 = all cores
   // serial robot
   std::string robot;                ///< --robot DEVICE, e.g. /dev/ttyUSB0 or a pty of `sbs emulate`
   int baud = 38400;                 ///< --baud B: 9600, 19200 or 38400

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -95,6 +99,92 @@ struct near_index {
   }
 };
 
+/// Below this many robots a cycle's work is too small to share (a hand-off costs microseconds).
+constexpr std::size_t parallel_min_robots = 48;
+
+/// Threads that run f(0..n-1) together with the caller, then return; which thread runs which
+/// index is left to the scheduler (callers make the outcome independent of it).
+class worker_pool {
+ public:
+  explicit worker_pool(int threads) {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+  }
+  ~worker_pool() {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+  worker_pool(const worker_pool&) = delete;
+  worker_pool& operator=(const worker_pool&) = delete;
+  std::size_t size() const { return workers_.size() + 1; }
+
+  /// Runs f(i) for every i < n on the pool and the calling thread; rethrows the first
+  /// exception any of them threw.
+  void run(std::size_t n, const std::function<void(std::size_t)>& f) {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      job_ = &f;
+      n_ = n;
+      next_.store(0);
+      busy_ = workers_.size();
+      error_ = nullptr;
+      ++generation_;
+    }
+    cv_.notify_all();
+    chew();
+    std::unique_lock<std::mutex> lk(mu_);
+    done_cv_.wait(lk, [&] { return busy_ == 0; });
+    job_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  static constexpr std::size_t chunk = 8;  ///< indices taken at a time
+
+  void chew() {
+    try {
+      for (;;) {
+        const std::size_t from = next_.fetch_add(chunk);
+        if (from >= n_) break;
+        const std::size_t to = std::min(n_, from + chunk);
+        for (std::size_t i = from; i < to; ++i) (*job_)(i);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mu_);
+      if (!error_) error_ = std::current_exception();
+      next_.store(n_);
+    }
+  }
+
+  void work() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lk(mu_);
+        cv_.wait(lk, [&] { return quit_ || generation_ != seen; });
+        if (quit_) return;
+        seen = generation_;
+      }
+      chew();
+      std::lock_guard<std::mutex> lk(mu_);
+      if (--busy_ == 0) done_cv_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mu_;
+  std::condition_variable cv_, done_cv_;
+  const std::function<void(std::size_t)>* job_ = nullptr;
+  std::size_t n_ = 0, busy_ = 0;
+  std::atomic<std::size_t> next_{0};
+  std::uint64_t generation_ = 0;
+  bool quit_ = false;
+  std::exception_ptr error_;
+};
+
 }  // namespace
 
 void check_cycle(const compiled_rules& rules, const scenario& scen) {
@@ -122,6 +212,9 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   const double near_mm = scen.physics.robot.body_diameter_mm + 50;
   std::vector<robot_slot> slots;
   near_index nearby(near_mm);
+  std::vector<cycle_record> recs;  ///< this cycle's, per robot
+  std::vector<char> ran;           ///< the robot's controller ran this cycle
+  worker_pool pool(o.threads);
   // Switch-on times: their own stream, so the world's draws are the same with or without.
   rng start_rng(seed ^ 0x73746172'74757073ULL);
   auto grow = [&] {
@@ -161,13 +254,19 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       }
     }
     nearby.build(w, slots.size());
-    for (size_t i = 0; i < slots.size(); ++i) {
-      if (w.state(i) != robot_state::active) continue;
+    // Each robot's cycle depends only on the world at the cycle's start (nothing moves until
+    // w.step()) and on its own controller, sensor noise stream and summary: run them on any
+    // number of threads, then call the hook in robot order.
+    recs.resize(slots.size());
+    ran.assign(slots.size(), 0);
+    auto one = [&](size_t i) {
+      if (w.state(i) != robot_state::active) return;
       auto& s = slots[i];
-      if (w.time_s() < s.start_s - 1e-9) continue;  // not switched on yet: stands still
+      if (w.time_s() < s.start_s - 1e-9) return;  // not switched on yet: stands still
+      ran[i] = 1;
       auto& sum = res.robots[i];
-      const pose where = nearby.poses[i];  // = w.robot_pose(i): nothing moves within the loop
-      auto rec = run_cycle(w.robot(i), *s.ctl);
+      const pose where = nearby.poses[i];  // = w.robot_pose(i)
+      const auto& rec = recs[i] = run_cycle(w.robot(i), *s.ctl);
       const auto& m = s.ctl->rules().model;
       sum.active_s += cycle;
       std::string name = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].name : "?";
@@ -184,11 +283,19 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
         if (rec.wheels_still) ++sum.near_still_cycles;
       }
       if (o.keep_paths) res.robot_paths[i].push_back({rec.time_s, where, rec.situation, rec.pause ? -2 : rec.behavior});
-      if (o.on_cycle) {
-        const sensor_frame frame = w.robot(i).read_sensors();  // this cycle's, cached: no new draw
-        o.on_cycle(cycle_view{i, w.robot_name(i), rec, *s.ctl, where, frame});
-      }
+    };
+    if (pool.size() > 1 && slots.size() >= parallel_min_robots) {
+      w.prepare_reads();
+      pool.run(slots.size(), one);
+    } else {
+      for (size_t i = 0; i < slots.size(); ++i) one(i);
     }
+    if (o.on_cycle)
+      for (size_t i = 0; i < slots.size(); ++i) {
+        if (!ran[i]) continue;
+        const sensor_frame frame = w.robot(i).read_sensors();  // this cycle's, cached: no new draw
+        o.on_cycle(cycle_view{i, w.robot_name(i), recs[i], *slots[i].ctl, nearby.poses[i], frame});
+      }
     if (o.keep_paths)
       for (size_t j = 0; j < w.box_count(); ++j)
         if (w.box_present(j)) res.box_paths[j].push_back({w.time_s(), w.box_pose(j), -1});

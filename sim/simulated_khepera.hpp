@@ -95,6 +95,9 @@ class simulated_khepera final : public sbs::robot {
   };
   mutable int walls_near_ = 0;           ///< bit set of the walls within sensing reach
   mutable std::vector<near_body> near_;  ///< reused: no allocation per read
+  // Per robot, so that robots may be read on several threads (world::prepare_reads).
+  mutable std::vector<b2Fixture*> fixtures_;  ///< reused: the broad-phase query's answer
+  std::vector<b2Vec2> occluders_;             ///< reused: this read's light occluder candidates
 };
 
 }  // namespace sbs::sim

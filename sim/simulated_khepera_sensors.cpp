@@ -44,7 +44,7 @@ inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2V
 
 void simulated_khepera::gather_near(double reach) const {
   near_.clear();
-  w_.fixtures_scratch.clear();
+  fixtures_.clear();
   const b2Vec2 c = body_->GetPosition();
   const float rf = static_cast<float>(reach);
   b2AABB box;
@@ -58,18 +58,18 @@ void simulated_khepera::gather_near(double reach) const {
     auto consider = [&](b2Body* b) {
       if (!b || b == body_) return;
       b2Fixture* f = b->GetFixtureList();
-      if (f && b2TestOverlap(f->GetAABB(0), box)) w_.fixtures_scratch.push_back(f);
+      if (f && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
     };
     for (auto& r : w_.robots) consider(r->body());
     for (auto& b : w_.boxes) consider(b.body);
   } else {
     near_query q;
-    q.out = &w_.fixtures_scratch;
+    q.out = &fixtures_;
     q.self = body_;
     w_.w.QueryAABB(&q, box);
   }
   walls_near_ = 0;
-  for (b2Fixture* f : w_.fixtures_scratch) {
+  for (b2Fixture* f : fixtures_) {
     if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
     near_body n;
     const b2Shape* s = f->GetShape();
@@ -120,7 +120,7 @@ void simulated_khepera::compute_frame() {
   const double my_rho = (c - lamp).Length();
   const double r2 = w_.radius_u * w_.radius_u;
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
-  auto& occluders = w_.occluders_scratch;
+  auto& occluders = occluders_;
   occluders.clear();
   // Every sensor's segment to the lamp lies within mount_reach_u of the segment c -> lamp, so
   // a robot whose centre is farther than radius + mount_reach_u from it shades none of them.

@@ -282,6 +282,7 @@ double world::cycle_s() const { return impl_->p.robot.control_cycle_s; }
 bool world::time_up() const { return impl_->time_s() >= impl_->sc.time_limit_s - 1e-9; }
 std::size_t world::robot_count() const { return impl_->robots.size(); }
 sbs::robot& world::robot(std::size_t i) { return *impl_->robots.at(i); }
+void world::prepare_reads() { impl_->build_bearings(); }
 const std::string& world::robot_name(std::size_t i) const { return impl_->robots.at(i)->name(); }
 robot_state world::state(std::size_t i) const { return impl_->robots.at(i)->state(); }
 pose world::robot_pose(std::size_t i) const { return impl_->robots.at(i)->current_pose(); }

@@ -38,7 +38,7 @@ struct fired_event {
   std::size_t index = 0;    ///< robot index (robot events) or box index (box events)
 };
 
-/// The world. Not copyable; one per run; not thread-safe (one thread drives it).
+/// The world. Not copyable; one per run; one thread drives it (but see prepare_reads()).
 class world {
  public:
   /// Builds the table and places the scenario's robots and boxes (random parts drawn from
@@ -66,6 +66,10 @@ class world {
   /// Sensors are computed lazily, once per cycle, on the first read. Valid for the world's
   /// life, also once removed (then it reads zeros/dark and ignores commands).
   sbs::robot& robot(std::size_t i);
+  /// Readies what every robot's sensor read of this cycle shares (the lamp occluders), so that
+  /// several threads may then call read_sensors() of different robots at once; each reading is
+  /// the same as on one thread. Nothing else may be called until they are done.
+  void prepare_reads();
   const std::string& robot_name(std::size_t i) const;
   robot_state state(std::size_t i) const;
   /// Pose of robot i (the last pose for a removed robot).

@@ -151,8 +151,6 @@ struct world::impl {
   b2Vec2 lamp_u;                        ///< lamp position, units
   double mount_reach_u = 0;             ///< the farthest sensor mount from a robot's centre, units
   double width_u = 0, height_u = 0;     ///< the table, units
-  std::vector<b2Fixture*> fixtures_scratch;  ///< reused by sensor queries
-  std::vector<b2Vec2> occluders_scratch;     ///< reused: one robot's light occluder candidates
   fast_curve proximity_curve, light_curve;   ///< physics.proximity_* / light_* points
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   std::int64_t bearings_cycle = -1;
