@@ -1,5 +1,6 @@
-// What a simulated Khepera senses: one broad-phase query per read, then analytic rays against
-// the nearby walls, boxes and robots (sim/proximity_sensor.hpp), and the lamp through
+// What a simulated Khepera senses: one look-up of the bodies near it per read (all of them on a
+// small table, else the world's grid), then analytic rays against the nearby walls, boxes and
+// robots (sim/proximity_sensor.hpp), and the lamp through
 // everything but robots (sim/light_sensor.hpp). Its drive: sim/simulated_khepera.cpp.
 #include "sim/world_impl.hpp"
 
@@ -63,10 +64,21 @@ void simulated_khepera::gather_near(double reach) const {
     for (auto& r : w_.robots) consider(r->body());
     for (auto& b : w_.boxes) consider(b.body);
   } else {
-    near_query q;
-    q.out = &fixtures_;
-    q.self = body_;
-    w_.w.QueryAABB(&q, box);
+    // The same test against the robots and boxes whose centres lie within reach + the largest
+    // half extent (every fixture whose AABB meets the box), from the cycle's grid; the walls,
+    // which the tree query would add, are tested as planes below.
+    w_.build_grid();
+    const auto& g = w_.grid;
+    const double pad = rf + g.pad;
+    const long x0 = g.cx(c.x - pad), x1 = g.cx(c.x + pad), y0 = g.cy(c.y - pad), y1 = g.cy(c.y + pad);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) {
+        const std::size_t cell = static_cast<std::size_t>(y * g.nx + x);
+        for (std::uint32_t k = g.start[cell]; k < g.start[cell + 1]; ++k) {
+          b2Fixture* f = g.items[k];
+          if (f->GetBody() != body_ && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
+        }
+      }
   }
   walls_near_ = 0;
   for (b2Fixture* f : fixtures_) {

@@ -29,6 +29,36 @@ void world::impl::build_bearings() {
             [](const bearing& a, const bearing& b) { return a.phi < b.phi || (a.phi == b.phi && a.index < b.index); });
 }
 
+void world::impl::build_grid() {
+  if (grid_cycle == cycle) return;
+  grid_cycle = cycle;
+  std::vector<b2Fixture*> all;
+  for (auto& r : robots)
+    if (r->body()) all.push_back(r->body()->GetFixtureList());
+  for (auto& b : boxes)
+    if (b.body) all.push_back(b.body->GetFixtureList());
+  auto& g = grid;
+  g.cell = 25.6;  // units (256 mm): a read's reach (about 150 mm) plus a box spans 3 x 3 cells
+  g.x0 = -g.cell, g.y0 = -g.cell;
+  g.nx = static_cast<long>(width_u / g.cell) + 3;
+  g.ny = static_cast<long>(height_u / g.cell) + 3;
+  g.pad = 0;
+  std::vector<std::size_t> cell_of(all.size());
+  g.start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const b2AABB& a = all[k]->GetAABB(0);
+    const b2Vec2 c = all[k]->GetBody()->GetPosition();
+    g.pad = std::max({g.pad, static_cast<double>(c.x - a.lowerBound.x), static_cast<double>(a.upperBound.x - c.x),
+                      static_cast<double>(c.y - a.lowerBound.y), static_cast<double>(a.upperBound.y - c.y)});
+    cell_of[k] = static_cast<std::size_t>(g.cy(c.y) * g.nx + g.cx(c.x));
+    ++g.start[cell_of[k] + 1];
+  }
+  for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.start[c + 1] += g.start[c];
+  g.items.resize(all.size());
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for (std::size_t k = 0; k < all.size(); ++k) g.items[fill[cell_of[k]]++] = all[k];
+}
+
 void world::impl::build_table() {
   w.SetContinuousPhysics(false);  // robots are slow and walls thick: no tunnelling
   b2BodyDef gd;
@@ -74,10 +104,32 @@ void world::impl::place(double half_extent_mm, bool is_box, std::optional<double
       const double need = half_extent_mm + d[2] + pl.clearance_mm;
       if ((d[0] - cx) * (d[0] - cx) + (d[1] - cy) * (d[1] - cy) < need * need) ok = false;
     }
-    for (auto& r : robots)
-      if (ok && r->body() && !clear(r->body()->GetPosition(), p.robot.body_radius_mm())) ok = false;
-    for (auto& b : boxes)
-      if (ok && b.body && !clear(b.body->GetPosition(), 0.5 * std::hypot(b.size_x_mm, b.size_y_mm))) ok = false;
+    if (placing_grid) {
+      // The same test, against the bodies in the cells within reach only.
+      const double reach = half_extent_mm + placed_half_max + pl.clearance_mm;
+      const long x0 = static_cast<long>(std::floor((cx - reach) / placed_cell_mm));
+      const long x1 = static_cast<long>(std::floor((cx + reach) / placed_cell_mm));
+      const long y0 = static_cast<long>(std::floor((cy - reach) / placed_cell_mm));
+      const long y1 = static_cast<long>(std::floor((cy + reach) / placed_cell_mm));
+      for (long gy = y0; gy <= y1 && ok; ++gy)
+        for (long gx = x0; gx <= x1 && ok; ++gx) {
+          auto it = placed_cells.find({gx, gy});
+          if (it == placed_cells.end()) continue;
+          for (auto& q : it->second) {
+            const double need = half_extent_mm + q.half + pl.clearance_mm;
+            const double dx = q.x - cx, dy = q.y - cy;
+            if (!(dx * dx + dy * dy >= need * need)) {
+              ok = false;
+              break;
+            }
+          }
+        }
+    } else {
+      for (auto& r : robots)
+        if (ok && r->body() && !clear(r->body()->GetPosition(), p.robot.body_radius_mm())) ok = false;
+      for (auto& b : boxes)
+        if (ok && b.body && !clear(b.body->GetPosition(), 0.5 * std::hypot(b.size_x_mm, b.size_y_mm))) ok = false;
+    }
     if (ok) {
       x = cx;
       y = cy;
@@ -86,6 +138,15 @@ void world::impl::place(double half_extent_mm, bool is_box, std::optional<double
   }
   throw scenario_error(fmt::format("{}:{}: could not place {} with the clearances after {} tries",
                                    sc.path.empty() ? sc.name : sc.path, line, what, pl.max_attempts));
+}
+
+void world::impl::note_placed(b2Body* b, double half_mm) {
+  if (!placing_grid) return;
+  // The position as place() reads it (units::mm of the body's float position).
+  const b2Vec2 c = b->GetPosition();
+  const double x = units::mm(c.x), y = units::mm(c.y);
+  placed_cells[{static_cast<long>(std::floor(x / placed_cell_mm)), static_cast<long>(std::floor(y / placed_cell_mm))}]
+      .push_back({x, y, half_mm});
 }
 
 b2Body* world::impl::make_box_body(const sim_box& b, double x_mm, double y_mm, double angle_deg) {
@@ -126,6 +187,7 @@ void world::impl::add_box(const box_spec& spec) {
   std::optional<double> x = spec.x_mm, y = spec.y_mm;
   place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + spec.name + "'", spec.line);
   b.body = make_box_body(b, *x, *y, spec.angle_deg.value_or(0));
+  note_placed(b.body, 0.5 * std::hypot(b.size_x_mm, b.size_y_mm));
   box_index[b.name] = boxes.size();
   boxes.push_back(std::move(b));
 }
@@ -163,6 +225,7 @@ void world::impl::add_robot(const robot_spec& spec) {
   fd.restitution = static_cast<float>(p.robot_restitution);
   fd.userData.pointer = static_cast<std::uintptr_t>(tag::robot);
   body->CreateFixture(&fd);
+  note_placed(body, p.robot.body_radius_mm());
   const std::size_t i = robots.size();
   std::uint64_t sub = seed ^ (0xa5a5a5a5ULL + i * fnv_prime);
   robots.push_back(std::make_unique<simulated_khepera>(*this, i, spec.name, body, splitmix64(sub)));
@@ -242,9 +305,16 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
     reserve(b, b.kind == box_kind::heavy ? 0.5 * std::hypot(m.p.heavy_box_size_x_mm, m.p.heavy_box_size_y_mm)
                                          : 0.5 * std::hypot(m.p.light_box_size_x_mm, m.p.light_box_size_y_mm));
   for (auto& r : m.sc.robots) reserve(r, m.p.robot.body_radius_mm());
+  // Many bodies: place() looks up its neighbours in cells (the same test, the same draws).
+  m.placing_grid = m.sc.boxes.size() + m.sc.robots.size() > 64;
+  m.placed_half_max = std::max({m.p.robot.body_radius_mm(), 0.5 * std::hypot(m.p.heavy_box_size_x_mm, m.p.heavy_box_size_y_mm),
+                                0.5 * std::hypot(m.p.light_box_size_x_mm, m.p.light_box_size_y_mm)});
+  m.placed_cell_mm = 2 * m.placed_half_max + m.sc.placement.clearance_mm;
   for (auto& b : m.sc.boxes) m.add_box(b);
   for (auto& r : m.sc.robots) m.add_robot(r);
   m.reserved.clear();
+  m.placing_grid = false;
+  m.placed_cells.clear();
 }
 
 world::~world() = default;
@@ -282,7 +352,10 @@ double world::cycle_s() const { return impl_->p.robot.control_cycle_s; }
 bool world::time_up() const { return impl_->time_s() >= impl_->sc.time_limit_s - 1e-9; }
 std::size_t world::robot_count() const { return impl_->robots.size(); }
 sbs::robot& world::robot(std::size_t i) { return *impl_->robots.at(i); }
-void world::prepare_reads() { impl_->build_bearings(); }
+void world::prepare_reads() {
+  impl_->build_bearings();
+  if (impl_->robots.size() + impl_->boxes.size() > impl::scan_bodies_max) impl_->build_grid();
+}
 const std::string& world::robot_name(std::size_t i) const { return impl_->robots.at(i)->name(); }
 robot_state world::state(std::size_t i) const { return impl_->robots.at(i)->state(); }
 pose world::robot_pose(std::size_t i) const { return impl_->robots.at(i)->current_pose(); }

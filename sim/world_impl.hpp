@@ -40,16 +40,6 @@ inline void mix(std::uint64_t& h, double d) {
   mix(h, v);
 }
 
-/// Collects fixtures whose AABB overlaps a region, except one body's.
-struct near_query final : b2QueryCallback {
-  std::vector<b2Fixture*>* out;
-  const b2Body* self;
-  bool ReportFixture(b2Fixture* f) override {
-    if (f->GetBody() != self) out->push_back(f);
-    return true;
-  }
-};
-
 /// A reading rounded to the nearest count and clamped to 0..1023 (NaN: 0). Branch-free: the
 /// noise makes the clamps unpredictable.
 inline int to_count(double v) {
@@ -153,6 +143,14 @@ struct world::impl {
   double width_u = 0, height_u = 0;     ///< the table, units
   fast_curve proximity_curve, light_curve;   ///< physics.proximity_* / light_* points
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
+  /// While the constructor places many bodies: the placed ones by cell (centre mm, half extent
+  /// mm), so that a try tests its neighbours, not every body (swarm-10k: 10^8 tests). Empty
+  /// otherwise (bodies move once the world steps; place() then tests them all).
+  struct placed { double x, y, half; };
+  std::map<std::pair<long, long>, std::vector<placed>> placed_cells;
+  double placed_cell_mm = 0, placed_half_max = 0;
+  bool placing_grid = false;
+  void note_placed(b2Body* b, double half_mm);
   std::int64_t bearings_cycle = -1;
   /// Up to this many robots the occluder search tests them all (bearings unsorted, phi 0):
   /// cheaper than atan2, asin and the binary search, and the same candidates after the
@@ -163,6 +161,20 @@ struct world::impl {
   /// broad-phase tree (simulated_khepera::gather_near).
   static constexpr std::size_t scan_bodies_max = 32;
   double rho_min = 0;
+  /// Above scan_bodies_max, a sensor read finds the robots and boxes near it in this grid of
+  /// their centres, built once per cycle, instead of Box2D's broad-phase tree (whose walls'
+  /// huge AABBs make every query walk much of it: 22k instructions a query at 10,000 robots).
+  struct body_grid {
+    double x0 = 0, y0 = 0, cell = 1;  ///< units
+    long nx = 1, ny = 1;
+    double pad = 0;  ///< the largest half extent of a body's AABB about its centre, units
+    std::vector<std::uint32_t> start;  ///< cell c's fixtures: items[start[c] .. start[c+1])
+    std::vector<b2Fixture*> items;
+    long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / cell)), 0L, nx - 1); }
+    long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / cell)), 0L, ny - 1); }
+  } grid;
+  std::int64_t grid_cycle = -1;
+  void build_grid();
 
   impl(const scenario& s, std::uint64_t seed_)
       : sc(s), p(sc.physics), placement_rng(seed_ ^ 0x5eed5eed5eedULL), seed(seed_) {}
