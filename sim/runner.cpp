@@ -77,7 +77,12 @@ struct near_index {
   }
 
   bool close(std::size_t i, std::size_t k) const {
-    return std::hypot(poses[k].x_mm - poses[i].x_mm, poses[k].y_mm - poses[i].y_mm) <= near_mm;
+    const double dx = poses[k].x_mm - poses[i].x_mm, dy = poses[k].y_mm - poses[i].y_mm;
+    // hypot's answer where it is certain without the call (1% either side of the line).
+    const double d2 = dx * dx + dy * dy;
+    if (d2 > 1.0201 * near_mm * near_mm) return false;
+    if (d2 < 0.9801 * near_mm * near_mm) return true;
+    return std::hypot(dx, dy) <= near_mm;
   }
 
   /// Another robot on the table (not removed) within near_mm of robot i's centre.
