@@ -151,7 +151,17 @@ void simulated_khepera::compute_frame() {
                                [](const world::impl::bearing& b, double v) { return b.phi < v; });
     auto hi = std::upper_bound(lo, w_.bearings.end(), to,
                                [](double v, const world::impl::bearing& b) { return v < b.phi; });
-    for (auto it = lo; it != hi; ++it) consider(*it);
+    // Whole blocks of robots all farther from the lamp than consider() admits are skipped.
+    const double rho_max = my_rho + w_.radius_u;
+    constexpr std::size_t B = world::impl::bearing_block;
+    std::size_t k = static_cast<std::size_t>(lo - w_.bearings.begin());
+    const std::size_t end = static_cast<std::size_t>(hi - w_.bearings.begin());
+    while (k < end) {
+      const std::size_t block_end = std::min(end, (k / B + 1) * B);
+      if (!(w_.block_rho_min[k / B] > rho_max))
+        for (; k < block_end; ++k) consider(w_.bearings[k]);
+      k = block_end;
+    }
   };
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Otherwise robots nearer the lamp whose bearing from it is close to ours.

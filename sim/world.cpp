@@ -27,6 +27,9 @@ void world::impl::build_bearings() {
   if (bearings_all) return;
   std::sort(bearings.begin(), bearings.end(),
             [](const bearing& a, const bearing& b) { return a.phi < b.phi || (a.phi == b.phi && a.index < b.index); });
+  block_rho_min.assign((bearings.size() + bearing_block - 1) / bearing_block, 1e300);
+  for (std::size_t k = 0; k < bearings.size(); ++k)
+    block_rho_min[k / bearing_block] = std::min(block_rho_min[k / bearing_block], bearings[k].rho);
 }
 
 void world::impl::build_grid() {

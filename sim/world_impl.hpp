@@ -137,6 +137,10 @@ struct world::impl {
     std::size_t index;
   };
   std::vector<bearing> bearings;
+  /// Per block of bearing_block consecutive bearings (in bearing order): the least rho, so
+  /// that a read skips the blocks whose robots are all farther from the lamp than it.
+  static constexpr std::size_t bearing_block = 16;
+  std::vector<double> block_rho_min;
   std::array<mount, 8> mounts;          ///< the 8 sensors, from the robot model
   b2Vec2 lamp_u;                        ///< lamp position, units
   double mount_reach_u = 0;             ///< the farthest sensor mount from a robot's centre, units
