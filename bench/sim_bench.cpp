@@ -349,7 +349,8 @@ int main(int argc, char** argv) {
     auto rules = load_rules(root + "/rules/yamada-saito.sbs");
     const scenario swarm = load_scenario(root + "/sim/scenarios/swarm-400.toml");
     fmt::print("\nscaling (rules/yamada-saito.sbs, swarm-400's density, {} thread(s))\n", threads);
-    fmt::print("{:>7} {:>7} {:>13} {:>12} {:>22}\n", "robots", "sim s", "sim s/wall s", "sim s/CPU s", "robot-s/wall s");
+    fmt::print("{:>7} {:>7} {:>13} {:>12} {:>15} {:>14}\n", "robots", "sim s", "sim s/wall s", "sim s/CPU s", "robot-s/wall s",
+               "robot-s/CPU s");
     for (int n : {4, 40, 400, 4000, 10000}) {
       const scenario s = n == 4 ? load_scenario(root + "/sim/scenarios/s3.toml")
                                 : n == 10000 ? load_scenario(root + "/sim/scenarios/swarm-10k.toml") : at_density(swarm, n);
@@ -358,7 +359,8 @@ int main(int argc, char** argv) {
       const int reps = n >= 4000 ? 1 : repeats;
       for (int r = 0; r < reps; ++r) fs.push_back(run_rules(rules, s, secs, 1 + static_cast<std::uint64_t>(r), threads));
       const auto st = stats(fs);
-      fmt::print("{:>7} {:>7.0f} {:>12.1f}x {:>11.1f}x {:>22.0f}\n", n, secs, st.wall_med, st.cpu_med, st.wall_med * n);
+      fmt::print("{:>7} {:>7.0f} {:>12.1f}x {:>11.1f}x {:>15.0f} {:>14.0f}\n", n, secs, st.wall_med, st.cpu_med, st.wall_med * n,
+                 st.cpu_med * n);
     }
   }
   return 0;
