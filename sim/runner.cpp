@@ -1,6 +1,11 @@
 #include "runner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -22,6 +27,168 @@ void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules)
   if (!s.fired.empty() && s.fired.back()) sum.behavior_fired["default"] += s.fired.back();
   s.fired.assign(rules.model.behaviors.size() + 1, 0);
 }
+
+/// The robots' poses at a cycle's start and a grid of cells near_mm wide over them, so that
+/// "is another robot within near_mm" costs a few cells, not every robot (swarm-10k: 10^8
+/// pairs a cycle). The same exact test on the same poses as a scan of every robot.
+struct near_index {
+  double near_mm;
+  std::vector<pose> poses;        ///< per robot index, world::robot_pose
+  std::vector<char> present;      ///< not removed
+  std::vector<std::size_t> cell;  ///< per robot: its cell (present ones)
+  std::vector<std::size_t> start, members;  ///< cell c's robots: members[start[c] .. start[c+1])
+  long nx = 1, ny = 1;
+  double x0 = 0, y0 = 0;
+  /// Up to this many robots, the scan of them all is cheaper than the grid.
+  static constexpr std::size_t scan_max = 32;
+
+  explicit near_index(double near) : near_mm(near) {}
+
+  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / near_mm)), 0L, nx - 1); }
+  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / near_mm)), 0L, ny - 1); }
+
+  void build(const world& w, std::size_t n) {
+    poses.resize(n);
+    present.resize(n);
+    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300;
+    for (std::size_t k = 0; k < n; ++k) {
+      poses[k] = w.robot_pose(k);
+      present[k] = w.state(k) != robot_state::removed;
+      if (!present[k]) continue;
+      xlo = std::min(xlo, poses[k].x_mm), xhi = std::max(xhi, poses[k].x_mm);
+      ylo = std::min(ylo, poses[k].y_mm), yhi = std::max(yhi, poses[k].y_mm);
+    }
+    if (n <= scan_max || !(xhi >= xlo) || !(yhi >= ylo)) return;
+    // Cells near_mm wide (clamped at the edges: a robot within near_mm is still in one of the
+    // 3 x 3 cells around), at most about 4 per robot.
+    x0 = xlo, y0 = ylo;
+    nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / near_mm) + 1, 2L * static_cast<long>(n)));
+    ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / near_mm) + 1, 2L * static_cast<long>(n)));
+    const std::size_t cells = static_cast<std::size_t>(nx * ny);
+    start.assign(cells + 1, 0);
+    cell.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (present[k]) ++start[(cell[k] = static_cast<std::size_t>(cy(poses[k].y_mm) * nx + cx(poses[k].x_mm))) + 1];
+    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+    members.resize(start[cells]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      if (present[k]) members[fill[cell[k]]++] = k;
+  }
+
+  bool close(std::size_t i, std::size_t k) const {
+    const double dx = poses[k].x_mm - poses[i].x_mm, dy = poses[k].y_mm - poses[i].y_mm;
+    // hypot's answer where it is certain without the call (1% either side of the line).
+    const double d2 = dx * dx + dy * dy;
+    if (d2 > 1.0201 * near_mm * near_mm) return false;
+    if (d2 < 0.9801 * near_mm * near_mm) return true;
+    return std::hypot(dx, dy) <= near_mm;
+  }
+
+  /// Another robot on the table (not removed) within near_mm of robot i's centre.
+  bool any_near(std::size_t i) const {
+    const std::size_t n = poses.size();
+    if (n <= scan_max) {
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != i && present[k] && close(i, k)) return true;
+      return false;
+    }
+    const long x = cx(poses[i].x_mm), y = cy(poses[i].y_mm);
+    for (long yy = std::max(0L, y - 1); yy <= std::min(ny - 1, y + 1); ++yy)
+      for (long xx = std::max(0L, x - 1); xx <= std::min(nx - 1, x + 1); ++xx) {
+        const std::size_t c = static_cast<std::size_t>(yy * nx + xx);
+        for (std::size_t m = start[c]; m < start[c + 1]; ++m)
+          if (members[m] != i && close(i, members[m])) return true;
+      }
+    return false;
+  }
+};
+
+/// Below this many robots a cycle's work is too small to share (a hand-off costs microseconds).
+constexpr std::size_t parallel_min_robots = 48;
+
+/// Threads that run f(0..n-1) together with the caller, then return; which thread runs which
+/// index is left to the scheduler (callers make the outcome independent of it).
+class worker_pool {
+ public:
+  explicit worker_pool(int threads) {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+  }
+  ~worker_pool() {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+  worker_pool(const worker_pool&) = delete;
+  worker_pool& operator=(const worker_pool&) = delete;
+  std::size_t size() const { return workers_.size() + 1; }
+
+  /// Runs f(i) for every i < n on the pool and the calling thread; rethrows the first
+  /// exception any of them threw.
+  void run(std::size_t n, const std::function<void(std::size_t)>& f) {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      job_ = &f;
+      n_ = n;
+      next_.store(0);
+      busy_ = workers_.size();
+      error_ = nullptr;
+      ++generation_;
+    }
+    cv_.notify_all();
+    chew();
+    std::unique_lock<std::mutex> lk(mu_);
+    done_cv_.wait(lk, [&] { return busy_ == 0; });
+    job_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  static constexpr std::size_t chunk = 8;  ///< indices taken at a time
+
+  void chew() {
+    try {
+      for (;;) {
+        const std::size_t from = next_.fetch_add(chunk);
+        if (from >= n_) break;
+        const std::size_t to = std::min(n_, from + chunk);
+        for (std::size_t i = from; i < to; ++i) (*job_)(i);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mu_);
+      if (!error_) error_ = std::current_exception();
+      next_.store(n_);
+    }
+  }
+
+  void work() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lk(mu_);
+        cv_.wait(lk, [&] { return quit_ || generation_ != seen; });
+        if (quit_) return;
+        seen = generation_;
+      }
+      chew();
+      std::lock_guard<std::mutex> lk(mu_);
+      if (--busy_ == 0) done_cv_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mu_;
+  std::condition_variable cv_, done_cv_;
+  const std::function<void(std::size_t)>* job_ = nullptr;
+  std::size_t n_ = 0, busy_ = 0;
+  std::atomic<std::size_t> next_{0};
+  std::uint64_t generation_ = 0;
+  bool quit_ = false;
+  std::exception_ptr error_;
+};
 
 }  // namespace
 
@@ -49,6 +216,10 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   // Centre to centre distance at which another robot is within the IR's ~50 mm reach.
   const double near_mm = scen.physics.robot.body_diameter_mm + 50;
   std::vector<robot_slot> slots;
+  near_index nearby(near_mm);
+  std::vector<cycle_record> recs;  ///< this cycle's, per robot
+  std::vector<char> ran;           ///< the robot's controller ran this cycle
+  worker_pool pool(o.threads);
   // Switch-on times: their own stream, so the world's draws are the same with or without.
   rng start_rng(seed ^ 0x73746172'74757073ULL);
   auto grow = [&] {
@@ -87,13 +258,20 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
         rules = next;
       }
     }
-    for (size_t i = 0; i < slots.size(); ++i) {
-      if (w.state(i) != robot_state::active) continue;
+    nearby.build(w, slots.size());
+    // Each robot's cycle depends only on the world at the cycle's start (nothing moves until
+    // w.step()) and on its own controller, sensor noise stream and summary: run them on any
+    // number of threads, then call the hook in robot order.
+    recs.resize(slots.size());
+    ran.assign(slots.size(), 0);
+    auto one = [&](size_t i) {
+      if (w.state(i) != robot_state::active) return;
       auto& s = slots[i];
-      if (w.time_s() < s.start_s - 1e-9) continue;  // not switched on yet: stands still
+      if (w.time_s() < s.start_s - 1e-9) return;  // not switched on yet: stands still
+      ran[i] = 1;
       auto& sum = res.robots[i];
-      pose where = w.robot_pose(i);
-      auto rec = run_cycle(w.robot(i), *s.ctl);
+      const pose where = nearby.poses[i];  // = w.robot_pose(i)
+      const auto& rec = recs[i] = run_cycle(w.robot(i), *s.ctl);
       const auto& m = s.ctl->rules().model;
       sum.active_s += cycle;
       std::string name = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].name : "?";
@@ -105,22 +283,24 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       if (rec.selected) ++s.fired[rec.behavior >= 0 ? static_cast<size_t>(rec.behavior) : s.fired.size() - 1];
       if (rec.pause) ++sum.pause_cycles;
       if (rec.wheels_still) ++sum.still_cycles;
-      bool near = false;
-      for (size_t k = 0; k < slots.size() && !near; ++k) {
-        if (k == i || w.state(k) == robot_state::removed) continue;
-        pose other = w.robot_pose(k);
-        near = std::hypot(other.x_mm - where.x_mm, other.y_mm - where.y_mm) <= near_mm;
-      }
-      if (near) {
+      if (nearby.any_near(i)) {
         ++sum.near_cycles;
         if (rec.wheels_still) ++sum.near_still_cycles;
       }
       if (o.keep_paths) res.robot_paths[i].push_back({rec.time_s, where, rec.situation, rec.pause ? -2 : rec.behavior});
-      if (o.on_cycle) {
-        const sensor_frame frame = w.robot(i).read_sensors();  // this cycle's, cached: no new draw
-        o.on_cycle(cycle_view{i, w.robot_name(i), rec, *s.ctl, where, frame});
-      }
+    };
+    if (pool.size() > 1 && slots.size() >= parallel_min_robots) {
+      w.prepare_reads();
+      pool.run(slots.size(), one);
+    } else {
+      for (size_t i = 0; i < slots.size(); ++i) one(i);
     }
+    if (o.on_cycle)
+      for (size_t i = 0; i < slots.size(); ++i) {
+        if (!ran[i]) continue;
+        const sensor_frame frame = w.robot(i).read_sensors();  // this cycle's, cached: no new draw
+        o.on_cycle(cycle_view{i, w.robot_name(i), recs[i], *slots[i].ctl, nearby.poses[i], frame});
+      }
     if (o.keep_paths)
       for (size_t j = 0; j < w.box_count(); ++j)
         if (w.box_present(j)) res.box_paths[j].push_back({w.time_s(), w.box_pose(j), -1});

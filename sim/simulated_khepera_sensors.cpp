@@ -1,5 +1,6 @@
-// What a simulated Khepera senses: one broad-phase query per read, then analytic rays against
-// the nearby walls, boxes and robots (sim/proximity_sensor.hpp), and the lamp through
+// What a simulated Khepera senses: one look-up of the bodies near it per read (all of them on a
+// small table, else the world's grid), then analytic rays against the nearby walls, boxes and
+// robots (sim/proximity_sensor.hpp), and the lamp through
 // everything but robots (sim/light_sensor.hpp). Its drive: sim/simulated_khepera.cpp.
 #include "sim/world_impl.hpp"
 
@@ -44,7 +45,7 @@ inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2V
 
 void simulated_khepera::gather_near(double reach) const {
   near_.clear();
-  w_.fixtures_scratch.clear();
+  fixtures_.clear();
   const b2Vec2 c = body_->GetPosition();
   const float rf = static_cast<float>(reach);
   b2AABB box;
@@ -58,18 +59,29 @@ void simulated_khepera::gather_near(double reach) const {
     auto consider = [&](b2Body* b) {
       if (!b || b == body_) return;
       b2Fixture* f = b->GetFixtureList();
-      if (f && b2TestOverlap(f->GetAABB(0), box)) w_.fixtures_scratch.push_back(f);
+      if (f && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
     };
     for (auto& r : w_.robots) consider(r->body());
     for (auto& b : w_.boxes) consider(b.body);
   } else {
-    near_query q;
-    q.out = &w_.fixtures_scratch;
-    q.self = body_;
-    w_.w.QueryAABB(&q, box);
+    // The same test against the robots and boxes whose centres lie within reach + the largest
+    // half extent (every fixture whose AABB meets the box), from the cycle's grid; the walls,
+    // which the tree query would add, are tested as planes below.
+    w_.build_grid();
+    const auto& g = w_.grid;
+    const double pad = rf + g.pad;
+    const long x0 = g.cx(c.x - pad), x1 = g.cx(c.x + pad), y0 = g.cy(c.y - pad), y1 = g.cy(c.y + pad);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) {
+        const std::size_t cell = static_cast<std::size_t>(y * g.nx + x);
+        for (std::uint32_t k = g.start[cell]; k < g.start[cell + 1]; ++k) {
+          b2Fixture* f = g.items[k];
+          if (f->GetBody() != body_ && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
+        }
+      }
   }
   walls_near_ = 0;
-  for (b2Fixture* f : w_.fixtures_scratch) {
+  for (b2Fixture* f : fixtures_) {
     if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
     near_body n;
     const b2Shape* s = f->GetShape();
@@ -120,7 +132,7 @@ void simulated_khepera::compute_frame() {
   const double my_rho = (c - lamp).Length();
   const double r2 = w_.radius_u * w_.radius_u;
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
-  auto& occluders = w_.occluders_scratch;
+  auto& occluders = occluders_;
   occluders.clear();
   // Every sensor's segment to the lamp lies within mount_reach_u of the segment c -> lamp, so
   // a robot whose centre is farther than radius + mount_reach_u from it shades none of them.
@@ -139,7 +151,17 @@ void simulated_khepera::compute_frame() {
                                [](const world::impl::bearing& b, double v) { return b.phi < v; });
     auto hi = std::upper_bound(lo, w_.bearings.end(), to,
                                [](double v, const world::impl::bearing& b) { return v < b.phi; });
-    for (auto it = lo; it != hi; ++it) consider(*it);
+    // Whole blocks of robots all farther from the lamp than consider() admits are skipped.
+    const double rho_max = my_rho + w_.radius_u;
+    constexpr std::size_t B = world::impl::bearing_block;
+    std::size_t k = static_cast<std::size_t>(lo - w_.bearings.begin());
+    const std::size_t end = static_cast<std::size_t>(hi - w_.bearings.begin());
+    while (k < end) {
+      const std::size_t block_end = std::min(end, (k / B + 1) * B);
+      if (!(w_.block_rho_min[k / B] > rho_max))
+        for (; k < block_end; ++k) consider(w_.bearings[k]);
+      k = block_end;
+    }
   };
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Otherwise robots nearer the lamp whose bearing from it is close to ours.
