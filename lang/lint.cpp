@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -88,18 +89,19 @@ diagnostic make_diag(const model& m, source_pos pos, severity sev, std::string c
 void cubes_of(const model& m, manager& mgr, node feasible, node uncovered, const lint_options& opt,
               coverage_report& rep) {
   std::vector<cube> cubes;
+  std::vector<std::pair<count_t, cube>> sized;
   bool isop_ok = false;
   try {
     // Infeasible states are don't-cares: a cube may contain some, so long as its feasible
     // states are all uncovered. That keeps the built-in exclusions out of the cubes.
     isop_ok = mgr.isop(uncovered, mgr.lor(uncovered, mgr.lnot(feasible)), opt.max_cubes, cubes);
+    if (isop_ok)
+      for (auto& c : cubes) sized.push_back({mgr.count(mgr.land(mgr.from_cube(c), uncovered)), c});
   } catch (const lint_bdd::budget_exceeded&) {
-    isop_ok = false;
+    isop_ok = false;  // the paths below build nothing
+    sized.clear();
   }
-  std::vector<std::pair<count_t, cube>> sized;
-  if (isop_ok) {
-    for (auto& c : cubes) sized.push_back({mgr.count(mgr.land(mgr.from_cube(c), uncovered)), c});
-  } else {
+  if (!isop_ok) {
     cubes.clear();
     mgr.paths(uncovered, opt.max_cubes, cubes);
     rep.truncated = true;
@@ -117,15 +119,6 @@ void cubes_of(const model& m, manager& mgr, node feasible, node uncovered, const
     rep.cubes.push_back(cube_literals(m, c));
     rep.cube_states.push_back(n);
   }
-}
-
-std::string limit_text(lint_bdd::budget_exceeded::limit what, const lint_bdd::budget& b,
-                       std::chrono::steady_clock::time_point start) {
-  using lim = lint_bdd::budget_exceeded::limit;
-  if (what == lim::nodes) return fmt::format("after {} BDD nodes", b.max_nodes);
-  if (what == lim::steps) return fmt::format("after {} steps", b.max_steps);
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return fmt::format("after {:.1f} s", s);
 }
 
 // Wilson's score interval at 95%: good coverage for shares near 0 or 1 too.
@@ -158,20 +151,64 @@ struct set_findings {
   bool complete = true;
 };
 
-// The analyses of one set in one variable order, within `b`. `ties_seen` is the file's.
-set_findings analyze_set(const model& m, int set, const std::vector<int>& order, const lint_bdd::budget& b,
-                         const lint_options& opt, std::set<std::pair<int, int>> ties_seen,
-                         std::set<std::pair<int, int>>& ties_out) {
+// What the sets analysed so far reported that later ones must know.
+struct file_findings {
+  std::set<std::pair<int, int>> ties;  // (a, b): the tie of a and b is reported
+  // With lint_options::every_tie false, (-1, b): b has its tie note; and the behaviors that
+  // have their dead-rule finding (lint_source keeps one finding per code and place).
+  std::set<int> dead;
+  void merge(const file_findings& f) {
+    ties.insert(f.ties.begin(), f.ties.end());
+    dead.insert(f.dead.begin(), f.dead.end());
+  }
+};
+
+// What one analysis may still do: nodes and steps on top of what its manager holds (the
+// deterministic limits), and the wall-clock safety net.
+struct allowance {
+  std::size_t nodes = 0;
+  std::uint64_t steps = 0;
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  // What the set was given in all (its attempts together): what a message says it gave up after.
+  std::size_t set_nodes = 0;
+  std::uint64_t set_steps = 0;
+};
+
+// The analyses of one set in `mgr`'s variable order, within `allow`. `seen` holds what earlier
+// sets reported; what this one reports goes to `found`.
+set_findings analyze_set(const model& m, int set, manager& mgr, const allowance& allow, const lint_options& opt,
+                         const file_findings& seen, file_findings& found) {
   using clock = std::chrono::steady_clock;
   auto start = clock::now();
   set_findings out;
   auto& ds = out.ds;
   auto& sd = m.sets[static_cast<std::size_t>(set)];
   out.rep.set = sd.name;
-  manager mgr(static_cast<int>(m.states.size()), order, b);
+  lint_bdd::budget b;
+  b.max_nodes = mgr.size() + allow.nodes;
+  b.max_steps = mgr.steps() + allow.steps;
+  b.deadline = allow.deadline;
+  b.cancel = opt.cancel;
+  mgr.set_limits(b);
+  auto gave_up = [&](lint_bdd::budget_exceeded::limit what) {
+    using lim = lint_bdd::budget_exceeded::limit;
+    if (what == lim::nodes) return fmt::format("after {} BDD nodes", allow.set_nodes);
+    if (what == lim::steps) return fmt::format("after {} steps", allow.set_steps);
+    double secs = std::chrono::duration<double>(clock::now() - start).count();
+    return fmt::format("after {:.1f} s, the wall-clock safety limit (this result depends on the "
+                       "machine's speed)", secs);
+  };
   auto ranked = ranked_members(m, set);
   std::size_t cut = 0;  // ranked[0..cut) decided
-  std::vector<node> win(ranked.size(), manager::zero), cond(m.behaviors.size(), manager::zero);
+  // What the members ranked above one take, in two parts: `outer`, the union of the members of
+  // the earlier blocks of `block` members, and within its own block the members before it.
+  // rest[i] is member i's feasible states outside its block's earlier members; it wins where
+  // rest[i] meets the complement of above[i] (the outer union of its block). Folding a whole
+  // block into the union at once rebuilds the big union once a block, not once a member.
+  constexpr std::size_t block = 16;
+  std::vector<node> rest(ranked.size(), manager::zero), above(ranked.size(), manager::zero),
+      cond(m.behaviors.size(), manager::zero);
+  std::vector<char> wins(ranked.size(), 0);
   std::vector<signed char> sat(m.behaviors.size(), -1);  // -1 not known
   node feasible = manager::zero, taken = manager::zero;
   bool have_feasible = false, have_taken = false;
@@ -179,19 +216,30 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
   try {
     feasible = lint_feasible(m, mgr);
     have_feasible = true;
+    node outer = manager::zero, inner = manager::zero;
     for (std::size_t i = 0; i < ranked.size(); ++i) {
       auto bi = static_cast<std::size_t>(ranked[i]);
+      if (i % block == 0 && i > 0) outer = mgr.lor(outer, inner), inner = manager::zero;
       cond[bi] = mgr.from_expr(m.behaviors[bi].condition);
-      sat[bi] = mgr.intersects(cond[bi], feasible);
-      win[i] = mgr.diff(mgr.land(feasible, cond[bi]), taken);
-      taken = mgr.lor(taken, cond[bi]);
+      node own = mgr.land(feasible, cond[bi]);
+      sat[bi] = own != manager::zero;
+      rest[i] = mgr.diff(own, inner);
+      above[i] = outer;
+      wins[i] = mgr.meets_outside(rest[i], manager::one, outer);
+      inner = mgr.lor(inner, cond[bi]);
       cut = i + 1;
     }
+    taken = mgr.lor(outer, inner);
     have_taken = true;
   } catch (const lint_bdd::budget_exceeded& e) {
-    why = limit_text(e.what, b, start);
+    why = gave_up(e.what);
     out.complete = false;
   }
+  // Member j wins some state of x: x meets j's winning states.
+  // (Disjoint IF parts are common and cheap to tell; the full question walks the union.)
+  auto wins_in = [&](std::size_t j, node x) {
+    return wins[j] && mgr.intersects(rest[j], x) && mgr.meets_outside(rest[j], x, above[j]);
+  };
   for (int bi : sd.own)
     if (sat[static_cast<std::size_t>(bi)] == 0) {
       auto& bd = m.behaviors[static_cast<std::size_t>(bi)];
@@ -201,12 +249,15 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
   // Dead rules among the decided members.
   for (std::size_t i = 0; i < cut; ++i) {
     auto bidx = static_cast<std::size_t>(ranked[i]);
-    if (sat[bidx] != 1 || win[i] != manager::zero) continue;
+    if (sat[bidx] != 1 || wins[i]) continue;
+    // Dead here and in an earlier set: when one finding a place is wanted, that one stands.
+    if (!opt.every_tie && seen.dead.count(static_cast<int>(bidx))) continue;
+    if (!opt.every_tie) found.dead.insert(static_cast<int>(bidx));
     std::vector<int> winners, cover;
     bool listed = true;
     try {
       for (std::size_t j = 0; j < i; ++j)
-        if (mgr.intersects(win[j], cond[bidx])) winners.push_back(ranked[j]);
+        if (wins_in(j, cond[bidx])) winners.push_back(ranked[j]);
       // A few of the behaviors above it that already cover all its states (the paper's B-14:
       // B-18 or B-19 always applies): greedy, the one applying in most of what is left first.
       node rest = mgr.land(feasible, cond[bidx]);
@@ -228,7 +279,7 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
       }
     } catch (const lint_bdd::budget_exceeded& e) {
       listed = false;
-      if (why.empty()) why = limit_text(e.what, b, start);
+      if (why.empty()) why = gave_up(e.what);
       out.complete = false;
     }
     auto& bd = m.behaviors[bidx];
@@ -264,16 +315,19 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
   bool ties_complete = true;
   try {
     for (std::size_t i = 0; i < cut; ++i) {
-      if (win[i] == manager::zero) continue;
+      if (!wins[i]) continue;
       auto a = static_cast<std::size_t>(ranked[i]);
       for (std::size_t j = i + 1; j < ranked.size(); ++j) {
         auto bj = static_cast<std::size_t>(ranked[j]);
         if (m.behaviors[bj].propositions.size() != m.behaviors[a].propositions.size()) break;
-        if (ties_seen.count({static_cast<int>(a), static_cast<int>(bj)})) continue;
+        if (seen.ties.count({static_cast<int>(a), static_cast<int>(bj)})) continue;
+        // (-1, b) marks a behavior that has its tie note when only the first one is wanted.
+        if (!opt.every_tie && (seen.ties.count({-1, static_cast<int>(bj)}) || found.ties.count({-1, static_cast<int>(bj)})))
+          continue;
         node cb = j < cut ? cond[bj] : mgr.from_expr(m.behaviors[bj].condition);
-        if (!mgr.intersects(win[i], cb)) continue;
-        ties_seen.insert({static_cast<int>(a), static_cast<int>(bj)});
-        ties_out.insert({static_cast<int>(a), static_cast<int>(bj)});
+        if (!wins_in(i, cb)) continue;
+        found.ties.insert({static_cast<int>(a), static_cast<int>(bj)});
+        if (!opt.every_tie) found.ties.insert({-1, static_cast<int>(bj)});
         auto& ad = m.behaviors[a];
         auto& bd = m.behaviors[bj];
         auto d = make_diag(m, bd.pos, severity::note, "tie",
@@ -288,7 +342,7 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
     }
   } catch (const lint_bdd::budget_exceeded& e) {
     ties_complete = false;
-    if (why.empty()) why = limit_text(e.what, b, start);
+    if (why.empty()) why = gave_up(e.what);
     out.complete = false;
   }
   // Coverage: exact when the union of the IF parts was built, else sampled.
@@ -302,7 +356,7 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
       rep.uncovered = mgr.count(uncovered);
       cov_exact = true;
     } catch (const lint_bdd::budget_exceeded& e) {
-      if (why.empty()) why = limit_text(e.what, b, start);
+      if (why.empty()) why = gave_up(e.what);
       out.complete = false;
     }
   }
@@ -329,11 +383,13 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
   std::mt19937_64 rng(opt.seed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(set + 1)));
   std::uint64_t hits = 0, drawn = 0;
   std::vector<char> alive(ranked.size(), 0);
-  for (std::size_t i = 0; i < cut; ++i) alive[i] = win[i] != manager::zero;
+  for (std::size_t i = 0; i < cut; ++i) alive[i] = wins[i];
   bool feasible_empty = have_feasible && feasible == manager::zero;
   // Without the feasible set's diagram, rejection from all states (tries bounded).
   std::uint64_t tries = 0, max_tries = 1000 * static_cast<std::uint64_t>(opt.samples);
   while (drawn < opt.samples && !feasible_empty) {
+    if (opt.cancel && (tries + drawn) % 256 == 0 && opt.cancel->load(std::memory_order_relaxed))
+      throw lint_bdd::cancelled();
     state_vector s = 0;
     if (have_feasible) {
       s = mgr.sample(feasible, rng);
@@ -416,51 +472,73 @@ set_findings analyze_set(const model& m, int set, const std::vector<int>& order,
 
 }  // namespace
 
-std::size_t lint_node_budget(const lint_options& opt) {
-  if (opt.max_nodes > 0) return opt.max_nodes;
-  double n = std::max(0.0, opt.budget_seconds) * 500000.0;
-  return static_cast<std::size_t>(std::clamp(n, 1024.0, 8388608.0));
+lint_work lint_work_budget(const lint_options& opt) {
+  lint_work w;
+  double secs = std::max(0.0, opt.budget_seconds);
+  w.nodes = opt.max_nodes > 0 ? opt.max_nodes
+                              : static_cast<std::size_t>(std::clamp(secs * lint_nodes_per_second, 1024.0, 8388608.0));
+  w.steps = opt.max_steps > 0 ? opt.max_steps
+                              : static_cast<std::uint64_t>(std::max(secs * lint_steps_per_second, 32768.0));
+  w.wall_seconds = opt.wall_limit_seconds > 0 ? opt.wall_limit_seconds : 4 * secs + 2;
+  return w;
 }
 
 lint_result lint_model(const model& m, const lint_options& opt) {
   using clock = std::chrono::steady_clock;
   lint_result out;
   auto& ds = out.diagnostics;
-  auto start = clock::now();
-  auto end = start + std::chrono::duration_cast<clock::duration>(
-                         std::chrono::duration<double>(std::max(0.0, opt.budget_seconds)));
+  auto work = lint_work_budget(opt);
+  auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(work.wall_seconds));
+  auto vars = static_cast<int>(m.states.size());
   std::vector<int> declared(m.states.size());
   for (std::size_t i = 0; i < declared.size(); ++i) declared[i] = static_cast<int>(i);
   std::vector<int> chosen;  // computed when first needed
-  std::size_t nodes = lint_node_budget(opt);
-  std::set<std::pair<int, int>> ties_seen;
+  // One manager per variable order, kept from set to set: what one set built (the IF parts of
+  // the sets it extends, the feasible states) the next finds, and memory is reused. All work
+  // is counted in both, so the file's total stays within its budget.
+  std::optional<manager> in_declared, in_chosen;
+  auto used_nodes = [&] { return (in_declared ? in_declared->size() : 0) + (in_chosen ? in_chosen->size() : 0); };
+  auto used_steps = [&] { return (in_declared ? in_declared->steps() : 0) + (in_chosen ? in_chosen->steps() : 0); };
+  file_findings seen;
   for (std::size_t si = 0; si < m.sets.size(); ++si) {
-    // Each set gets an equal share of the time that is left.
-    auto now = clock::now();
-    auto share = now < end ? (end - now) / static_cast<long>(m.sets.size() - si) : clock::duration::zero();
-    lint_bdd::budget b;
-    b.deadline = now + share;
-    std::set<std::pair<int, int>> ties_new;
+    // Each set gets an equal share of the work that is left: the same on every machine.
+    auto left = static_cast<std::size_t>(m.sets.size() - si);
+    allowance share;
+    share.nodes = (work.nodes > used_nodes() ? work.nodes - used_nodes() : 0) / left;
+    share.steps = (work.steps > used_steps() ? work.steps - used_steps() : 0) / left;
+    share.deadline = deadline;
+    share.set_nodes = share.nodes;
+    share.set_steps = share.steps;
+    file_findings found;
     set_findings f;
     bool done = false;
-    // First in the declaration order with a small budget: files that are easy in it keep
-    // their cubes (an ISOP depends on the order); the rest get the order chosen for them.
+    auto nodes0 = used_nodes();
+    auto steps0 = used_steps();
+    // First in the declaration order with a small node budget: files that are easy in it
+    // keep their cubes (an ISOP depends on the order); the rest get the order chosen for them.
     if (opt.declared_order_nodes > 0) {
-      b.max_nodes = std::min(nodes, opt.declared_order_nodes);
-      b.max_steps = 32 * static_cast<std::uint64_t>(b.max_nodes);
-      f = analyze_set(m, static_cast<int>(si), declared, b, opt, ties_seen, ties_new);
-      done = f.complete && (f.rep.exact);
+      if (!in_declared) in_declared.emplace(vars, declared);
+      allowance first = share;
+      first.nodes = std::min(share.nodes, opt.declared_order_nodes);
+      first.steps = share.steps / 2;
+      f = analyze_set(m, static_cast<int>(si), *in_declared, first, opt, seen, found);
+      done = f.complete && f.rep.exact;
     }
     if (!done) {
       if (chosen.empty()) chosen = lint_variable_order(m);
-      if (!(opt.declared_order_nodes > 0 && chosen == declared && nodes <= opt.declared_order_nodes)) {
-        b.max_nodes = nodes;
-        b.max_steps = 32 * static_cast<std::uint64_t>(nodes);
-        ties_new.clear();
-        f = analyze_set(m, static_cast<int>(si), chosen, b, opt, ties_seen, ties_new);
+      allowance second = share;
+      second.nodes = share.nodes - std::min(share.nodes, used_nodes() - nodes0);
+      second.steps = share.steps - std::min(share.steps, used_steps() - steps0);
+      bool same = chosen == declared && in_declared;
+      // Nothing left for a second attempt: the first one's partial findings stand.
+      if (opt.declared_order_nodes == 0 || (second.nodes > 0 && second.steps > 0)) {
+        // The same order again (the declared one was chosen) goes on in the same manager.
+        if (!same && !in_chosen) in_chosen.emplace(vars, chosen);
+        found = {};
+        f = analyze_set(m, static_cast<int>(si), same ? *in_declared : *in_chosen, second, opt, seen, found);
       }
     }
-    ties_seen.insert(ties_new.begin(), ties_new.end());
+    seen.merge(found);
     for (auto& d : f.ds) ds.push_back(std::move(d));
     out.coverage.push_back(std::move(f.rep));
   }

@@ -13,19 +13,32 @@
 
 namespace sbs {
 
+/// Work a second of `lint_options::budget_seconds` allows: BDD steps (recursive calls of the
+/// operations, lint_bdd::budget) and nodes. The steps are what bounds the time: this many take
+/// about a quarter of a second on the shared 2-core machine the figures of docs/lint.md come
+/// from, so the default budget leaves room for a machine four times slower (or as loaded).
+inline constexpr double lint_steps_per_second = 2e6;
+inline constexpr double lint_nodes_per_second = 5e5;  ///< about 40 MB of diagrams a second
+
 /// Knobs of the analyses.
 struct lint_options {
   /// Most cubes listed per set in a coverage report (cli.md: default 1000); counts stay exact.
   std::size_t max_cubes = 1000;
   /// Most cubes quoted in a coverage-gap message (the rest are in the JSON report).
   std::size_t message_cubes = 3;
-  /// Seconds all analyses of one file may take together (`sbs lint --budget`): each set gets
-  /// an equal share of what is left. A safety net: the node budget below is the limit that
-  /// makes the same file stop at the same place on every machine.
+  /// The work all analyses of one file may do (`sbs lint --budget SECONDS`), in seconds of
+  /// the reference machine: lint_steps_per_second steps and lint_nodes_per_second nodes each
+  /// (nodes at most 8M, about 600 MB). Each set gets an equal share of what is left. These are
+  /// counts, not clock readings: the same file stops at the same place on every machine, so
+  /// its output never depends on the machine's speed or load.
   double budget_seconds = 8;
-  /// BDD nodes the analysis of one set may build; 0 = from budget_seconds (500000 a second,
-  /// at most 8M nodes, about 600 MB). The recursive steps allowed are 32 times as many.
+  /// Overrides of the file's node and step budgets (0 = from budget_seconds).
   std::size_t max_nodes = 0;
+  std::uint64_t max_steps = 0;
+  /// Wall-clock seconds after which an analysis stops whatever its counts say: a last-resort
+  /// safety for a machine far slower than the reference (0 = 4 × budget_seconds + 2 s). An
+  /// output stopped by it says so, and is the only one that depends on the machine.
+  double wall_limit_seconds = 0;
   /// Nodes the first attempt in the declaration order may build before the chosen order
   /// (lint_order.hpp) is tried: small files keep today's cubes.
   std::size_t declared_order_nodes = 1u << 16;
@@ -33,10 +46,23 @@ struct lint_options {
   /// (the same file gives the same estimate).
   std::size_t samples = 10000;
   std::uint64_t seed = 14;
+  /// Every tie pair and every set's dead rules (true), or only the first finding of each
+  /// behavior: its first tie (with the highest-ranked partner, in the first set that has
+  /// one) and its dead-rule finding in the first set where it is dead. lint_source keeps
+  /// one finding per code and place, so it asks for the first only and is spared the rest.
+  bool every_tie = true;
+  /// When set (by another thread), lint_model stops as soon as it can and throws
+  /// lint_bdd::cancelled: the language server drops the analysis of a text that changed.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
-/// The node budget of one set's analysis under `options` (see lint_options::max_nodes).
-std::size_t lint_node_budget(const lint_options& options);
+/// The budgets of one file's analyses under some options (see lint_options).
+struct lint_work {
+  std::size_t nodes = 0;     ///< BDD nodes, all sets together
+  std::uint64_t steps = 0;   ///< BDD steps, all sets together
+  double wall_seconds = 0;   ///< the safety limit, seconds
+};
+lint_work lint_work_budget(const lint_options& options);
 
 /// The uncovered feasible states of one set: where no behavior applies and the default runs.
 struct coverage_report {
@@ -65,10 +91,11 @@ struct lint_result {
 };
 
 /// Runs the analyses on a model the checker accepted. Diagnostics are in file order. Bounded:
-/// each set's analysis has the node, step and time budget of `options`; past it, findings say
-/// so (not exact, dead-rule checks not decided, coverage estimated by sampling). Safe to call
-/// from any thread (no shared state); the same model and options give the same result unless
-/// the time budget, not the node budget, is what stopped an analysis.
+/// the analyses have the node and step budget of `options`, shared out among the sets; past
+/// it, findings say so (not exact, dead-rule checks not decided, coverage estimated by
+/// sampling). Safe to call from any thread (no shared state); the same model and options give
+/// the same result on any machine unless the wall-clock safety limit stopped an analysis
+/// (its findings say so). Throws lint_bdd::cancelled when options.cancel is set.
 lint_result lint_model(const model& m, const lint_options& options = {});
 
 /// check + lint: compiles `text` (compile.hpp) and, when it has no errors, runs lint_model.

@@ -1,5 +1,6 @@
 #include "lint_bdd.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sbs::lint_bdd {
@@ -31,6 +32,7 @@ manager::manager(int vars, std::vector<int> order, budget limits)
 
 // The clock is read every 4096 steps or nodes: cheap, and a step is well under a microsecond.
 void manager::check_clock() {
+  if (limits_.cancel && limits_.cancel->load(std::memory_order_relaxed)) throw cancelled();
   if (limits_.deadline != std::chrono::steady_clock::time_point::max() &&
       std::chrono::steady_clock::now() > limits_.deadline)
     throw budget_exceeded(budget_exceeded::limit::time);
@@ -49,7 +51,9 @@ std::uint64_t mix(std::uint64_t x) {
   x *= 0x81dadef4bc2dd44dull;
   return x ^ (x >> 33);
 }
-enum memo_op : std::uint32_t { op_and = 1, op_or, op_not, op_meet_true, op_meet_false, op_diff };
+enum memo_op : std::uint32_t {
+  op_and = 1, op_or, op_not, op_meet_true, op_meet_false, op_diff, op_outside_true, op_outside_false
+};
 }  // namespace
 
 node* manager::find_slot(std::uint32_t v, node lo, node hi) {
@@ -164,6 +168,29 @@ bool manager::intersects(node a, node b) {
   return r;
 }
 
+bool manager::meets_outside(node a, node b, node c) {
+  if (a == zero || b == zero || c == one) return false;
+  if (c == zero) return intersects(a, b);
+  if (a == c || b == c) return false;
+  if (a > b) std::swap(a, b);
+  if (a == one && b == one) return true;  // c is not the constant true
+  auto k = pair_key(a, b);
+  // Two slot kinds again; the third operand is kept in the result field.
+  auto& t = memo_slot(op_outside_true, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull));
+  if (t.op == op_outside_true && t.key == k && t.result == c) return true;
+  auto& f = memo_slot(op_outside_false, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull));
+  if (f.op == op_outside_false && f.key == k && f.result == c) return false;
+  step();
+  auto ea = nodes_[a], eb = nodes_[b], ec = nodes_[c];
+  std::uint32_t v = std::min({ea.var, eb.var, ec.var});
+  auto lo = [&](node n, const entry& e) { return e.var == v ? e.lo : n; };
+  auto hi = [&](node n, const entry& e) { return e.var == v ? e.hi : n; };
+  bool r = meets_outside(lo(a, ea), lo(b, eb), lo(c, ec)) || meets_outside(hi(a, ea), hi(b, eb), hi(c, ec));
+  std::uint32_t code = r ? op_outside_true : op_outside_false;
+  memo_slot(code, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull)) = {k, code, c};
+  return r;
+}
+
 node manager::from_expr(const expr& e) {
   if (e.root < 0) return zero;
   std::vector<node> val(e.nodes.size(), zero);
@@ -250,9 +277,9 @@ manager::isop_result manager::isop_rec(
     return {};
   }
   r.f = lor(lor(make(v, r0.f, zero), make(v, zero, r1.f)), rs.f);
-  // The memo's cubes are memory too: as many as the node budget allows nodes.
+  // The memo's cubes are memory too: nodes and cubes together stay within the node budget.
   isop_cubes_ += r.cubes.size();
-  if (isop_cubes_ > limits_.max_nodes) throw budget_exceeded(budget_exceeded::limit::nodes);
+  if (isop_cubes_ + nodes_.size() > limits_.max_nodes) throw budget_exceeded(budget_exceeded::limit::nodes);
   memo.emplace(k, r);
   return r;
 }

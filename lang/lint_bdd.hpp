@@ -2,6 +2,7 @@
 // A small reduced ordered BDD package for the linter: exact set algebra over at most 64 state
 // variables without enumerating 2^n assignments. One manager per analysis: no globals, so
 // analyses on different threads never share state, and node numbering is deterministic.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -29,22 +30,33 @@ struct cube {
 };
 
 /// Limits of one analysis. Nodes and steps are the deterministic limits (the same file stops
-/// at the same point on any machine); the deadline is a safety net against a slow machine.
-/// A manager never allocates past max_nodes nodes, so its memory is bounded too.
+/// at the same point on any machine); the deadline is a safety net against a machine far
+/// slower than expected. A manager never allocates past max_nodes nodes, so its memory is
+/// bounded too. All three are absolute: a manager reused for several analyses gets new limits
+/// (set_limits) past what it already holds.
 struct budget {
   std::size_t max_nodes = SIZE_MAX;  ///< nodes in the manager, terminals included
-  /// Recursive steps of apply/intersects/isop (work that creates no node counts here).
+  /// Recursive steps of apply/intersects/meets_outside/isop (work that creates no node counts
+  /// here too), counted since the manager was made.
   std::uint64_t max_steps = UINT64_MAX;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// Set by another thread when the result is no longer wanted (the language server's text
+  /// changed): the next check (every 4096 steps or nodes) throws `cancelled`. May be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Thrown by an operation that would pass the manager's budget. The manager stays usable for
-/// what exists (count, eval, paths, sampling) but must not be asked to build more.
+/// what exists (count, eval, paths, sampling), and may build more once given new limits.
 struct budget_exceeded : std::runtime_error {
   enum class limit { nodes, steps, time };
   limit what;
   explicit budget_exceeded(limit w)
       : std::runtime_error("lint_bdd: budget exceeded"), what(w) {}
+};
+
+/// Thrown when budget::cancel was set: the caller wants no result.
+struct cancelled : std::runtime_error {
+  cancelled() : std::runtime_error("lint_bdd: cancelled") {}
 };
 
 /// Owns every node of one analysis. Variables are tested in the order given (`order[0]` at the
@@ -68,6 +80,10 @@ class manager {
   node diff(node a, node b);
   /// True when a and b share an assignment; builds nothing.
   bool intersects(node a, node b);
+  /// True when some assignment makes a and b true and c false (a and b and not c is not
+  /// empty); builds nothing. The linter's question "does this behavior win somewhere": its
+  /// states, outside what the behaviors ranked above it take.
+  bool meets_outside(node a, node b, node c);
   /// The function of an expression whose variables are < vars().
   node from_expr(const expr& e);
   /// The function of a cube.
@@ -84,6 +100,9 @@ class manager {
   /// Truth of f under a full assignment (bit v = variable v).
   bool eval(node f, state_vector s) const;
 
+  /// Replaces the limits (absolute counts, see budget); what exists stays.
+  void set_limits(const budget& limits) { limits_ = limits; }
+  const budget& limits() const { return limits_; }
   /// Nodes allocated so far (for benchmarks).
   std::size_t size() const { return nodes_.size(); }
   /// Recursive steps taken so far (see budget::max_steps).

@@ -1,6 +1,8 @@
 // check + lint on source text. Kept apart from lint.cpp so that lint_model can be used (and
 // tested) without the parser.
 #include <cctype>
+#include <set>
+#include <tuple>
 
 #include "compile.hpp"
 #include "lint.hpp"
@@ -45,14 +47,16 @@ lint_result lint_source(std::string_view text, const std::string& file_name,
   if (compiled.rules && !has_errors(out.diagnostics)) {
     auto m = compiled.rules->model;
     m.file = file_name;
-    auto r = lint_model(m, options);
-    // The checker may already warn about some of what lint finds: keep one of each.
-    for (auto& d : r.diagnostics) {
-      bool seen = false;
-      for (auto& e : out.diagnostics)
-        if (e.code == d.code && e.pos.line == d.pos.line && e.pos.column == d.pos.column) seen = true;
-      if (!seen) out.diagnostics.push_back(std::move(d));
-    }
+    // One finding per code and place (below), so one tie per behavior is all that shows.
+    auto opt = options;
+    opt.every_tie = false;
+    auto r = lint_model(m, opt);
+    // The checker may already warn about some of what lint finds: keep one of each (the first
+    // for a code and a place; a dead rule of two sets is reported in the first).
+    std::set<std::tuple<std::string, int, int>> seen;
+    for (auto& e : out.diagnostics) seen.insert({e.code, e.pos.line, e.pos.column});
+    for (auto& d : r.diagnostics)
+      if (seen.insert({d.code, d.pos.line, d.pos.column}).second) out.diagnostics.push_back(std::move(d));
     out.coverage = std::move(r.coverage);
   }
   return out;

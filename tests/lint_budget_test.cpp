@@ -33,7 +33,8 @@ model compiled(const std::string& text) {
 
 lint_options node_budget(std::size_t nodes, std::size_t declared = 1u << 16) {
   lint_options o;
-  o.budget_seconds = 1e6;  // never the limit in a test
+  o.budget_seconds = 1e6;      // steps: never the limit here
+  o.wall_limit_seconds = 1e9;  // nor the clock, in any test
   o.max_nodes = nodes;
   o.declared_order_nodes = declared;
   o.max_cubes = 1u << 20;
@@ -250,7 +251,8 @@ TEST_CASE("a tiny node budget: lint gives up, says so, and its estimate is deter
     CHECK(cov.estimate->samples == 2000);
     CHECK(cov.cubes.empty());
     CHECK(cov.uncovered == 0);
-    CHECK(cov.gave_up == "after 300 BDD nodes");
+    // The file's 300 nodes are shared out among its 4 sets: the first gets a quarter.
+    CHECK(cov.gave_up == "after 75 BDD nodes");
     double share = static_cast<double>(t.uncovered) / static_cast<double>(t.feasible);
     if (cov.estimate->low <= share && share <= cov.estimate->high) ++covered;
     // The finding says it is not exact, in words, and in JSON and SARIF.
@@ -259,7 +261,7 @@ TEST_CASE("a tiny node budget: lint gives up, says so, and its estimate is deter
       if (d.code == "coverage-gap" && d.subject == "SBS-1") gap = &d;
     REQUIRE(gap);
     CHECK_FALSE(gap->exact);
-    CHECK(gap->message.rfind("coverage of SBS-1 not exact: the analysis gave up after 300 BDD nodes", 0) == 0);
+    CHECK(gap->message.rfind("coverage of SBS-1 not exact: the analysis gave up after 75 BDD nodes", 0) == 0);
     CHECK(gap->message.find("2000 uniform samples") != std::string::npos);
     CHECK((gap->severity == severity::warning) == (cov.estimate->hits > 0));
     auto j = as_cli_json(r, "f.sbs");
