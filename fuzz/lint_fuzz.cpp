@@ -19,6 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view text(reinterpret_cast<const char*>(data), size);
   sbs::lint_options opt;
   opt.max_cubes = 50;
+  // A small work budget (counted, so the same input always takes the same path): hostile
+  // inputs reach the give-up and sampling code quickly instead of running for seconds.
+  opt.budget_seconds = 0.25;
   auto r = sbs::lint_source(text, "fuzz.sbs", opt);
   nlohmann::json ds = nlohmann::json::array(), cov = nlohmann::json::array();
   sbs::append_lint_json(r, "fuzz.sbs", ds, cov);

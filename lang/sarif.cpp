@@ -77,11 +77,13 @@ nlohmann::json sarif_log(const diagnostics& ds, const std::string& tool_version,
     if (!d.subject.empty()) res["properties"] = {{"subject", d.subject}};
     // lint gave up on the analysis behind it (budget): say so, with the sampled share.
     if (!d.exact) res["properties"]["exact"] = false;
-    if (d.estimate)
-      for (auto& [k, v] : nlohmann::json{{"share", d.estimate->share},
-                                         {"interval", {d.estimate->low, d.estimate->high}},
-                                         {"samples", d.estimate->samples}}.items())
-        res["properties"][k] = v;
+    if (d.estimate) {
+      // A named object: items() of a temporary would dangle inside the loop.
+      nlohmann::json est{{"share", d.estimate->share},
+                         {"interval", {d.estimate->low, d.estimate->high}},
+                         {"samples", d.estimate->samples}};
+      for (auto& [k, v] : est.items()) res["properties"][k] = v;
+    }
     if (!d.notes.empty()) {
       nlohmann::json rel = nlohmann::json::array();
       int id = 0;
