@@ -6,6 +6,7 @@
 
 #include "lint.hpp"
 #include "lint_feasible.hpp"
+#include "lint_order.hpp"
 #include "parameters.hpp"
 
 namespace sbs {
@@ -13,21 +14,46 @@ namespace sbs {
 std::vector<behavior_standing> standing_of(const model& m, int b) {
   std::vector<behavior_standing> out;
   if (b < 0 || static_cast<std::size_t>(b) >= m.behaviors.size()) return out;
-  lint_bdd::manager mgr(static_cast<int>(m.states.size()));
-  auto feasible = lint_feasible(m, mgr);
-  auto total = mgr.count(feasible);
-  auto own = mgr.land(feasible, mgr.from_expr(m.behaviors[static_cast<std::size_t>(b)].condition));
+  // A hover answers at once: a fixed budget of work, counted (the same on every machine).
+  lint_bdd::budget limits;
+  limits.max_nodes = std::size_t{1} << 18;
+  limits.max_steps = std::uint64_t{1} << 21;
+  lint_bdd::manager mgr(static_cast<int>(m.states.size()), lint_variable_order(m), limits);
+  lint_bdd::node feasible = lint_bdd::manager::zero, own = lint_bdd::manager::zero;
+  lint_bdd::count_t total = 0;
+  bool base = true;
+  try {
+    feasible = lint_feasible(m, mgr);
+    total = mgr.count(feasible);
+    own = mgr.land(feasible, mgr.from_expr(m.behaviors[static_cast<std::size_t>(b)].condition));
+  } catch (const lint_bdd::budget_exceeded&) {
+    base = false;
+  }
   for (std::size_t s = 0; s < m.sets.size(); ++s) {
     auto ranked = ranked_members(m, static_cast<int>(s));
     auto it = std::find(ranked.begin(), ranked.end(), b);
     if (it == ranked.end()) continue;
-    // Feasible states where b applies and no behavior ranked before it does.
-    auto win = own;
-    for (auto p = ranked.begin(); p != it && win != lint_bdd::manager::zero; ++p)
-      win = mgr.diff(win, mgr.from_expr(m.behaviors[static_cast<std::size_t>(*p)].condition));
-    out.push_back({static_cast<int>(s), static_cast<int>(it - ranked.begin()) + 1,
-                   static_cast<int>(ranked.size()), mgr.count(win), total,
-                   own != lint_bdd::manager::zero});
+    behavior_standing st{static_cast<int>(s), static_cast<int>(it - ranked.begin()) + 1,
+                         static_cast<int>(ranked.size()), 0, total, own != lint_bdd::manager::zero, base};
+    if (base && own != lint_bdd::manager::zero) {
+      try {
+        // Feasible states where b applies and no behavior ranked before it does: b minus the
+        // union of those above, the union built as a balanced tree (small for related rules).
+        std::vector<lint_bdd::node> parts;
+        for (auto p = ranked.begin(); p != it; ++p)
+          parts.push_back(mgr.from_expr(m.behaviors[static_cast<std::size_t>(*p)].condition));
+        while (parts.size() > 1) {
+          std::vector<lint_bdd::node> next;
+          for (std::size_t k = 0; k + 1 < parts.size(); k += 2) next.push_back(mgr.lor(parts[k], parts[k + 1]));
+          if (parts.size() % 2) next.push_back(parts.back());
+          parts.swap(next);
+        }
+        st.wins = mgr.count(parts.empty() ? own : mgr.diff(own, parts[0]));
+      } catch (const lint_bdd::budget_exceeded&) {
+        st.known = false;
+      }
+    }
+    out.push_back(st);
   }
   return out;
 }
@@ -131,6 +157,11 @@ std::string behavior_hover(const ast::file& file, const model& m, bool checked,
                       bd.propositions.size() == 1 ? "" : "s");
   for (auto& s : standing_of(m, b)) {
     auto& set = m.sets[static_cast<std::size_t>(s.set)].name;
+    if (!s.known) {
+      text += fmt::format("\n- `{}`: rank {} of {}; the states it wins were not worked out (too "
+                          "much work for a hover: `sbs lint` decides it)", set, s.rank, s.members);
+      continue;
+    }
     std::string verdict = !s.satisfiable ? "unsatisfiable" : s.wins == 0 ? "**dead**" : "live";
     text += fmt::format("\n- `{}`: rank {} of {}, wins {} of {} feasible states: {}", set,
                         s.rank, s.members, count_to_string(s.wins), count_to_string(s.feasible),

@@ -20,9 +20,13 @@ struct behavior_standing {
   lint_bdd::count_t wins = 0;      ///< feasible states in which it is the one that runs
   lint_bdd::count_t feasible = 0;  ///< feasible states of the file
   bool satisfiable = true;         ///< its IF part holds in some feasible state
+  /// False when working out `wins` (or `satisfiable`) passed the hover's budget: a hover must
+  /// answer at once on any file, and `sbs lint` decides it.
+  bool known = true;
 };
 
-/// The standing of behavior `b` in every set that holds it, in set order. Exact (BDDs).
+/// The standing of behavior `b` in every set that holds it, in set order. Exact (BDDs) within
+/// a fixed budget of work (counted, so the same file always gets the same answer).
 std::vector<behavior_standing> standing_of(const model& m, int b);
 
 /// An expression as text, with the parentheses the author wrote.

@@ -154,9 +154,9 @@ bool manager::intersects(node a, node b) {
   if (a == one || b == one || a == b) return true;
   if (a > b) std::swap(a, b);
   auto k = pair_key(a, b);
-  // The answer is in the op: one slot kind for "meets", one for "does not".
-  if (auto& m = memo_slot(op_meet_true, k); m.op == op_meet_true && m.key == k) return true;
-  if (auto& m = memo_slot(op_meet_false, k); m.op == op_meet_false && m.key == k) return false;
+  // One slot for the pair; the answer is in the op ("meets" or "does not").
+  if (auto& m = memo_slot(op_meet_true, k); m.key == k && (m.op == op_meet_true || m.op == op_meet_false))
+    return m.op == op_meet_true;
   step();
   auto ea = nodes_[a], eb = nodes_[b];
   std::uint32_t v = std::min(ea.var, eb.var);
@@ -164,7 +164,7 @@ bool manager::intersects(node a, node b) {
   node b0 = eb.var == v ? eb.lo : b, b1 = eb.var == v ? eb.hi : b;
   bool r = intersects(a0, b0) || intersects(a1, b1);
   std::uint32_t code = r ? op_meet_true : op_meet_false;
-  memo_slot(code, k) = {k, code, 0};
+  memo_slot(op_meet_true, k) = {k, code, 0};
   return r;
 }
 
@@ -175,11 +175,11 @@ bool manager::meets_outside(node a, node b, node c) {
   if (a > b) std::swap(a, b);
   if (a == one && b == one) return true;  // c is not the constant true
   auto k = pair_key(a, b);
-  // Two slot kinds again; the third operand is kept in the result field.
-  auto& t = memo_slot(op_outside_true, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull));
-  if (t.op == op_outside_true && t.key == k && t.result == c) return true;
-  auto& f = memo_slot(op_outside_false, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull));
-  if (f.op == op_outside_false && f.key == k && f.result == c) return false;
+  // One slot for the triple; the third operand is kept in the result field, the answer in the op.
+  auto slot_key = k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull);
+  if (auto& m = memo_slot(op_outside_true, slot_key);
+      m.key == k && m.result == c && (m.op == op_outside_true || m.op == op_outside_false))
+    return m.op == op_outside_true;
   step();
   auto ea = nodes_[a], eb = nodes_[b], ec = nodes_[c];
   std::uint32_t v = std::min({ea.var, eb.var, ec.var});
@@ -187,7 +187,7 @@ bool manager::meets_outside(node a, node b, node c) {
   auto hi = [&](node n, const entry& e) { return e.var == v ? e.hi : n; };
   bool r = meets_outside(lo(a, ea), lo(b, eb), lo(c, ec)) || meets_outside(hi(a, ea), hi(b, eb), hi(c, ec));
   std::uint32_t code = r ? op_outside_true : op_outside_false;
-  memo_slot(code, k ^ (static_cast<std::uint64_t>(c) * 0x9E3779B97F4A7C15ull)) = {k, code, c};
+  memo_slot(op_outside_true, slot_key) = {k, code, c};
   return r;
 }
 

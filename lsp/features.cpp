@@ -103,6 +103,93 @@ json diagnostics_params(const lint_result& r, const text_snapshot& text, const s
   return p;
 }
 
+namespace {
+// A JSON string as dump() writes it (ensure_ascii off): plain ASCII directly, anything else
+// (UTF-8, possibly invalid) through nlohmann itself so that replacement stays the same.
+void put_string(std::string& out, const std::string& s) {
+  bool plain = true;
+  for (unsigned char c : s)
+    if (c >= 0x80) plain = false;
+  if (!plain) {
+    out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+    return;
+  }
+  out += '"';
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          static const char hex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += hex[c >> 4];
+          out += hex[c & 15];
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  out += '"';
+}
+}  // namespace
+
+std::string diagnostics_message(const lint_result& r, const text_snapshot& text, const std::string& uri,
+                                position_encoding e, int version) {
+  std::string out = R"({"jsonrpc":"2.0","method":"textDocument/publishDiagnostics","params":{"diagnostics":[)";
+  std::string quoted_uri;
+  put_string(quoted_uri, uri);
+  auto put_range = [&](source_pos p) {
+    std::size_t a = p.known() ? text.offset(p) : 0;
+    std::size_t b = p.known() ? text.token_end(a) : 0;
+    auto s = text.at(a, e), t = text.at(b, e);
+    out += R"({"end":{"character":)" + std::to_string(t.character) + R"(,"line":)" + std::to_string(t.line) +
+           R"(},"start":{"character":)" + std::to_string(s.character) + R"(,"line":)" + std::to_string(s.line) + "}}";
+  };
+  for (std::size_t i = 0; i < r.diagnostics.size(); ++i) {
+    auto& d = r.diagnostics[i];
+    if (i) out += ',';
+    out += R"({"code":)";
+    put_string(out, d.code);
+    if (!d.subject.empty()) {
+      out += R"(,"data":{"subject":)";
+      put_string(out, d.subject);
+      out += '}';
+    }
+    out += R"(,"message":)";
+    put_string(out, d.message);
+    out += R"(,"range":)";
+    put_range(d.pos);
+    if (!d.notes.empty()) {
+      out += R"(,"relatedInformation":[)";
+      auto related = [&](source_pos p, const std::string& message, bool first) {
+        if (!first) out += ',';
+        out += R"({"location":{"range":)";
+        put_range(p);
+        out += R"(,"uri":)" + quoted_uri + R"(},"message":)";
+        put_string(out, message);
+        out += '}';
+      };
+      for (std::size_t k = 0; k < d.notes.size() && k < max_related; ++k)
+        related(d.notes[k].pos.known() ? d.notes[k].pos : d.pos, d.notes[k].message, k == 0);
+      if (d.notes.size() > max_related)
+        related(d.pos, "... and " + std::to_string(d.notes.size() - max_related) +
+                           " more notes (`sbs lint` prints them all)", false);
+      out += ']';
+    }
+    out += R"(,"severity":)" + std::to_string(severity_code(d.severity)) + R"(,"source":"sbs"})";
+  }
+  out += R"(],"uri":)" + quoted_uri;
+  if (version >= 0) out += R"(,"version":)" + std::to_string(version);
+  out += "}}";
+  return out;
+}
+
 json hover(const document_view& d, const json& params) {
   auto* o = name_at(d, params);
   if (!o) return nullptr;
@@ -424,7 +511,14 @@ json rename(const document_view& d, const json& params) {
 
 json code_actions(const document_view& d, const json& params) {
   auto lint = d.lint;
-  if (!lint) lint = std::make_shared<lint_result>(lint_source(d.text.text(), file_of_uri(d.uri)));
+  if (!lint) {
+    // The worker has not diagnosed this text yet. Editors ask for code actions at every cursor
+    // move, so this runs on the request thread with a small work budget: small files get
+    // every action at once, a big one its did-you-means now and its cubes once diagnosed.
+    lint_options opt;
+    opt.budget_seconds = 0.25;
+    lint = std::make_shared<lint_result>(lint_source(d.text.text(), file_of_uri(d.uri), opt));
+  }
   auto& r = params.at("range");
   std::size_t from = d.text.offset({r.at("start").at("line").get<int>(), r.at("start").at("character").get<int>()}, d.encoding);
   std::size_t to = d.text.offset({r.at("end").at("line").get<int>(), r.at("end").at("character").get<int>()}, d.encoding);

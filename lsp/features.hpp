@@ -47,6 +47,11 @@ struct document_view {
 /// `textDocument/publishDiagnostics` params for a lint result on `text`.
 json diagnostics_params(const lint_result& r, const text_snapshot& text, const std::string& uri,
                         position_encoding e, int version);
+/// The whole `textDocument/publishDiagnostics` notification for those params, as the text
+/// nlohmann's dump() gives (sorted keys), written directly: a 1000-behavior file has tens of
+/// thousands of related notes, and building them as json objects took longer than linting.
+std::string diagnostics_message(const lint_result& r, const text_snapshot& text, const std::string& uri,
+                                position_encoding e, int version);
 
 json hover(const document_view& d, const json& params);
 json definition(const document_view& d, const json& params);

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -86,6 +87,7 @@ class server {
     {
       std::lock_guard lk(mu_);
       stop_worker_ = true;
+      if (running_cancel_) running_cancel_->store(true);
     }
     cv_.notify_all();
     worker.join();
@@ -224,6 +226,9 @@ class server {
     d.generation = ++generations_;
     d.analysed.reset();
     if (std::find(dirty_.begin(), dirty_.end(), uri) == dirty_.end()) dirty_.push_back(uri);
+    // The analysis of this document's older text is of no use now: stop it (its result would
+    // be dropped as stale anyway) so the worker gets to the new text at once.
+    if (running_cancel_ && running_uri_ == uri) running_cancel_->store(true);
     cv_.notify_all();
   }
 
@@ -265,6 +270,7 @@ class server {
         std::lock_guard lk(mu_);
         docs_.erase(uri);
         dirty_.erase(std::remove(dirty_.begin(), dirty_.end(), uri), dirty_.end());
+        if (running_cancel_ && running_uri_ == uri) running_cancel_->store(true);
       }
       writer_->publish(uri, dump({{"jsonrpc", "2.0"},
                                   {"method", "textDocument/publishDiagnostics"},
@@ -286,23 +292,34 @@ class server {
       auto generation = d.generation;
       int version = d.version;
       auto enc = encoding_;
+      auto cancel = std::make_shared<std::atomic<bool>>(false);
+      running_cancel_ = cancel;
+      running_uri_ = uri;
       lk.unlock();
       std::shared_ptr<const lint_result> result;
-      json params;
+      std::string message;
       try {
-        result = std::make_shared<const lint_result>(lint_source(text->text(), file_of_uri(uri)));
-        params = diagnostics_params(*result, *text, uri, enc, version);
+        lint_options opt;
+        opt.cancel = cancel.get();
+        result = std::make_shared<const lint_result>(lint_source(text->text(), file_of_uri(uri), opt));
+        message = diagnostics_message(*result, *text, uri, enc, version);
+      } catch (const lint_bdd::cancelled&) {  // a newer text came: it is queued already
+        lk.lock();
+        running_cancel_.reset();
+        continue;
       } catch (const std::exception& e) {  // e.g. out of memory: this text goes undiagnosed
         log("lint of " + uri + " failed: " + e.what());
         lk.lock();
+        running_cancel_.reset();
         continue;
       }
       lk.lock();
+      running_cancel_.reset();
       auto it = docs_.find(uri);
       if (it == docs_.end() || it->second.generation != generation) continue;  // stale: newer text queued
       it->second.lint = result;
       it->second.lint_generation = generation;
-      writer_->publish(uri, dump({{"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", params}}));
+      writer_->publish(uri, std::move(message));
     }
   }
 
@@ -318,6 +335,9 @@ class server {
   std::deque<std::string> dirty_;
   std::uint64_t generations_ = 0;
   bool stop_worker_ = false;
+  /// The worker's analysis under way: set its flag to stop it (lint_options::cancel).
+  std::shared_ptr<std::atomic<bool>> running_cancel_;
+  std::string running_uri_;
 };
 
 }  // namespace

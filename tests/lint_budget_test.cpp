@@ -334,3 +334,17 @@ TEST_CASE("files exact within the budget give what they gave before the budget")
     }
   }
 }
+
+TEST_CASE("a set cancel flag stops lint at once, with no result") {
+  text_shape sh;
+  sh.states = 20;
+  sh.behaviors = 100;
+  auto m = compiled(generated_sbs(1, sh));
+  std::atomic<bool> cancel{true};
+  auto opt = node_budget(1u << 22);
+  opt.cancel = &cancel;
+  CHECK_THROWS_AS(lint_model(m, opt), lint_bdd::cancelled);
+  CHECK_THROWS_AS(lint_source(generated_sbs(1, sh), "g.sbs", opt), lint_bdd::cancelled);
+  cancel = false;  // not set: the same analysis runs to the end
+  check_exact(m, lint_model(m, opt));
+}

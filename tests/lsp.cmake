@@ -33,3 +33,4 @@ set_tests_properties(lsp_vscode_package PROPERTIES TIMEOUT 180)
 # package-vscode may run `npm ci`, which empties editors/vscode/node_modules while the grammar
 # test reads it: never run the two at once.
 set_tests_properties(lsp_textmate lsp_vscode_package PROPERTIES RESOURCE_LOCK editors_vscode_node_modules)
+sbs_add_test(lsp_diagnostics_test SOURCES lsp_diagnostics_test.cpp LIBS sbs_lsp)
