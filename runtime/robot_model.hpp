@@ -47,6 +47,9 @@ struct robot_model {
   /// Control cycle, s: one sensor frame and one wheel command a cycle (paper: 100 ms). A rule
   /// file's `cycle` must equal it (sim/runner.cpp checks).
   double control_cycle_s = 0.1;
+  /// Largest IR reading (proximity and ambient light), raw: the Khepera's converters are
+  /// 10-bit, 0..1023 (runtime/robot.hpp). Bounds a raw threshold `sbs improve` may try.
+  int ir_reading_max = 1023;
 
   // --- how the controller drives this body (tuning, not measured facts) ---
   /// Wheel speed of a turn when the action does not give one, mm/s (typical 40-100).
