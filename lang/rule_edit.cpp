@@ -235,7 +235,7 @@ std::optional<std::string> apply_edits(std::string_view text, const std::string&
         }
         std::string cond;
         for (const auto& lit : e.condition) cond += (cond.empty() ? "" : " and ") + lit;
-        std::string line = mark(what) + e.id + ": if " + cond + " then " + e.action + "\n";
+        std::string line = mark("added to " + e.target + " for a coverage gap the runs spent time in") + e.id + ": if " + cond + " then " + e.action + "\n";
         // Before the '}': on its own line when the brace starts a line, else (`{}`) after a break.
         std::size_t at = s->close;
         std::size_t k = at;

@@ -98,7 +98,15 @@ mutation_space space_of(const improve_config& c, const edit_sites& sites, const 
       int b = m.find_behavior(cell.winner);
       if (b >= 0) used_actions.insert(m.actions[static_cast<std::size_t>(m.behaviors[static_cast<std::size_t>(b)].action)].name);
     }
+  // The sets the searched situations activate (--own-set edits only these).
+  std::set<std::string> own;
+  for (const auto& sit : c.situations) {
+    const int k = m.find_situation(rule_situation(m, sit));
+    if (k >= 0 && m.situations[static_cast<std::size_t>(k)].set >= 0)
+      own.insert(m.sets[static_cast<std::size_t>(m.situations[static_cast<std::size_t>(k)].set)].name);
+  }
   for (const auto& n : sites.numbers) {
+    if (c.own_set) break;
     if (n.kind == number_kind::parameter) {
       if (editable_parameter(n.parameter) && n.value != 0) s.numbers.push_back(&n);
     } else if (cov.empty() || used_actions.count(n.owner)) {
@@ -107,12 +115,13 @@ mutation_space space_of(const improve_config& c, const edit_sites& sites, const 
   }
   if (c.keep_conditions) return s;
   for (const auto& b : sites.behaviors)
-    if (fired.count(b.id)) s.behaviors.push_back(&b);
+    if (fired.count(b.id) && (!c.own_set || own.count(b.set))) s.behaviors.push_back(&b);
   // Gaps of every set the runs were in, by time spent (lint's cubes, sbs lint --runs).
   lint_result lr = lint_model(m);
   auto times = rank_by_runs(lr, *inc.rules, cov);
   for (std::size_t i = 0; i < lr.coverage.size() && i < times.size(); ++i) {
     const auto& rep = lr.coverage[i];
+    if (c.own_set && !own.count(rep.set)) continue;
     for (std::size_t k = 0; k < rep.cubes.size() && k < times[i].cube_cycles.size(); ++k)
       if (times[i].cube_cycles[k] > 0 && !rep.cubes[k].empty()) {
         s.gaps.push_back({rep.set, rep.cubes[k], times[i].cube_cycles[k]});
@@ -424,7 +433,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
   std::vector<std::string> header{
       fmt::format("Edited by `sbs improve {}{}{}`: each edit is marked `sbs improve:` above its line.",
                   c.rules_file, c.situations.size() == 4 ? std::string(" --situation all") : " --situation " + c.situations.front(),
-                  fmt::format(" --budget {} --seed {}{}", c.budget, c.seed, c.keep_conditions ? " --keep-conditions" : "")),
+                  fmt::format(" --budget {} --seed {}{}{}", c.budget, c.seed, c.keep_conditions ? " --keep-conditions" : "", c.own_set ? " --own-set" : "")),
       "The search's report (--json) holds the held-out comparison with the original file."};
   std::string error;
   auto best = apply_edits(c.text, c.rules_file, incumbent.edits, incumbent.edits.empty() ? std::vector<std::string>{} : header, error);

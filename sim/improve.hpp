@@ -33,6 +33,10 @@ struct improve_config {
   long budget = 2000;      ///< simulated runs the search may use (the held-out test comes on top)
   std::uint64_t seed = 1;  ///< everything derives from it: trial seeds, mutations
   bool keep_conditions = false;  ///< numbers only: the file's IF parts and actions stay
+  /// Situation-specific edits only: behaviors added to, or actions changed in, the set each
+  /// searched situation activates (its own members), no numbers (actions and the recognizer
+  /// are shared by every set). Asks whether per-situation sets beat a shared one.
+  bool own_set = false;
   int held_out_trials = 100;     ///< trials per situation of the held-out comparison
   double time_limit_s = 0;       ///< per trial, simulated s; 0 = the scenario's
   std::string scenario_dir;      ///< folder of s1.toml .. (sim/scenarios)

@@ -30,7 +30,9 @@ std::string format_improve(const improve_result& r) {
   const auto& c = r.config;
   std::string o = fmt::format(
       "sbs improve {}: {}; budget {} runs, seed {}; edits: {}\n", c.rules_file, situations_text(c), c.budget, c.seed,
-      c.keep_conditions ? "numbers only (--keep-conditions)" : "numbers, actions, behaviors for gaps");
+      c.keep_conditions ? "numbers only (--keep-conditions)"
+      : c.own_set     ? "behaviors of the situations' own sets only (--own-set)"
+                      : "numbers, actions, behaviors for gaps");
   o += fmt::format("search: {} rounds, {} runs (blocks of {} trials per situation, up to {} candidates a round, "
                    "up to {} blocks a round)\n",
                    r.rounds.size(), r.runs, r.plan.block, r.plan.candidates, c.max_blocks);
@@ -93,6 +95,7 @@ std::string improve_json(const improve_result& r) {
             {"budget", c.budget},
             {"seed", c.seed},
             {"keep_conditions", c.keep_conditions},
+            {"own_set", c.own_set},
             {"plan", {{"block", r.plan.block}, {"candidates", r.plan.candidates}, {"max_blocks", c.max_blocks},
                       {"alpha", c.alpha}}},
             {"runs", r.runs},

@@ -1,0 +1,272 @@
+// `sbs improve FILE [--situation S|all] [--budget RUNS] [--seed N] [--jobs N] [--out NEW.sbs]
+// [--json REPORT] [--keep-conditions | --own-set] [--held-out N] [--time S] [--scenarios DIR] [--block N]
+// [--candidates N] [--dispatch CMD --shards N --work-dir DIR]` (evidence.md): a racing search
+// for a better rule file, then a held-out comparison with FILE (sim/improve.hpp).
+// `sbs improve --run-batch BATCH [--shard K/N] [--jobs N]` runs one shard of one racing step on
+// another machine (a Slurm array task, a GNU parallel job; docs/experiments.md).
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "diagnostics_output.hpp"
+#include "files.hpp"
+#include "number_options.hpp"
+#include "sim/experiment.hpp"
+#include "sim/experiment_report.hpp"
+#include "sim/improve.hpp"
+#include "sim/scenario.hpp"
+
+namespace sbs::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct improve_options {
+  std::string file, situation = "all", out, json, scenarios, dispatch, work_dir, run_batch;
+  long budget = 2000;
+  std::uint64_t seed = 1;
+  unsigned jobs = 0;
+  bool keep_conditions = false, own_set = false;
+  int held_out = 100, block = 0, candidates = 0, shards = 0;
+  int shard_index = 0, shard_count = 1;
+  bool shard_given = false;
+  double time_s = 0;
+};
+
+std::optional<std::string> read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Where shard K of batch BATCH writes its outcomes: BATCH without ".json", then ".K.json".
+std::string outcome_path(const std::string& batch, int k) {
+  std::string stem = batch;
+  if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, ".json") == 0) stem.resize(stem.size() - 5);
+  return fmt::format("{}.{}.json", stem, k);
+}
+
+/// `--run-batch`: one shard of one racing step.
+int run_batch_command(const improve_options& o) {
+  auto text = read_text(o.run_batch);
+  if (!text) {
+    fmt::print(stderr, "sbs improve: error: cannot read `{}`\n", o.run_batch);
+    return exit_usage;
+  }
+  const std::string out_path = o.out.empty() ? outcome_path(o.run_batch, o.shard_index) : o.out;
+  auto out = open_output("improve", out_path);
+  if (!out) return exit_usage;
+  try {
+    auto b = sim::batch_from_json(*text, o.run_batch);
+    auto outcomes = sim::run_batch_shard(b, o.jobs, o.shard_index, o.shard_count);
+    out->stream() << sim::outcomes_to_json(b, outcomes, o.shard_index, o.shard_count);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sbs improve: {}\n", e.what());
+    return exit_failure;
+  }
+  return commit_output("improve", *out) ? exit_ok : exit_failure;
+}
+
+/// A batch runner that writes each batch to the work folder, runs the dispatch command (which
+/// must run every shard and return when they are done) and reads the shards' outcomes.
+sim::batch_runner dispatcher(const improve_options& o) {
+  auto count = std::make_shared<int>(0);
+  return [o, count](const sim::improve_batch& b) {
+    const std::string path = (fs::path(o.work_dir) / fmt::format("batch-{:05d}.json", ++*count)).string();
+    for (int k = 0; k < o.shards; ++k) fs::remove(outcome_path(path, k));
+    write_output_file(path, sim::batch_to_json(b));
+    std::string cmd = o.dispatch;
+    for (auto [key, value] : {std::pair<std::string, std::string>{"{batch}", path}, {"{shards}", std::to_string(o.shards)}})
+      for (std::size_t at = cmd.find(key); at != std::string::npos; at = cmd.find(key, at + value.size()))
+        cmd.replace(at, key.size(), value);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0)
+      throw sim::experiment_error(fmt::format("--dispatch: the command exited with status {}: {}", rc, cmd));
+    std::vector<std::optional<sim::batch_outcome>> slots(b.tasks.size());
+    for (int k = 0; k < o.shards; ++k) {
+      const std::string file = outcome_path(path, k);
+      auto text = read_text(file);
+      if (!text)
+        throw sim::experiment_error(fmt::format(
+            "--dispatch: shard {}/{} wrote no outcomes: `{}` is missing (did the command run every shard, "
+            "and wait for them?)", k, o.shards, file));
+      sim::outcomes_from_json(*text, file, b, k, o.shards, slots);
+    }
+    std::vector<sim::batch_outcome> out;
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+      if (!slots[j]) throw sim::experiment_error(fmt::format("--dispatch: task {} of `{}` has no outcome", j, path));
+      out.push_back(std::move(*slots[j]));
+    }
+    return out;
+  };
+}
+
+int run_improve_command(const improve_options& o) {
+  if (!o.run_batch.empty()) return run_batch_command(o);
+  if (o.file.empty()) {
+    fmt::print(stderr, "sbs improve: error: FILE is required (or --run-batch BATCH)\n");
+    return exit_usage;
+  }
+  if (o.shard_given) {
+    fmt::print(stderr, "sbs improve: error: --shard K/N goes with --run-batch (a worker's share of one batch)\n");
+    return exit_usage;
+  }
+  if (!o.dispatch.empty()) {
+    if (o.work_dir.empty() || o.shards < 1) {
+      fmt::print(stderr, "sbs improve: error: --dispatch needs --work-dir DIR (on a file system every shard "
+                         "sees) and --shards N\n");
+      return exit_usage;
+    }
+    for (char ch : o.work_dir)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '/' || ch == '.' || ch == '_' || ch == '-')) {
+        fmt::print(stderr, "sbs improve: error: --work-dir `{}`: use letters, digits and / . _ - only (the "
+                           "path goes into the --dispatch command unquoted)\n", o.work_dir);
+        return exit_usage;
+      }
+    std::error_code ec;
+    fs::create_directories(o.work_dir, ec);
+    if (ec) {
+      fmt::print(stderr, "sbs improve: error: cannot create `{}`: {}\n", o.work_dir, ec.message());
+      return exit_usage;
+    }
+  } else if (o.shards || !o.work_dir.empty()) {
+    fmt::print(stderr, "sbs improve: error: --shards and --work-dir go with --dispatch CMD\n");
+    return exit_usage;
+  }
+  if (o.keep_conditions && o.own_set) {
+    fmt::print(stderr, "sbs improve: error: --keep-conditions (numbers only) and --own-set (no numbers) leave nothing to edit\n");
+    return exit_usage;
+  }
+  if (!check_input_file(o.file)) return exit_usage;
+  if (!o.out.empty()) {
+    std::error_code ec;
+    if (fs::equivalent(o.out, o.file, ec)) {
+      fmt::print(stderr, "sbs improve: error: --out `{}` is FILE itself: write the new file beside it\n", o.out);
+      return exit_usage;
+    }
+  }
+  int code = exit_failure;
+  auto compiled = compile_and_report(o.file, &code);
+  if (!compiled) return code;
+  sim::improve_config c;
+  c.rules_file = o.file;
+  c.text = *read_text(o.file);
+  if (o.situation != "all") c.situations = {o.situation};
+  else c.situations = {"S1", "S2", "S3", "S4"};
+  for (const auto& s : c.situations)
+    if (compiled->model.find_situation(sim::rule_situation(compiled->model, s)) < 0) {
+      fmt::print(stderr, "sbs improve: {} declares no situation {}\n", o.file, s);
+      return exit_failure;
+    }
+  c.budget = o.budget;
+  c.seed = o.seed;
+  c.keep_conditions = o.keep_conditions;
+  c.own_set = o.own_set;
+  c.held_out_trials = o.held_out;
+  c.time_limit_s = o.time_s;
+  c.scenario_dir = find_scenario_dir(o.scenarios);
+  c.block = o.block;
+  c.candidates = o.candidates;
+  const auto plan = sim::plan_search(c);
+  if (c.budget < plan.smallest_budget) {
+    fmt::print(stderr,
+               "sbs improve: error: --budget {}: too small; this search needs at least {} runs (a baseline "
+               "block of {} trials per situation, then two candidates on a block)\n",
+               c.budget, plan.smallest_budget, plan.block);
+    return exit_usage;
+  }
+  // Outputs are opened before the search: a bad path is refused before the runs.
+  std::unique_ptr<output_file> out, json;
+  if (!o.out.empty() && !(out = open_output("improve", o.out))) return exit_usage;
+  if (!o.json.empty() && !(json = open_output("improve", o.json))) return exit_usage;
+
+  const bool tty = isatty(STDERR_FILENO);
+  sim::improve_result r;
+  try {
+    auto runner = o.dispatch.empty()
+                      ? sim::batch_runner([jobs = o.jobs](const sim::improve_batch& b) { return sim::run_batch_local(b, jobs); })
+                      : dispatcher(o);
+    if (tty) fmt::print(stderr, "sbs improve: searching ({} runs)...", c.budget);
+    r = sim::run_improve(c, runner, o.jobs, [&](const sim::improve_progress& p) {
+      if (tty)
+        fmt::print(stderr, "\rround {}: {} candidates left, best {}/{} so far, {}/{} runs   ", p.round, p.left,
+                   p.best_successes, p.trials, p.runs, p.budget);
+    });
+    if (tty) fmt::print(stderr, "\n");
+  } catch (const sim::improve_error& e) {
+    if (tty) fmt::print(stderr, "\n");
+    fmt::print(stderr, "sbs improve: error: {}\n", e.what());
+    return exit_failure;
+  } catch (const std::exception& e) {
+    if (tty) fmt::print(stderr, "\n");
+    fmt::print(stderr, "sbs improve: {}\n", e.what());
+    return exit_failure;
+  }
+  fmt::print("{}", sim::format_improve(r));
+  if (out) {
+    out->stream() << r.winner_text;
+    if (!commit_output("improve", *out)) return exit_failure;
+    fmt::print("new file: {}\n", o.out);
+  }
+  if (json) {
+    json->stream() << sim::improve_json(r);
+    if (!commit_output("improve", *json)) return exit_failure;
+  }
+  return exit_ok;
+}
+
+const command_registration improve_command{"improve", [](CLI::App& app, int& result) {
+  auto* cmd = app.add_subcommand("improve", "search for a better rule file: edits raced on paired trials, then a held-out comparison");
+  auto o = std::make_shared<improve_options>();
+  cmd->add_option("FILE", o->file, ".sbs rules to improve");
+  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all: the situations the search is judged on (default all)")
+      ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
+  add_integer_option(cmd, "--budget", o->budget, 1, 100000000, "simulated runs the search may use (default 2000; the held-out test comes on top)");
+  add_seed_option(cmd, "--seed", o->seed, "base seed of the search's trials, its mutations and the held-out trials");
+  add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores); the result is the same for any");
+  cmd->add_option("--out", o->out, "write the new file here (FILE's comments kept, each edit marked)");
+  cmd->add_option("--json", o->json, "write the report as JSON");
+  cmd->add_flag("--keep-conditions", o->keep_conditions, "change numbers only: how far FILE's own IF parts go");
+  cmd->add_flag("--own-set", o->own_set, "edit only the sets the searched situations activate (add behaviors, change their actions; no numbers)");
+  add_integer_option(cmd, "--held-out", o->held_out, 1, 100000, "trials per situation of the held-out comparison (default 100)");
+  add_positive_option(cmd, "--time", o->time_s, "time limit per trial, simulated s (default: the scenario's)");
+  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
+      ->check(CLI::ExistingDirectory);
+  add_integer_option(cmd, "--block", o->block, 1, 100000, "trials per situation a racing step runs (default: from the budget, 2-10)");
+  add_integer_option(cmd, "--candidates", o->candidates, 2, 1000, "candidates per round, incumbent included (default: from the budget, 2-8)");
+  cmd->add_option("--dispatch", o->dispatch,
+                  "run each racing step's batch with this shell command, which must run shards 0..N-1 of {batch} "
+                  "(`sbs improve --run-batch {batch} --shard K/{shards}`) and return when all are done");
+  add_integer_option(cmd, "--shards", o->shards, 1, 100000, "N: the shards the --dispatch command runs");
+  cmd->add_option("--work-dir", o->work_dir, "folder for the batches and outcomes of --dispatch (one every shard sees)");
+  cmd->add_option("--run-batch", o->run_batch, "worker: run one shard of a batch written by --dispatch; outcomes go to "
+                                               "BATCH's name with .K.json (or --out)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option_function<std::string>(
+         "--shard",
+         [o](const std::string& s) {
+           auto slash = s.find('/');
+           if (slash == std::string::npos)
+             throw CLI::ValidationError("--shard", fmt::format("want K/N with 0 <= K < N (K counts from 0), got '{}'", s));
+           o->shard_count = static_cast<int>(parse_integer("--shard", s.substr(slash + 1), 1, 1000000));
+           o->shard_index = static_cast<int>(parse_integer("--shard", s.substr(0, slash), 0, 1000000));
+           if (o->shard_index >= o->shard_count)
+             throw CLI::ValidationError("--shard", fmt::format("K must be less than N (K counts from 0), got '{}'", s));
+           o->shard_given = true;
+         },
+         "K/N, with --run-batch: run only the batch's tasks j with j % N == K")
+      ->type_name("K/N");
+  cmd->callback([&result, o] { result = run_improve_command(*o); });
+}};
+
+}  // namespace
+}  // namespace sbs::cli
