@@ -180,8 +180,8 @@ int run_improve_command(const improve_options& o) {
   if (c.budget < plan.smallest_budget) {
     fmt::print(stderr,
                "sbs improve: error: --budget {}: too small; this search needs at least {} runs (a baseline "
-               "block of {} trials per situation, then two candidates on a block)\n",
-               c.budget, plan.smallest_budget, plan.block);
+               "block of {} trials per situation, then two candidates on {} blocks)\n",
+               c.budget, plan.smallest_budget, plan.block, c.min_blocks);
     return exit_usage;
   }
   // Outputs are opened before the search: a bad path is refused before the runs.

@@ -243,7 +243,7 @@ improve_plan plan_search(const improve_config& c) {
   p.block = c.block > 0 ? c.block : static_cast<int>(std::clamp(c.budget / (s * 200), 2L, 10L));
   p.candidates = c.candidates > 0 ? c.candidates
                                   : static_cast<int>(std::clamp(c.budget / (s * p.block * 4), 2L, 8L));
-  p.smallest_budget = 3L * p.block * s;  // the baseline block, then two candidates' first block
+  p.smallest_budget = (1L + 2L * std::max(1, c.min_blocks)) * p.block * s;  // baseline, then one round of two
   return p;
 }
 
@@ -257,7 +257,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
   if (c.budget < plan.smallest_budget)
     throw improve_error(fmt::format(
         "--budget {}: a search needs at least {} runs here (a baseline block of {} trials per situation, "
-        "then two candidates on one block)", c.budget, plan.smallest_budget, plan.block));
+        "then two candidates on {} blocks)", c.budget, plan.smallest_budget, plan.block, c.min_blocks));
   const auto sites = find_edit_sites(c.text, c.rules_file);
   if (!sites) throw improve_error(c.rules_file + " does not parse");
   auto base = make_candidate(c, {});
@@ -314,8 +314,9 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     inc_cov = std::move(cv[0]);
   }
   std::set<std::string> tried;  // edits tried on this incumbent and lost
-  for (int round = 1; left >= 2L * plan.block * S; ++round) {
-    const int room = static_cast<int>(std::min<long>(plan.candidates, left / (static_cast<long>(plan.block) * S)));
+  const long round_step = static_cast<long>(plan.block) * S * std::max(1, c.min_blocks);
+  for (int round = 1; left >= 2 * round_step; ++round) {
+    const int room = static_cast<int>(std::min<long>(plan.candidates, left / round_step));
     const auto space = space_of(c, *sites, incumbent, inc_cov);
     rng g(derive_seed(c.seed, "improve-round", round));
     std::vector<candidate> mutants;

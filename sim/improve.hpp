@@ -45,6 +45,9 @@ struct improve_config {
   int block = 0;
   int candidates = 0;
   int max_blocks = 10;  ///< racing steps a round may take at most
+  /// A round starts only with budget for this many racing steps of all its candidates (fewer
+  /// candidates when short): a mutant never replaces the incumbent on one block's evidence.
+  int min_blocks = 3;
   double alpha = 0.05;  ///< significance of a drop (exact McNemar, two-sided)
 };
 
@@ -57,7 +60,7 @@ class improve_error : public std::runtime_error {
 /// The block size and candidates per round the search uses for `c` (its own values when set).
 struct improve_plan {
   int block = 0, candidates = 0;
-  long smallest_budget = 0;  ///< runs for a baseline block and one round's first block
+  long smallest_budget = 0;  ///< runs for a baseline block and one round of two candidates
 };
 improve_plan plan_search(const improve_config& c);
 

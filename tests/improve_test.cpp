@@ -329,10 +329,10 @@ TEST_CASE("bad input: messages and exit codes") {
       {"improve --run-batch " + d + "/not-a-batch.json", 1, "not a batch of sbs improve"},
       {"improve --run-batch " + d + "/missing.json", 2, "--run-batch"},
       // A dispatch command that runs no shard: the missing outcome file is named.
-      {"improve " + paper_path() + " --situation S1 --budget 12 --time 30 --dispatch true --shards 2 --work-dir " + d +
+      {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch true --shards 2 --work-dir " + d +
            "/w2",
        1, "shard 0/2 wrote no outcomes"},
-      {"improve " + paper_path() + " --situation S1 --budget 12 --time 30 --dispatch false --shards 1 --work-dir " + d +
+      {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch false --shards 1 --work-dir " + d +
            "/w3",
        1, "--dispatch: the command exited with status"},
   };
