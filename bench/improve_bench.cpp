@@ -1,0 +1,97 @@
+// Times `sbs improve` as a user runs it (the real binary, from outside), on the shipped paper's
+// file and the shipped S1 scenario, and beside it `sbs experiment` running the same number of
+// plain S1 runs: the search's cost over its runs alone. Prints each wall time, the median, runs
+// a second, the ratio to the plain runs, and the projection to issue 18's goal (a budget of
+// 20,000 runs of S1 within 15 minutes on 2 cores) when the budget given is a fraction of it.
+// The machine's load average before and after is printed too (it is shared). Usage:
+//   bench_improve_bench [BUDGET] [REPEATS] [JOBS] [RULES]
+// (defaults: 2000 1 2 rules/yamada-saito.sbs; run from the source tree).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string loadavg() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+double timed(const std::string& cmd) {
+  auto t0 = std::chrono::steady_clock::now();
+  int status = std::system(cmd.c_str());
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fmt::print(stderr, "bench: failed: {}\n", cmd);
+    std::exit(1);
+  }
+  return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long budget = argc > 1 ? std::atol(argv[1]) : 2000;
+  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
+  const int jobs = argc > 3 ? std::atoi(argv[3]) : 2;
+  const std::string rules = argc > 4 ? argv[4] : "rules/yamada-saito.sbs";
+  const int held_out = 100;
+  const long goal = 20000;
+  const fs::path sbs = fs::canonical("/proc/self/exe").parent_path().parent_path() / "sbs";
+  const fs::path tmp = fs::temp_directory_path() / fmt::format("sbs_improve_bench_{}", ::getpid());
+  fs::create_directories(tmp);
+  fmt::print("bench: sbs improve {} --situation S1 --budget {} --jobs {} --held-out {} (x{}); load average {}\n",
+             rules, budget, jobs, held_out, repeats, loadavg());
+  std::vector<double> search, plain;
+  long runs = 0, held_runs = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const std::string json = (tmp / "report.json").string();
+    search.push_back(timed(fmt::format("{} improve {} --situation S1 --budget {} --jobs {} --held-out {} --seed {} "
+                                       "--json {} > /dev/null 2>&1",
+                                       sbs.string(), rules, budget, jobs, held_out, r + 1, json)));
+    std::ifstream in(json);
+    auto j = nlohmann::json::parse(in);
+    runs = j["runs"].get<long>();
+    held_runs = j["held_out_runs"].get<long>();
+    // The same number of plain runs (the search's and the held-out test's), one batch.
+    plain.push_back(timed(fmt::format("{} experiment {} --situation S1 --trials {} --jobs {} --seed {} --no-coverage "
+                                      "> /dev/null 2>&1",
+                                      sbs.string(), rules, runs + held_runs, jobs, r + 1)));
+    fmt::print("  repeat {}: search {} runs + held-out {} runs in {:.1f} s wall; sbs experiment of {} S1 runs {:.1f} s\n",
+               r + 1, runs, held_runs, search.back(), runs + held_runs, plain.back());
+  }
+  fs::remove_all(tmp);
+  const double ms = median(search), mp = median(plain);
+  const double rate = (runs + held_runs) / ms;
+  fmt::print("median: search {:.1f} s ({:.1f} runs/s), plain runs {:.1f} s; search / plain = {:.2f}\n", ms, rate, mp,
+             ms / mp);
+  if (budget < goal) {
+    const double projected = (goal + held_runs) / rate;
+    fmt::print("projected for --budget {} (at this run's runs/s, held-out {} runs on top): {:.0f} s = {:.1f} min "
+               "(goal: 15 min)\n", goal, held_runs, projected, projected / 60);
+  } else {
+    fmt::print("budget {} itself: {:.1f} min (goal: 15 min)\n", budget, ms / 60);
+  }
+  fmt::print("load average after: {}\n", loadavg());
+  return 0;
+}
