@@ -4,8 +4,10 @@
 // a second, the ratio to the plain runs, and the projection to issue 18's goal (a budget of
 // 20,000 runs of S1 within 15 minutes on 2 cores) when the budget given is a fraction of it.
 // The machine's load average before and after is printed too (it is shared). Usage:
-//   bench_improve_bench [BUDGET] [REPEATS] [JOBS] [RULES]
-// (defaults: 2000 1 2 rules/yamada-saito.sbs; run from the source tree).
+//   bench_improve_bench [BUDGET] [REPEATS] [JOBS] [RULES] [FLAGS] [REPORT] [plain|noplain]
+// (defaults: 2000 1 2 rules/yamada-saito.sbs "" "" plain; run from the source tree). FLAGS are
+// more flags of sbs improve ("--keep-conditions"); REPORT keeps the last repeat's JSON report;
+// noplain skips the plain runs.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -55,36 +57,42 @@ int main(int argc, char** argv) {
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
   const int jobs = argc > 3 ? std::atoi(argv[3]) : 2;
   const std::string rules = argc > 4 ? argv[4] : "rules/yamada-saito.sbs";
+  const std::string flags = argc > 5 ? argv[5] : "";
+  const std::string keep_report = argc > 6 ? argv[6] : "";
+  const bool with_plain = !(argc > 7 && std::string(argv[7]) == "noplain");
   const int held_out = 100;
   const long goal = 20000;
   const fs::path sbs = fs::canonical("/proc/self/exe").parent_path().parent_path() / "sbs";
   const fs::path tmp = fs::temp_directory_path() / fmt::format("sbs_improve_bench_{}", ::getpid());
   fs::create_directories(tmp);
-  fmt::print("bench: sbs improve {} --situation S1 --budget {} --jobs {} --held-out {} (x{}); load average {}\n",
-             rules, budget, jobs, held_out, repeats, loadavg());
+  fmt::print("bench: sbs improve {} --situation S1 --budget {} --jobs {} --held-out {} {} (x{}); load average {}\n",
+             rules, budget, jobs, held_out, flags, repeats, loadavg());
   std::vector<double> search, plain;
   long runs = 0, held_runs = 0;
   for (int r = 0; r < repeats; ++r) {
     const std::string json = (tmp / "report.json").string();
-    search.push_back(timed(fmt::format("{} improve {} --situation S1 --budget {} --jobs {} --held-out {} --seed {} "
+    search.push_back(timed(fmt::format("{} improve {} --situation S1 --budget {} --jobs {} --held-out {} --seed {} {} "
                                        "--json {} > /dev/null 2>&1",
-                                       sbs.string(), rules, budget, jobs, held_out, r + 1, json)));
+                                       sbs.string(), rules, budget, jobs, held_out, r + 1, flags, json)));
+    if (!keep_report.empty()) fs::copy_file(json, keep_report, fs::copy_options::overwrite_existing);
     std::ifstream in(json);
     auto j = nlohmann::json::parse(in);
     runs = j["runs"].get<long>();
     held_runs = j["held_out_runs"].get<long>();
     // The same number of plain runs (the search's and the held-out test's), one batch.
-    plain.push_back(timed(fmt::format("{} experiment {} --situation S1 --trials {} --jobs {} --seed {} --no-coverage "
+    if (with_plain) plain.push_back(timed(fmt::format("{} experiment {} --situation S1 --trials {} --jobs {} --seed {} --no-coverage "
                                       "> /dev/null 2>&1",
                                       sbs.string(), rules, runs + held_runs, jobs, r + 1)));
-    fmt::print("  repeat {}: search {} runs + held-out {} runs in {:.1f} s wall; sbs experiment of {} S1 runs {:.1f} s\n",
-               r + 1, runs, held_runs, search.back(), runs + held_runs, plain.back());
+    fmt::print("  repeat {}: search {} runs + held-out {} runs in {:.1f} s wall", r + 1, runs, held_runs, search.back());
+    if (with_plain) fmt::print("; sbs experiment of {} S1 runs {:.1f} s", runs + held_runs, plain.back());
+    fmt::print("\n");
   }
   fs::remove_all(tmp);
-  const double ms = median(search), mp = median(plain);
+  const double ms = median(search);
   const double rate = (runs + held_runs) / ms;
-  fmt::print("median: search {:.1f} s ({:.1f} runs/s), plain runs {:.1f} s; search / plain = {:.2f}\n", ms, rate, mp,
-             ms / mp);
+  fmt::print("median: search {:.1f} s ({:.1f} runs/s)", ms, rate);
+  if (with_plain) fmt::print(", plain runs {:.1f} s; search / plain = {:.2f}", median(plain), ms / median(plain));
+  fmt::print("\n");
   if (budget < goal) {
     const double projected = (goal + held_runs) / rate;
     fmt::print("projected for --budget {} (at this run's runs/s, held-out {} runs on top): {:.0f} s = {:.1f} min "
