@@ -117,7 +117,11 @@ mutation_space space_of(const improve_config& c, const edit_sites& sites, const 
   for (const auto& b : sites.behaviors)
     if (fired.count(b.id) && (!c.own_set || own.count(b.set))) s.behaviors.push_back(&b);
   // Gaps of every set the runs were in, by time spent (lint's cubes, sbs lint --runs).
-  lint_result lr = lint_model(m);
+  // Stopped by its node budget only, never by the clock: the same gaps on any machine.
+  lint_options lo;
+  lo.max_nodes = 2'000'000;
+  lo.budget_seconds = 1e9;
+  lint_result lr = lint_model(m, lo);
   auto times = rank_by_runs(lr, *inc.rules, cov);
   for (std::size_t i = 0; i < lr.coverage.size() && i < times.size(); ++i) {
     const auto& rep = lr.coverage[i];
