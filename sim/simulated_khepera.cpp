@@ -114,10 +114,25 @@ void simulated_khepera::hold_lateral(double dt) {
   for (b2ContactEdge* ce = body_->GetContactList(); ce; ce = ce->next) {
     b2Contact* c = ce->contact;
     if (!c->IsTouching()) continue;
-    b2WorldManifold wm;
-    c->GetWorldManifold(&wm);
-    // wm.normal points from fixture A to fixture B: make it point away from the other body.
-    const b2Vec2 n = c->GetFixtureA()->GetBody() == body_ ? -wm.normal : wm.normal;
+    // The normal of b2Contact::GetWorldManifold (Box2D 2.4.1's b2WorldManifold::Initialize,
+    // the same float operations), without its points, which are not needed here. It points
+    // from fixture A to fixture B: make it point away from the other body.
+    const b2Manifold* mf = c->GetManifold();
+    const b2Transform& xa = c->GetFixtureA()->GetBody()->GetTransform();
+    const b2Transform& xb = c->GetFixtureB()->GetBody()->GetTransform();
+    b2Vec2 wn(1.0f, 0.0f);
+    if (mf->type == b2Manifold::e_circles) {
+      const b2Vec2 pa = b2Mul(xa, mf->localPoint), pb = b2Mul(xb, mf->points[0].localPoint);
+      if (b2DistanceSquared(pa, pb) > b2_epsilon * b2_epsilon) {
+        wn = pb - pa;
+        wn.Normalize();
+      }
+    } else if (mf->type == b2Manifold::e_faceA) {
+      wn = b2Mul(xa.q, mf->localNormal);
+    } else {
+      wn = -b2Mul(xb.q, mf->localNormal);
+    }
+    const b2Vec2 n = c->GetFixtureA()->GetBody() == body_ ? -wn : wn;
     const float fn = b2Dot(fwd, n), dn = b2Dot(d, n);
     if (fn < -1e-3f) hi = std::min(hi, dn / fn);
     else if (fn > 1e-3f) lo = std::max(lo, dn / fn);
