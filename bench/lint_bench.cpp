@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fmt/core.h>
 #include <fstream>
@@ -59,7 +60,7 @@ void issue14_files(const std::string& dir) {
     int runs;
   };
   for (auto fc : {file_case{"lint-window12.sbs", 12, false, 5}, file_case{"lint-window12-shuffled.sbs", 12, true, 5},
-                  file_case{"lint-unstructured.sbs", 64, false, 1}}) {
+                  file_case{"lint-unstructured.sbs", 64, false, 3}}) {
     testing::text_shape sh;
     sh.window = fc.window;
     sh.shuffle_declarations = fc.shuffled;
@@ -68,16 +69,24 @@ void issue14_files(const std::string& dir) {
     std::ofstream(path, std::ios::binary) << text;
     double mib = in_child_peak_mib([&] {
       std::size_t findings = 0, inexact = 0;
+      std::string first_json;
+      bool same = true;
       double ms = median_ms(fc.runs, [&] {
         auto r = lint_source(text, path);
         findings = r.diagnostics.size();
         inexact = 0;
         for (auto& d : r.diagnostics) inexact += !d.exact;
+        // The output must not depend on the run (the budget counts work, not time).
+        std::string j;
+        for (auto& d : r.diagnostics) j += d.message + "\n";
+        if (first_json.empty()) first_json = j;
+        else same = same && j == first_json;
       });
-      fmt::print("lint {} (parse+check+lint, default budget): median {:.1f} ms over {} run{}, {} findings, "
-                 "{} not exact{}\n",
-                 path, ms, fc.runs, fc.runs == 1 ? "" : "s", findings, inexact,
-                 fc.window == 12 ? " (target < 1000 ms)" : " (target: under the 8 s budget)");
+      double target = fc.window == 12 ? 1000.0 : 8000.0;
+      fmt::print("lint {} (parse+check+lint, default budget): median {:.1f} ms over {} run{}, {:.2f} of the "
+                 "{:.0f} ms target, {} findings, {} not exact, {}\n",
+                 path, ms, fc.runs, fc.runs == 1 ? "" : "s", ms / target, target, findings, inexact,
+                 same ? "the same findings every run" : "FINDINGS DIFFER BETWEEN RUNS");
     });
     fmt::print("  peak memory of that process: {:.0f} MiB (budget: 1024 MiB)\n", mib);
   }
@@ -85,9 +94,13 @@ void issue14_files(const std::string& dir) {
 
 int main(int argc, char** argv) {
   using namespace sbs;
-  // The source tree, from this file's path (bench/CMakeLists.txt defines no macro for it).
+  // The source tree: SBS_SOURCE_DIR, else this file's path (bench/CMakeLists.txt defines no
+  // macro for it; __FILE__ is relative to build/ in a Ninja build, so try it from build/bench/).
   std::string here = __FILE__;
-  std::string paper = here.substr(0, here.rfind("bench/")) + "rules/yamada-saito.sbs";
+  std::string src = here.substr(0, here.rfind("bench/"));
+  if (auto e = std::getenv("SBS_SOURCE_DIR")) src = std::string(e) + "/";
+  std::string paper = src + "rules/yamada-saito.sbs";
+  if (!std::ifstream(paper) && std::ifstream("../" + paper)) paper = "../" + paper;
   if (argc > 1) paper = argv[1];
   // The generated files go beside this program (build/bench/), or to argv[2].
   std::string self = argv[0];
@@ -100,8 +113,8 @@ int main(int argc, char** argv) {
     std::fclose(f);
     std::size_t findings = 0;
     double ms = median_ms(21, [&] { findings = lint_source(text, paper).diagnostics.size(); });
-    fmt::print("lint {} (parse+check+lint): median {:.3f} ms over 21 runs, {} findings (target < 20 ms)\n",
-               paper, ms, findings);
+    fmt::print("lint {} (parse+check+lint): median {:.3f} ms over 21 runs, {:.3f} of the 20 ms target, {} findings\n",
+               paper, ms, ms / 20, findings);
   } else {
     fmt::print("lint paper file: {} not found, skipped\n", paper);
   }

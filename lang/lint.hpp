@@ -14,10 +14,11 @@
 namespace sbs {
 
 /// Work a second of `lint_options::budget_seconds` allows: BDD steps (recursive calls of the
-/// operations, lint_bdd::budget) and nodes. The steps are what bounds the time: this many take
-/// about a quarter of a second on the shared 2-core machine the figures of docs/lint.md come
-/// from, so the default budget leaves room for a machine four times slower (or as loaded).
-inline constexpr double lint_steps_per_second = 2e6;
+/// operations, lint_bdd::budget) and nodes. The steps are what bounds the time: 1.5M take
+/// about 0.3 s of one core of the shared 2-core machine of docs/lint.md (measured on issue
+/// 14's unstructured file), so the default budget is about 2.5 s of CPU, and the wall-clock
+/// safety limit (4 × budget + 2 s) leaves room for a machine ten times slower or as loaded.
+inline constexpr double lint_steps_per_second = 1.5e6;
 inline constexpr double lint_nodes_per_second = 5e5;  ///< about 40 MB of diagrams a second
 
 /// Knobs of the analyses.
