@@ -133,9 +133,11 @@ const sbs::cli::command_registration lint_command{"lint", [](CLI::App& app, int&
                   "rank coverage gaps by the robot-time of these runs: sbs experiment --json "
                   "results or sbs run --trace CSVs; notes on behaviors that never won a cycle");
   cmd->add_option("--budget", args->budget,
-                  "seconds the analyses of one file may take (default 8); also scales the BDD node "
-                  "budget (500000 nodes a second, at most 8M); past it, findings say they are not "
-                  "exact and coverage is estimated by sampling")
+                  "work the analyses of one file may do, in seconds of the reference machine "
+                  "(default 8): 1.5M BDD steps and 500000 nodes (at most 8M) a second, counted, so "
+                  "the output never depends on the machine; past it, findings say they are not "
+                  "exact and coverage is estimated by sampling (a wall-clock safety net stops at "
+                  "4 x SECONDS + 2 s and says so)")
       ->check(CLI::Range(0.001, 86400.0));
   cmd->callback([args, &result] { result = run_lint(*args); });
 }};

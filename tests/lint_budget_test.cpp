@@ -348,3 +348,26 @@ TEST_CASE("a set cancel flag stops lint at once, with no result") {
   cancel = false;  // not set: the same analysis runs to the end
   check_exact(m, lint_model(m, opt));
 }
+
+TEST_CASE("the budget is counted work; the clock is only a safety net, and says so") {
+  lint_options o;
+  auto w = lint_work_budget(o);  // the default: 8 s of the reference machine
+  CHECK(w.steps == 12000000);
+  CHECK(w.nodes == 4000000);
+  CHECK(w.wall_seconds == doctest::Approx(34));
+  o.budget_seconds = 1000;
+  CHECK(lint_work_budget(o).nodes == 8388608);  // memory stays bounded
+  // A safety limit already passed: every set of issue 14's file (each takes tens of thousands
+  // of steps, the clock is read every 4096) stops on it and its findings say so.
+  text_shape sh;
+  auto m = compiled(generated_sbs(1, sh));
+  lint_options late;
+  late.wall_limit_seconds = 1e-9;
+  auto r = lint_model(m, late);
+  REQUIRE(r.coverage.size() == 4);
+  for (auto& c : r.coverage) {
+    CHECK_FALSE(c.exact);
+    CHECK(c.gave_up.find("the wall-clock safety limit (this result depends on the machine's speed)") !=
+          std::string::npos);
+  }
+}
