@@ -30,7 +30,12 @@ else()
   add_test(NAME lsp_vscode_package COMMAND sh -c "echo 'node not found: run script/bootstrap'; exit 1")
 endif()
 set_tests_properties(lsp_vscode_package PROPERTIES TIMEOUT 180)
-# package-vscode may run `npm ci`, which empties editors/vscode/node_modules while the grammar
-# test reads it: never run the two at once.
-set_tests_properties(lsp_textmate lsp_vscode_package PROPERTIES RESOURCE_LOCK editors_vscode_node_modules)
+# Both read editors/vscode/node_modules, which script/bootstrap fills (`npm ci`); a checkout that
+# skipped it gets them from this setup first, so neither verdict depends on which test ran first.
+add_test(NAME editors_vscode_npm_ci
+         COMMAND sh -c "test -d node_modules/vscode-textmate -a -d node_modules/@vscode/vsce || npm ci --no-audit --no-fund --loglevel=error"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/editors/vscode)
+set_tests_properties(editors_vscode_npm_ci PROPERTIES FIXTURES_SETUP editors_vscode_node_modules TIMEOUT 300)
+set_tests_properties(lsp_textmate lsp_vscode_package PROPERTIES FIXTURES_REQUIRED editors_vscode_node_modules
+                     RESOURCE_LOCK editors_vscode_node_modules)
 sbs_add_test(lsp_diagnostics_test SOURCES lsp_diagnostics_test.cpp LIBS sbs_lsp)
