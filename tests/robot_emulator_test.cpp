@@ -98,8 +98,11 @@ TEST_CASE("the emulator serves a driver over a real pseudo-terminal, paced to th
   std::thread server([&] { serve_ptys({{&p, &e}}, o); });
 
   auto port = serial_port::open(p.slave_path(), 9600);
-  port.write_all("N\r", 30.0);  // 30 s: hang guards only, never the asserted outcome
+  // t0 before the write: the server stamps the command when it reads it, which is after t0
+  // however the threads are scheduled (t0 after the write failed once when this thread was
+  // descheduled between the two).
   auto t0 = std::chrono::steady_clock::now();
+  port.write_all("N\r", 30.0);  // 30 s: hang guards only, never the asserted outcome
   std::string got;
   char buf[128];
   while (got.find("\r\n") == std::string::npos) {
