@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "lang/compile.hpp"
 #include "lang/lint.hpp"
 #include "tests/lint_model_gen.hpp"
 
@@ -115,6 +116,13 @@ int main(int argc, char** argv) {
     double ms = median_ms(21, [&] { findings = lint_source(text, paper).diagnostics.size(); });
     fmt::print("lint {} (parse+check+lint): median {:.3f} ms over 21 runs, {:.3f} of the 20 ms target, {} findings\n",
                paper, ms, ms / 20, findings);
+    // The analyses alone (issue 14: under 1 ms on the paper's file), on the compiled model.
+    if (auto compiled = compile_source(text, paper); compiled.rules) {
+      const model& m = compiled.rules->model;
+      double ams = median_ms(21, [&] { findings = lint_model(m).diagnostics.size(); });
+      fmt::print("lint {} (analyses only): median {:.3f} ms over 21 runs, {:.3f} of the 1 ms target\n",
+                 paper, ams, ams);
+    }
   } else {
     fmt::print("lint paper file: {} not found, skipped\n", paper);
   }
