@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <memory>
-#include <regex>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -14,6 +13,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "number_options.hpp"
 #include "sim/compare.hpp"
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
@@ -22,7 +22,8 @@ namespace sbs::cli {
 namespace {
 
 struct compare_options {
-  std::string a, b, situation = "all", shard, json, scenarios;
+  std::string a, b, situation = "all", json, scenarios;
+  int shard_index = 0, shard_count = 1;
   int trials = 30;
   std::uint64_t seed = 1;
   unsigned jobs = 0;
@@ -90,16 +91,8 @@ int run_compare(const compare_options& o) {
     c.situations = {o.situation};
     c.transitions = false;
   }
-  if (!o.shard.empty()) {
-    std::smatch m;
-    static const std::regex re(R"((\d{1,9})/(\d{1,9}))");
-    if (!std::regex_match(o.shard, m, re) || std::stoi(m[2]) < 1 || std::stoi(m[1]) >= std::stoi(m[2])) {
-      fmt::print(stderr, "sbs compare: --shard '{}': want K/N with 0 <= K < N (K counts from 0)\n", o.shard);
-      return exit_usage;
-    }
-    c.shard_index = std::stoi(m[1]);
-    c.shard_count = std::stoi(m[2]);
-  }
+  c.shard_index = o.shard_index;
+  c.shard_count = o.shard_count;
   std::ofstream json_out;
   if (!o.json.empty()) {
     json_out.open(o.json, std::ios::binary);
@@ -144,7 +137,7 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->seed, "base seed; trial i of a situation is the same world for A and B");
   cmd->add_option("--jobs", o->jobs, "parallel runs (default: all cores)")->check(CLI::Range(0u, 1024u));
-  cmd->add_option("--shard", o->shard, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
+  add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
   cmd->add_option("--json", o->json, "write the comparison as JSON");
   cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);

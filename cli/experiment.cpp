@@ -164,19 +164,8 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   add_integer_option(cmd, "--trials", o->trials, 1, 100000, "random initial positions per situation (paper: 30)");
   add_seed_option(cmd, "--seed", o->seed, "base seed; trial i's seed derives from (seed, situation, i)");
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores)");
-  cmd->add_option_function<std::string>(
-         "--shard",
-         [o](const std::string& s) {
-           auto slash = s.find('/');
-           if (slash == std::string::npos)
-             throw CLI::ValidationError("--shard", fmt::format("want K/N with 0 <= K < N (K counts from 0), got '{}'", s));
-           o->shard_count = static_cast<int>(parse_integer("--shard", s.substr(slash + 1), 1, 1000000));
-           o->shard_index = static_cast<int>(parse_integer("--shard", s.substr(0, slash), 0, 1000000));
-           if (o->shard_index >= o->shard_count)
-             throw CLI::ValidationError("--shard", fmt::format("K must be less than N (K counts from 0), got '{}'", s));
-         },
-         "K/N: run only every N-th run starting at K (0 <= K < N)")
-      ->type_name("K/N");
+  add_shard_option(cmd, o->shard_index, o->shard_count,
+                   "K/N: run only every N-th run starting at K (0 <= K < N)");
   cmd->add_option("--json", o->json, "write the results as JSON (mergeable with sbs merge)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")

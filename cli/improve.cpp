@@ -251,20 +251,8 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
   cmd->add_option("--run-batch", o->run_batch, "worker: run one shard of a batch written by --dispatch; outcomes go to "
                                                "BATCH's name with .K.json (or --out)")
       ->check(CLI::ExistingFile);
-  cmd->add_option_function<std::string>(
-         "--shard",
-         [o](const std::string& s) {
-           auto slash = s.find('/');
-           if (slash == std::string::npos)
-             throw CLI::ValidationError("--shard", fmt::format("want K/N with 0 <= K < N (K counts from 0), got '{}'", s));
-           o->shard_count = static_cast<int>(parse_integer("--shard", s.substr(slash + 1), 1, 1000000));
-           o->shard_index = static_cast<int>(parse_integer("--shard", s.substr(0, slash), 0, 1000000));
-           if (o->shard_index >= o->shard_count)
-             throw CLI::ValidationError("--shard", fmt::format("K must be less than N (K counts from 0), got '{}'", s));
-           o->shard_given = true;
-         },
-         "K/N, with --run-batch: run only the batch's tasks j with j % N == K")
-      ->type_name("K/N");
+  add_shard_option(cmd, o->shard_index, o->shard_count,
+                   "K/N, with --run-batch: run only the batch's tasks j with j % N == K", &o->shard_given);
   cmd->callback([&result, o] { result = run_improve_command(*o); });
 }};
 

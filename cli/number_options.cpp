@@ -63,4 +63,22 @@ CLI::Option* add_positive_option(CLI::App* cmd, const std::string& flag, double&
       ->type_name(type_name);
 }
 
+CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::string& help, bool* given) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--shard",
+          [&index, &count, given](const std::string& s) {
+            auto slash = s.find('/');
+            if (slash == std::string::npos)
+              throw CLI::ValidationError("--shard", fmt::format("want K/N with 0 <= K < N (K counts from 0), got '{}'", s));
+            count = static_cast<int>(parse_integer("--shard", s.substr(slash + 1), 1, 1000000));
+            index = static_cast<int>(parse_integer("--shard", s.substr(0, slash), 0, 1000000));
+            if (index >= count)
+              throw CLI::ValidationError("--shard", fmt::format("K must be less than N (K counts from 0), got '{}'", s));
+            if (given) *given = true;
+          },
+          help)
+      ->type_name("K/N");
+}
+
 }  // namespace sbs::cli

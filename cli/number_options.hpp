@@ -29,6 +29,9 @@ CLI::Option* add_integer_option(CLI::App* cmd, const std::string& flag, Int& tar
           help)
       ->type_name("N");
 }
+/// --shard K/N (0 <= K < N, K counts from 0) into `index` and `count`; `given` set when present.
+CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::string& help,
+                              bool* given = nullptr);
 /// A flag that must be a finite number > 0 (seconds, a clock factor, ms) into `target`.
 CLI::Option* add_positive_option(CLI::App* cmd, const std::string& flag, double& target,
                                  const std::string& help, const std::string& type_name = "SECONDS");
