@@ -28,13 +28,6 @@ namespace {
 
 std::string src(const std::string& rel) { return std::string(SBS_SOURCE_DIR) + "/" + rel; }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 int sbs_cli(const std::string& args, const std::string& out) {
   std::string cmd = std::string(SBS_BINARY_DIR) + "/sbs " + args + " >" + out + " 2>" + out + ".err";
   return std::system(cmd.c_str());
@@ -123,7 +116,7 @@ TEST_CASE("coverage of a trial equals the count made from sbs run --trace of tha
                                csv + ".out");
     REQUIRE(WIFEXITED(status));
     REQUIRE(WEXITSTATUS(status) == (t.success ? 0 : 1));
-    auto count = count_trace(read_text(csv), *rules);
+    auto count = count_trace(sbs_test::read_file(csv), *rules);
     REQUIRE(count.rows > 100);
     // Every robot-cycle of the trace is in the coverage, in its set and state, and nothing else.
     long total = 0;
@@ -144,7 +137,7 @@ TEST_CASE("coverage of a trial equals the count made from sbs run --trace of tha
     // The robot-time the batch reports is the same run's: cycles x 0.1 s.
     CHECK(static_cast<double>(total) * 0.1 == doctest::Approx(t.robot_s));
     // The library's own trace reader (used by sbs lint --runs TRACE.csv) agrees too.
-    auto from_trace = coverage_from_trace(read_text(csv), *rules, csv);
+    auto from_trace = coverage_from_trace(sbs_test::read_file(csv), *rules, csv);
     CHECK(from_trace.sets == d.coverage.sets);
   }
 }
@@ -199,7 +192,7 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
   auto rules = paper();
   // S2's trial visits SBS-1..SBS-4 in 60 s, and some members of them never win there.
   auto d = run_experiment(rules, one_trial("S2"), 1);
-  auto text = read_text(src("rules/yamada-saito.sbs"));
+  auto text = sbs_test::read_file(src("rules/yamada-saito.sbs"));
   auto r = lint_source(text, "rules/yamada-saito.sbs");
   auto times = rank_by_runs(r, *rules, d.coverage);
   REQUIRE(times.size() == r.coverage.size());
@@ -260,7 +253,7 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
   const std::string out = std::string(SBS_BINARY_DIR) + "/evidence_lint";
   const std::string file = src("rules/yamada-saito.sbs");
   CHECK(sbs_cli("lint " + file + " --runs " + results + " --format json", out + ".json") == 0);
-  auto j = nlohmann::json::parse(read_text(out + ".json"));
+  auto j = nlohmann::json::parse(sbs_test::read_file(out + ".json"));
   REQUIRE(!j["coverage"].empty());
   CHECK(j["coverage"][0]["set"] == times[0].set);
   CHECK(j["coverage"][0]["cycles"] == times[0].cycles);
@@ -271,7 +264,7 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
     if (diag["code"] == "never-fired") json_never.insert(diag["subject"].get<std::string>());
   CHECK(json_never == expected);
   CHECK(sbs_cli("lint " + file + " --runs " + results + " --format sarif", out + ".sarif") == 0);
-  auto sarif = nlohmann::json::parse(read_text(out + ".sarif"));
+  auto sarif = nlohmann::json::parse(sbs_test::read_file(out + ".sarif"));
   std::set<std::string> sarif_never;
   for (const auto& res : sarif["runs"][0]["results"])
     if (res["ruleId"] == "never-fired") {
@@ -280,7 +273,7 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
     }
   CHECK(sarif_never == expected);
   CHECK(sbs_cli("lint " + file + " --runs " + results, out + ".txt") == 0);
-  auto txt = read_text(out + ".txt.err");
+  auto txt = sbs_test::read_file(out + ".txt.err");
   CHECK(txt.find("[never-fired]") != std::string::npos);
   CHECK(txt.find(std::to_string(times[0].cycles) + " robot-cycles there") != std::string::npos);
   // Bad --runs files: a clear message and exit 2.
@@ -290,7 +283,7 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
     o << "time,robot,situation,forward-object\n1,r1,S1,7\n";
   }
   CHECK(WEXITSTATUS(sbs_cli("lint " + file + " --runs " + bad, out + ".bad")) == 2);
-  CHECK(read_text(out + ".bad.err").find("evidence_bad_trace.csv:2:") != std::string::npos);
+  CHECK(sbs_test::read_file(out + ".bad.err").find("evidence_bad_trace.csv:2:") != std::string::npos);
 }
 
 TEST_CASE("sbs compare of a file with itself: the same worlds, no difference, p = 1") {
@@ -298,7 +291,7 @@ TEST_CASE("sbs compare of a file with itself: the same worlds, no difference, p 
   const std::string file = src("rules/yamada-saito.sbs");
   REQUIRE(sbs_cli("compare " + file + " " + file + " --situation S1 --trials 3 --time 30 --seed 4 --jobs 2 --json " +
                       out + ".json", out + ".txt") == 0);
-  auto j = nlohmann::json::parse(read_text(out + ".json"));
+  auto j = nlohmann::json::parse(sbs_test::read_file(out + ".json"));
   REQUIRE(j["situations"].size() == 1);
   const auto& s = j["situations"][0];
   CHECK(s["trials"] == 3);
@@ -308,7 +301,7 @@ TEST_CASE("sbs compare of a file with itself: the same worlds, no difference, p 
   CHECK(s["difference"] == 0.0);
   CHECK(s["p_value"] == 1.0);
   CHECK(s["verdict"] == "no difference found at 3 trials");
-  CHECK(read_text(out + ".txt").find("no difference found at 3 trials") != std::string::npos);
+  CHECK(sbs_test::read_file(out + ".txt").find("no difference found at 3 trials") != std::string::npos);
   // Without --json it prints the table only and still exits 0.
   CHECK(sbs_cli("compare " + file + " " + file + " --situation S1 --trials 1 --time 10", out + "2.txt") == 0);
   // Wrong usage: exit 2.

@@ -30,13 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const fs::path& scratch() {
   static const fs::path dir = [] {
     auto d = fs::temp_directory_path() / ("sbs_improve_test_" + std::to_string(::getpid()));
@@ -50,7 +43,7 @@ const fs::path& scratch() {
 
 std::string paper_path() { return std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs"; }
 std::string steady_path() { return std::string(SBS_SOURCE_DIR) + "/rules/steady-push.sbs"; }
-std::string paper() { return slurp(paper_path()); }
+std::string paper() { return sbs_test::read_file(paper_path()); }
 
 struct result {
   int code;
@@ -61,7 +54,7 @@ result run_sbs(const std::string& args) {
   auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
   std::string cmd = std::string(SBS_BINARY_DIR) + "/sbs " + args + " </dev/null >" + out.string() + " 2>" + err.string();
   int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, sbs_test::read_file(out), sbs_test::read_file(err)};
 }
 
 // A tiny search: S1, 200 simulated s a trial, 80 runs (seed 2: two rounds, both won by a mutant).
@@ -218,12 +211,12 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
                          fmt::format("--dispatch '{0} 0/{{shards}} & {0} 1/{{shards}} & wait' --shards 2 --work-dir {1}/work",
                                      worker, d)));
   REQUIRE_MESSAGE(shards.code == 0, shards.err);
-  const std::string j1 = slurp(d + "/j1.json"), s1 = slurp(d + "/j1.sbs");
+  const std::string j1 = sbs_test::read_file(d + "/j1.json"), s1 = sbs_test::read_file(d + "/j1.sbs");
   CHECK(!j1.empty());
-  CHECK(slurp(d + "/j2.json") == j1);
-  CHECK(slurp(d + "/j2.sbs") == s1);
-  CHECK(slurp(d + "/sh.json") == j1);
-  CHECK(slurp(d + "/sh.sbs") == s1);
+  CHECK(sbs_test::read_file(d + "/j2.json") == j1);
+  CHECK(sbs_test::read_file(d + "/j2.sbs") == s1);
+  CHECK(sbs_test::read_file(d + "/sh.json") == j1);
+  CHECK(sbs_test::read_file(d + "/sh.sbs") == s1);
   auto without_path = [](std::string s) { return s.substr(0, s.find("new file: ")); };
   CHECK(without_path(one.out) == without_path(two.out));
   CHECK(fs::exists(d + "/work/batch-00001.json"));
@@ -258,13 +251,13 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   // Another seed is another search.
   auto other = run_sbs(tiny(paper_path(), "seed4", "--jobs 2", 5));
   REQUIRE(other.code == 0);
-  CHECK(slurp(d + "/seed4.json") != j1);
+  CHECK(sbs_test::read_file(d + "/seed4.json") != j1);
 }
 
 TEST_CASE("--keep-conditions changes numbers only; --own-set only the searched situation's set") {
   auto keep = run_sbs(tiny(paper_path(), "keep", "--keep-conditions", 3, 60));
   REQUIRE_MESSAGE(keep.code == 0, keep.err);
-  auto j = nlohmann::json::parse(slurp(scratch() / "keep.json"));
+  auto j = nlohmann::json::parse(sbs_test::read_file(scratch() / "keep.json"));
   CHECK(j["keep_conditions"] == true);
   for (const auto& e : j["edits"]) CHECK(e["kind"] == "number");
   for (const auto& r : j["rounds"])
@@ -287,7 +280,7 @@ TEST_CASE("--keep-conditions changes numbers only; --own-set only the searched s
                              "--scenarios {}/sim/scenarios --json {}/own.json",
                              steady_path(), SBS_SOURCE_DIR, scratch().string()));
   REQUIRE_MESSAGE(own.code == 0, own.err);
-  auto o = nlohmann::json::parse(slurp(scratch() / "own.json"));
+  auto o = nlohmann::json::parse(sbs_test::read_file(scratch() / "own.json"));
   CHECK(o["own_set"] == true);
   CHECK(!o["rounds"].empty());
   for (const auto& r : o["rounds"])

@@ -11,12 +11,7 @@ namespace sbs::test {
 
 inline std::string paper_path() { return std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs"; }
 
-inline std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string read_text(const std::string& path) { return sbs_test::read_file(path); }
 
 /// "line:col code" of every diagnostic, one a line: compact expectations for tests.
 inline std::string summary(const diagnostics& ds) {

@@ -137,14 +137,6 @@ void check_exact(const model& m, const lint_result& r) {
   CHECK(ties_lint == ties_true);
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE_MESSAGE(in, "cannot read " << path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 nlohmann::json as_cli_json(const lint_result& r, const std::string& file) {
   nlohmann::json ds = nlohmann::json::array(), cov = nlohmann::json::array();
   append_lint_json(r, file, ds, cov);
@@ -300,8 +292,8 @@ TEST_CASE("files exact within the budget give what they gave before the budget")
   for (auto& [path, name] : files) {
     INFO(path);
     auto base = path.substr(path.rfind('/') + 1);
-    auto r = lint_source(read(path), base);
-    auto expected = nlohmann::json::parse(read(dir + "/tests/lint_expected/" + name + ".json"));
+    auto r = lint_source(sbs_test::read_file(path), base);
+    auto expected = nlohmann::json::parse(sbs_test::read_file(dir + "/tests/lint_expected/" + name + ".json"));
     CHECK(as_cli_json(r, base) == expected);
   }
   // Generated 20-state files (200 behaviors, windows of 12), declared in window order and
@@ -316,7 +308,7 @@ TEST_CASE("files exact within the budget give what they gave before the budget")
     auto text = generated_sbs(shuffled ? 2 : 1, sh);
     auto r = lint_source(text, name + ".sbs");
     auto got = as_cli_json(r, name + ".sbs");
-    auto expected = nlohmann::json::parse(read(dir + "/tests/lint_expected/" + name + ".json"));
+    auto expected = nlohmann::json::parse(sbs_test::read_file(dir + "/tests/lint_expected/" + name + ".json"));
     INFO(name);
     CHECK(got["diagnostics"].size() == expected["diagnostics"].size());
     for (std::size_t i = 0; i < got["diagnostics"].size() && i < expected["diagnostics"].size(); ++i) {

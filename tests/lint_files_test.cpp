@@ -12,14 +12,6 @@
 using namespace sbs;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE_MESSAGE(in, "cannot read " << path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::set<std::pair<std::string, std::string>> found(const lint_result& r) {
   std::set<std::pair<std::string, std::string>> s;
   for (auto& d : r.diagnostics) s.insert({d.code, d.subject});
@@ -29,7 +21,7 @@ std::set<std::pair<std::string, std::string>> found(const lint_result& r) {
 
 TEST_CASE("the paper's SBS-3: B-14 never wins, B-18 and B-19 take it") {
   std::string path = std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs";
-  auto r = lint_source(read(path), path);
+  auto r = lint_source(sbs_test::read_file(path), path);
   CHECK_FALSE(has_errors(r.diagnostics));
   const diagnostic* b14 = nullptr;
   for (auto& d : r.diagnostics)
@@ -54,7 +46,7 @@ TEST_CASE("golden lint files: exactly the expected findings") {
   for (auto& e : std::filesystem::directory_iterator(std::string(SBS_SOURCE_DIR) + "/tests/golden/lint")) {
     if (e.path().extension() != ".sbs") continue;
     ++files;
-    auto text = read(e.path().string());
+    auto text = sbs_test::read_file(e.path().string());
     std::set<std::pair<std::string, std::string>> expected;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)

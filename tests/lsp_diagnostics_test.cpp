@@ -19,16 +19,10 @@ std::string slow(const lint_result& r, const text_snapshot& t, const std::string
   json j{{"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", diagnostics_params(r, t, uri, e, v)}};
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
-std::string read(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 TEST_CASE("the direct publishDiagnostics text is dump()'s") {
-  std::vector<std::string> texts = {read(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs"),
+  std::vector<std::string> texts = {sbs_test::read_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs"),
                                     sbs::test::big_rule_file(24, 200),
                                     "states {\n  a = object(x)\n}\n"};  // an error
   REQUIRE(texts[0].size() > 1000);

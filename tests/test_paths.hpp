@@ -9,6 +9,9 @@ namespace sbs_test {
 const std::string& source_dir();
 /// The build directory that holds the `sbs` executable (absolute path).
 const std::string& binary_dir();
+/// The whole file at `path`, bytes as they are; throws std::runtime_error naming the path when
+/// it cannot be read (so two missing outputs never compare equal).
+std::string read_file(const std::string& path);
 }  // namespace sbs_test
 
 #define SBS_SOURCE_DIR (::sbs_test::source_dir())
