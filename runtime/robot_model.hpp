@@ -48,7 +48,8 @@ struct robot_model {
   /// file's `cycle` must equal it (sim/runner.cpp checks).
   double control_cycle_s = 0.1;
   /// Largest IR reading (proximity and ambient light), raw: the Khepera's converters are
-  /// 10-bit, 0..1023 (runtime/robot.hpp). Bounds a raw threshold `sbs improve` may try.
+  /// 10-bit, 0..1023 (runtime/robot.hpp). The simulated sensors clamp to it; it bounds a raw
+  /// threshold `sbs improve` may try.
   int ir_reading_max = 1023;
 
   // --- how the controller drives this body (tuning, not measured facts) ---

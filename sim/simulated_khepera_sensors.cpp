@@ -222,7 +222,7 @@ void simulated_khepera::compute_frame() {
     }
     // The response falls with distance, so the best ray is the nearest hit.
     const double best = nearest < 1e300 ? w_.proximity_curve(nearest) : 0.0;  // proximity_response
-    frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal());
+    frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal(), p.robot.ir_reading_max);
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
     const b2Vec2 axis = b2Mul(xf.q, m.axis);
@@ -247,7 +247,7 @@ void simulated_khepera::compute_frame() {
       }
     }
     light *= 1.0 + p.light_noise_relative * noise_.normal();
-    frame_.light[s] = to_count(light);
+    frame_.light[s] = to_count(light, p.robot.ir_reading_max);
   }
 }
 }  // namespace sbs::sim

@@ -40,11 +40,12 @@ inline void mix(std::uint64_t& h, double d) {
   mix(h, v);
 }
 
-/// A reading rounded to the nearest count and clamped to 0..1023 (NaN: 0). Branch-free: the
-/// noise makes the clamps unpredictable.
-inline int to_count(double v) {
+/// A reading rounded to the nearest count and clamped to 0..max (robot_model::ir_reading_max;
+/// NaN: 0). Branch-free: the noise makes the clamps unpredictable.
+inline int to_count(double v, int max) {
+  const double top = max;
   v = v > 0 ? v : 0.0;
-  v = v < 1023 ? v : 1023.0;
+  v = v < top ? v : top;
   return static_cast<int>(v + 0.5);
 }
 
