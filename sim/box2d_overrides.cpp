@@ -13,9 +13,18 @@
 // each definition counts its calls (box2d_override_calls) and the test steps a world.
 #include "sim/box2d_overrides.hpp"
 
+#include <box2d/b2_broad_phase.h>
+#include <box2d/b2_contact_manager.h>
 #include <box2d/b2_dynamic_tree.h>
 #include <box2d/b2_timer.h>
 #include <sys/time.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "sim/units.hpp"
 
@@ -23,7 +32,10 @@ namespace sbs::sim {
 namespace {
 thread_local int mute_depth = 0;  // experiments step worlds on several threads
 thread_local box2d_override_counts counts;
+thread_local box2d_pair_search pair_search = box2d_pair_search::automatic;
 }  // namespace
+box2d_pair_search_scope::box2d_pair_search_scope(box2d_pair_search how) : previous_(pair_search) { pair_search = how; }
+box2d_pair_search_scope::~box2d_pair_search_scope() { pair_search = previous_; }
 box2d_clock_mute::box2d_clock_mute() { ++mute_depth; }
 box2d_clock_mute::~box2d_clock_mute() { --mute_depth; }
 box2d_override_counts box2d_override_calls() { return counts; }
@@ -111,4 +123,191 @@ bool b2DynamicTree::MoveProxy(int32 proxyId, const b2AABB& aabb, const b2Vec2& d
   InsertLeaf(proxyId);
   m_nodes[proxyId].moved = true;
   return true;
+}
+
+// ---- b2ContactManager::FindNewContacts ----
+// After every move Box2D 2.4.1 queries its tree with each moved proxy's fat AABB
+// (b2BroadPhase::UpdatePairs) and files the pairs in the order the queries return them: the
+// moved proxies in buffer order, each query's leaves in the tree's depth-first order (a node's
+// child2 before its child1). The four walls are leaves with table-long AABBs, so every node
+// above them spans the table and a query walks much of the tree: at 10,000 robots a fifth of
+// the run. This definition (called through the PLT from b2World::Step and b2World::Solve, as
+// MoveProxy is) files exactly the same pairs in exactly the same order: when many proxies
+// moved it numbers the leaves in that depth-first order once, files the leaves' fat AABBs in a
+// grid (the few long ones in a list of their own), and answers each query from the cells its
+// AABB covers, sorted by that number. A leaf is in a tree query's answer exactly when its own
+// AABB overlaps (every node's AABB contains its children's), so the set and order are the
+// tree's. Few moves: the library's own query (the header's template, instantiated here).
+namespace {
+// b2BroadPhase's and b2DynamicTree's private members, through explicit instantiation (which
+// may name private members): the broad-phase's state is read and reset exactly as
+// UpdatePairs does, and the pairs go through the library's own b2BroadPhase::QueryCallback.
+template <typename Tag, typename Tag::type member>
+struct private_access {
+  friend typename Tag::type get(Tag) { return member; }
+};
+#define SBS_PRIVATE(tag_name, type_, member_)         \
+  struct tag_name {                                   \
+    using type = type_;                               \
+    friend type get(tag_name);                        \
+  };                                                  \
+  template struct private_access<tag_name, &member_>;
+SBS_PRIVATE(bp_tree, b2DynamicTree b2BroadPhase::*, b2BroadPhase::m_tree)
+SBS_PRIVATE(bp_move_buffer, int32* b2BroadPhase::*, b2BroadPhase::m_moveBuffer)
+SBS_PRIVATE(bp_move_count, int32 b2BroadPhase::*, b2BroadPhase::m_moveCount)
+SBS_PRIVATE(bp_pair_buffer, b2Pair* b2BroadPhase::*, b2BroadPhase::m_pairBuffer)
+SBS_PRIVATE(bp_pair_count, int32 b2BroadPhase::*, b2BroadPhase::m_pairCount)
+SBS_PRIVATE(bp_query_proxy, int32 b2BroadPhase::*, b2BroadPhase::m_queryProxyId)
+SBS_PRIVATE(bp_query_callback, bool (b2BroadPhase::*)(int32), b2BroadPhase::QueryCallback)
+SBS_PRIVATE(tree_root, int32 b2DynamicTree::*, b2DynamicTree::m_root)
+SBS_PRIVATE(tree_nodes, b2TreeNode* b2DynamicTree::*, b2DynamicTree::m_nodes)
+SBS_PRIVATE(tree_capacity, int32 b2DynamicTree::*, b2DynamicTree::m_nodeCapacity)
+#undef SBS_PRIVATE
+
+/// Fewer moved proxies than this: the tree's own queries (the grid costs about one pass over
+/// the tree; swarm-400, 10 s: 1,226M instructions with the tree only, 1,214M at 64 or 128,
+/// 1,277M at 16).
+constexpr int32 grid_moves_min = 64;
+/// Grid cell, units (160 mm: a moving Khepera's fat AABB is about 100 mm); a leaf longer than
+/// long_leaf_cells cells goes to the list every query tests.
+constexpr double grid_cell_u = 16;
+constexpr double long_leaf_cells = 4;
+constexpr long grid_cells_max = 1L << 20;
+
+struct pair_grid {
+  std::vector<int32> stamp;   // by node id: the last query that looked at it
+  std::vector<int32> leaves, longs, found, fill;
+  std::vector<std::pair<std::uint64_t, int32>> keyed;  // (path from the root, leaf)
+  std::vector<int32> start, items;
+  std::vector<std::array<int32, 4>> span;  // by leaf index: its cell range
+};
+thread_local pair_grid scratch;
+
+void grid_update_pairs(b2BroadPhase& bp, b2ContactManager& cm) {
+  pair_grid& g = scratch;
+  b2DynamicTree& tree = bp.*get(bp_tree{});
+  const b2TreeNode* nodes = tree.*get(tree_nodes{});
+  const int32 capacity = tree.*get(tree_capacity{});
+  const int32 root = tree.*get(tree_root{});
+  if (root == b2_nullNode) return bp.UpdatePairs(&cm);
+  g.stamp.assign(static_cast<std::size_t>(capacity), -1);
+  // The leaves in node order (memory order: one pass over the node array).
+  g.leaves.clear();
+  for (int32 id = 0; id < capacity; ++id)
+    if (nodes[id].height == 0) g.leaves.push_back(id);
+  // The grid spans the root's AABB; cell coordinates are clamped, which keeps every
+  // overlapping pair in a common cell (the mapping is monotone).
+  const b2AABB& all = nodes[root].aabb;
+  const double x0 = all.lowerBound.x, y0 = all.lowerBound.y;
+  double cell = grid_cell_u;
+  const double wx = static_cast<double>(all.upperBound.x) - x0, wy = static_cast<double>(all.upperBound.y) - y0;
+  while ((wx / cell + 1) * (wy / cell + 1) > static_cast<double>(grid_cells_max)) cell *= 2;
+  const long nx = static_cast<long>(wx / cell) + 1, ny = static_cast<long>(wy / cell) + 1;
+  const double inv = 1.0 / cell;
+  auto cx = [&](float x) { return std::clamp(static_cast<long>(std::floor((x - x0) * inv)), 0L, nx - 1); };
+  auto cy = [&](float y) { return std::clamp(static_cast<long>(std::floor((y - y0) * inv)), 0L, ny - 1); };
+  g.start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
+  g.longs.clear();
+  g.span.resize(g.leaves.size());
+  const double long_u = long_leaf_cells * cell;
+  for (std::size_t k = 0; k < g.leaves.size(); ++k) {
+    const b2AABB& a = nodes[g.leaves[k]].aabb;
+    auto& s = g.span[k];
+    if (a.upperBound.x - a.lowerBound.x > long_u || a.upperBound.y - a.lowerBound.y > long_u) {
+      g.longs.push_back(g.leaves[k]);
+      s = {0, -1, 0, -1};
+      continue;
+    }
+    s = {static_cast<int32>(cx(a.lowerBound.x)), static_cast<int32>(cx(a.upperBound.x)),
+         static_cast<int32>(cy(a.lowerBound.y)), static_cast<int32>(cy(a.upperBound.y))};
+    for (long y = s[2]; y <= s[3]; ++y)
+      for (long x = s[0]; x <= s[1]; ++x) ++g.start[static_cast<std::size_t>(y * nx + x) + 1];
+  }
+  for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.start[c + 1] += g.start[c];
+  g.items.resize(static_cast<std::size_t>(g.start.back()));
+  {
+    std::vector<int32>& fill = g.fill;
+    fill.assign(g.start.begin(), g.start.end() - 1);
+    for (std::size_t k = 0; k < g.leaves.size(); ++k) {
+      const auto& s = g.span[k];
+      for (long y = s[2]; y <= s[3]; ++y)
+        for (long x = s[0]; x <= s[1]; ++x)
+          g.items[static_cast<std::size_t>(fill[static_cast<std::size_t>(y * nx + x)]++)] = g.leaves[k];
+    }
+  }
+
+  // UpdatePairs, with each query answered from the grid.
+  int32& pair_count = bp.*get(bp_pair_count{});
+  int32& query_proxy = bp.*get(bp_query_proxy{});
+  int32*& move_buffer = bp.*get(bp_move_buffer{});
+  int32& move_count = bp.*get(bp_move_count{});
+  const auto callback = get(bp_query_callback{});
+  pair_count = 0;
+  for (int32 i = 0; i < move_count; ++i) {
+    query_proxy = move_buffer[i];
+    if (query_proxy == b2BroadPhase::e_nullProxy) continue;
+    const b2AABB q = nodes[query_proxy].aabb;
+    g.found.clear();
+    for (const int32 id : g.longs)
+      if (b2TestOverlap(nodes[id].aabb, q)) g.found.push_back(id);
+    const long qx0 = cx(q.lowerBound.x), qx1 = cx(q.upperBound.x);
+    const long qy0 = cy(q.lowerBound.y), qy1 = cy(q.upperBound.y);
+    for (long y = qy0; y <= qy1; ++y)
+      for (long x = qx0; x <= qx1; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y * nx + x);
+        for (int32 k = g.start[c]; k < g.start[c + 1]; ++k) {
+          const int32 id = g.items[static_cast<std::size_t>(k)];
+          int32& st = g.stamp[static_cast<std::size_t>(id)];
+          if (st == i) continue;
+          st = i;
+          // QueryCallback files nothing for the proxy itself nor for a moved one with a
+          // larger id (that pair comes from the other's query): left out before the sort.
+          if (id == query_proxy || (id > query_proxy && tree.WasMoved(id))) continue;
+          if (b2TestOverlap(nodes[id].aabb, q)) g.found.push_back(id);
+        }
+      }
+    bool too_deep = false;
+    if (g.found.size() > 1) {
+      // The tree's depth-first order: each leaf's path from the root as bits (child2 = 0,
+      // it is visited first), most significant first; distinct leaves differ in some bit.
+      g.keyed.clear();
+      for (const int32 id : g.found) {
+        std::uint64_t path = 0;
+        int depth = 0;
+        for (int32 c = id, p = nodes[id].parent; p != b2_nullNode; c = p, p = nodes[p].parent, ++depth)
+          path = (path >> 1) | (nodes[p].child1 == c ? std::uint64_t{1} << 63 : 0);
+        too_deep = too_deep || depth > 64;
+        g.keyed.push_back({path, id});
+      }
+      if (too_deep) {
+        tree.Query(&bp, q);  // a path longer than the key (not seen: the tree is balanced)
+        continue;
+      }
+      std::sort(g.keyed.begin(), g.keyed.end());
+      for (std::size_t k = 0; k < g.keyed.size(); ++k) g.found[k] = g.keyed[k].second;
+    }
+    for (const int32 id : g.found) (bp.*callback)(id);
+  }
+  b2Pair* pairs = bp.*get(bp_pair_buffer{});
+  for (int32 i = 0; i < pair_count; ++i)
+    cm.AddPair(tree.GetUserData(pairs[i].proxyIdA), tree.GetUserData(pairs[i].proxyIdB));
+  for (int32 i = 0; i < move_count; ++i) {
+    const int32 id = move_buffer[i];
+    if (id != b2BroadPhase::e_nullProxy) tree.ClearMoved(id);
+  }
+  move_count = 0;
+}
+}  // namespace
+
+void b2ContactManager::FindNewContacts() {
+  ++sbs::sim::counts.find_new_contacts;
+  using sbs::sim::box2d_pair_search;
+  const box2d_pair_search how = sbs::sim::pair_search;
+  if (how == box2d_pair_search::tree ||
+      (how == box2d_pair_search::automatic && m_broadPhase.*get(bp_move_count{}) < grid_moves_min)) {
+    m_broadPhase.UpdatePairs(this);
+    return;
+  }
+  ++sbs::sim::counts.grid_pair_search;
+  grid_update_pairs(m_broadPhase, *this);
 }

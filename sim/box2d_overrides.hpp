@@ -1,7 +1,9 @@
 #pragma once
-// Two definitions of Box2D 2.4.1 members that replace the library's (sim/box2d_overrides.cpp
-// says how and why): b2DynamicTree::MoveProxy with a wider broad-phase margin, and b2Timer
-// that reads no clock while a box2d_clock_mute is alive on the thread. Both count their calls,
+// Definitions of Box2D 2.4.1 members that replace the library's (sim/box2d_overrides.cpp
+// says how and why): b2DynamicTree::MoveProxy with a wider broad-phase margin, b2Timer
+// that reads no clock while a box2d_clock_mute is alive on the thread, and
+// b2ContactManager::FindNewContacts that finds the same pairs in the same order from a grid
+// when many proxies moved. All count their calls,
 // so a test can see that the library really calls them (box2d_override_calls): with a static
 // or differently built Box2D they would be silently bypassed, changing contact order and speed.
 namespace sbs::sim {
@@ -16,10 +18,28 @@ class box2d_clock_mute {
   box2d_clock_mute& operator=(const box2d_clock_mute&) = delete;
 };
 
+/// How FindNewContacts searches pairs: from the tree or the grid by the number of moved proxies
+/// (automatic), or always one way (for tests: both must give the same pairs in the same order).
+enum class box2d_pair_search { automatic, tree, grid };
+
+/// RAII: sets this thread's pair search for the scope, then restores the previous one.
+class box2d_pair_search_scope {
+ public:
+  explicit box2d_pair_search_scope(box2d_pair_search how);
+  ~box2d_pair_search_scope();
+  box2d_pair_search_scope(const box2d_pair_search_scope&) = delete;
+  box2d_pair_search_scope& operator=(const box2d_pair_search_scope&) = delete;
+
+ private:
+  box2d_pair_search previous_;
+};
+
 /// How often this thread's Box2D called the overriding definitions.
 struct box2d_override_counts {
   long move_proxy = 0;   ///< b2DynamicTree::MoveProxy (a body moved in the broad-phase)
   long muted_timer = 0;  ///< b2Timer::Reset / GetMilliseconds under a box2d_clock_mute
+  long find_new_contacts = 0;  ///< b2ContactManager::FindNewContacts (the pair search after moves)
+  long grid_pair_search = 0;   ///< of those, the ones that searched a grid instead of the tree
 };
 /// The counts of this thread since it started (each call is one thread-local increment).
 box2d_override_counts box2d_override_calls();

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "lang/compile.hpp"
 #include "robot_process.hpp"
@@ -136,4 +139,49 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   const auto after = sim::box2d_override_calls();
   CHECK(after.move_proxy > before.move_proxy);
   CHECK(after.muted_timer > before.muted_timer);
+}
+
+TEST_CASE("the pair search from a grid files Box2D's pairs in the tree's order (the same run)") {
+  // Robots driving at full speed into each other, boxes and the walls, reversing now and then:
+  // many new contacts every cycle. Box2D's own tree queries, the grid on every search and the
+  // automatic choice (grid when many proxies moved) must give the same state hash every cycle.
+  auto scen = sim::parse_scenario(R"(
+[arena]
+width_mm = 1800
+height_mm = 1500
+[[robots]]
+count = 120
+[[boxes]]
+kind = "light"
+count = 10
+[[boxes]]
+kind = "heavy"
+count = 5
+)",
+                                  "grid.toml");
+  auto run = [&](sim::box2d_pair_search how) {
+    sim::box2d_pair_search_scope scope(how);
+    sim::world w(scen, 7);
+    std::vector<std::uint64_t> hashes;
+    for (int c = 0; c < 60; ++c) {
+      for (std::size_t i = 0; i < w.robot_count(); ++i) {
+        const double s = (c / 10 + i) % 3 == 0 ? -1016 : 1016;
+        w.robot(i).set_wheel_speeds(s, (i % 2 == 0) ? s : 0.8 * s);
+      }
+      w.step();
+      hashes.push_back(w.state_hash());
+    }
+    return hashes;
+  };
+  const auto c0 = sim::box2d_override_calls();
+  const auto tree = run(sim::box2d_pair_search::tree);
+  const auto c1 = sim::box2d_override_calls();
+  const auto grid = run(sim::box2d_pair_search::grid);
+  const auto c2 = sim::box2d_override_calls();
+  const auto automatic = run(sim::box2d_pair_search::automatic);
+  CHECK(c1.grid_pair_search == c0.grid_pair_search);  // the tree only
+  CHECK(c1.find_new_contacts - c0.find_new_contacts > 1000);
+  CHECK(c2.grid_pair_search - c1.grid_pair_search == c2.find_new_contacts - c1.find_new_contacts);  // the grid only
+  CHECK(grid == tree);
+  CHECK(automatic == tree);
 }
