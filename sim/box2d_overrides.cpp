@@ -168,9 +168,11 @@ SBS_PRIVATE(tree_capacity, int32 b2DynamicTree::*, b2DynamicTree::m_nodeCapacity
 /// the tree; swarm-400, 10 s: 1,226M instructions with the tree only, 1,214M at 64 or 128,
 /// 1,277M at 16).
 constexpr int32 grid_moves_min = 64;
-/// Grid cell, units (160 mm: a moving Khepera's fat AABB is about 100 mm); a leaf longer than
-/// long_leaf_cells cells goes to the list every query tests.
-constexpr double grid_cell_u = 16;
+/// Grid cell, units (480 mm; a moving Khepera's fat AABB is about 100 mm). swarm-10k, 3 s,
+/// whole process: 10,990M instructions at 160 mm, 10,677M at 240, 10,613M at 320, 10,564M
+/// at 480 (the tree's queries alone: 15,771M). A leaf longer than long_leaf_cells cells goes
+/// to the list every query tests.
+constexpr double grid_cell_u = 48;
 constexpr double long_leaf_cells = 4;
 constexpr long grid_cells_max = 1L << 20;
 
@@ -204,8 +206,9 @@ void grid_update_pairs(b2BroadPhase& bp, b2ContactManager& cm) {
   while ((wx / cell + 1) * (wy / cell + 1) > static_cast<double>(grid_cells_max)) cell *= 2;
   const long nx = static_cast<long>(wx / cell) + 1, ny = static_cast<long>(wy / cell) + 1;
   const double inv = 1.0 / cell;
-  auto cx = [&](float x) { return std::clamp(static_cast<long>(std::floor((x - x0) * inv)), 0L, nx - 1); };
-  auto cy = [&](float y) { return std::clamp(static_cast<long>(std::floor((y - y0) * inv)), 0L, ny - 1); };
+  // Every AABB lies within the root's, so (x - x0) >= 0 and truncation is floor.
+  auto cx = [&](float x) { return std::min(static_cast<long>((x - x0) * inv), nx - 1); };
+  auto cy = [&](float y) { return std::min(static_cast<long>((y - y0) * inv), ny - 1); };
   g.start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
   g.longs.clear();
   g.span.resize(g.leaves.size());
