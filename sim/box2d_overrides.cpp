@@ -2,14 +2,14 @@
 //
 // Why they take effect: Debian's libbox2d.so is a shared library built with default symbol
 // visibility, so its own calls to b2Timer's members (from b2World::Step, b2World::Solve,
-// b2Island::Solve) and to b2DynamicTree::MoveProxy (from b2BroadPhase::MoveProxy) go through
-// its PLT, and the dynamic linker binds them to the first definition in lookup order: the
+// b2Island::Solve), to b2DynamicTree::MoveProxy (from b2BroadPhase::MoveProxy) and to
+// b2ContactManager::FindNewContacts (from b2World::Step and b2World::Solve) go through its PLT, and the dynamic linker binds them to the first definition in lookup order: the
 // executable's, when it defines them. This object is in every link that has a world (world.cpp
 // uses box2d_clock_mute, so the static archive pulls it in). Against a static libbox2d.a, a
 // library built with -fvisibility=hidden or -Bsymbolic, or another Box2D version, the library
 // would keep calling its own definitions (or the link would fail on duplicates) and the world
 // would step with Box2D's margin and clock: still correct physics, but other contact order
-// (other runs for the same seed) and slower. tests/sim_box2d_overrides_test.cpp fails then:
+// (other runs for the same seed) and slower. tests/sim_robot_model_test.cpp fails then:
 // each definition counts its calls (box2d_override_calls) and the test steps a world.
 #include "sim/box2d_overrides.hpp"
 

@@ -128,9 +128,10 @@ TEST_CASE("the world commands the model's speeds: saturated, then whole speed st
 }
 
 TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D is loud)") {
-  // sim/box2d_overrides.cpp replaces b2DynamicTree::MoveProxy and b2Timer; both count the
-  // calls Box2D makes to them. A moving robot moves its broad-phase proxy, and every
-  // b2World::Step times itself: if the library called its own definitions, nothing counts.
+  // sim/box2d_overrides.cpp replaces b2DynamicTree::MoveProxy, b2Timer and
+  // b2ContactManager::FindNewContacts; each counts the calls Box2D makes to it. A moving
+  // robot moves its broad-phase proxy, and every b2World::Step times itself and looks for
+  // new contacts: if the library called its own definitions, nothing counts.
   auto scen = sim::parse_scenario("[[robots]]\nx_mm = 550\ny_mm = 450\nheading_deg = 0\n", "o.toml");
   sim::world w(scen, 1);
   const auto before = sim::box2d_override_calls();
@@ -139,6 +140,7 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   const auto after = sim::box2d_override_calls();
   CHECK(after.move_proxy > before.move_proxy);
   CHECK(after.muted_timer > before.muted_timer);
+  CHECK(after.find_new_contacts > before.find_new_contacts);
 }
 
 TEST_CASE("the pair search from a grid files Box2D's pairs in the tree's order (the same run)") {
