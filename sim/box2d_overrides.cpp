@@ -165,9 +165,9 @@ SBS_PRIVATE(tree_capacity, int32 b2DynamicTree::*, b2DynamicTree::m_nodeCapacity
 #undef SBS_PRIVATE
 
 /// Fewer moved proxies than this: the tree's own queries (the grid costs about one pass over
-/// the tree; swarm-400, 10 s: 1,226M instructions with the tree only, 1,214M at 64 or 128,
-/// 1,277M at 16).
-constexpr int32 grid_moves_min = 64;
+/// the leaves; swarm-400, 10 s, 480 mm cells: 1,226M instructions with the tree only, 1,207M
+/// at 16, 1,203M at 32, 1,208M at 64).
+constexpr int32 grid_moves_min = 32;
 /// Grid cell, units (480 mm; a moving Khepera's fat AABB is about 100 mm). swarm-10k, 3 s,
 /// whole process: 10,990M instructions at 160 mm, 10,677M at 240, 10,613M at 320, 10,564M
 /// at 480 (the tree's queries alone: 15,771M). A leaf longer than long_leaf_cells cells goes
