@@ -25,6 +25,14 @@ double group_facing_deg(const model& m, int group, const robot_model& g) {
 controller::controller(std::shared_ptr<const compiled_rules> rules, const robot_model& body)
     : rules_(std::move(rules)), body_(body) {
   if (!rules_) throw std::invalid_argument("controller: no rules");
+  derive();
+}
+
+void controller::derive() {
+  const model& m = rules_->model;
+  for (state_vector v = 0; v < 4; ++v) situation_of_[v] = m.situation_of((v & 1u) != 0, (v & 2u) != 0);
+  group_facing_deg_.resize(m.groups.size());
+  for (size_t g = 0; g < m.groups.size(); ++g) group_facing_deg_[g] = group_facing_deg(m, static_cast<int>(g), body_);
 }
 
 void controller::set_rules(std::shared_ptr<const compiled_rules> rules) {
@@ -37,6 +45,7 @@ void controller::set_rules(std::shared_ptr<const compiled_rules> rules) {
   if (behavior_ >= 0) behavior_ = n.find_behavior(o.behaviors[static_cast<size_t>(behavior_)].id);
   if (action_index_ >= 0) action_index_ = n.find_action(o.actions[static_cast<size_t>(action_index_)].name);
   rules_ = std::move(rules);
+  derive();
 }
 
 cycle_record controller::step(const sensor_frame& f) {
@@ -55,9 +64,12 @@ cycle_record controller::step(const sensor_frame& f) {
   rec.events = recognizer_.update(p, pr, f.time_s, body_.mm_per_pulse);
   rec.M = recognizer_.M();
   rec.T = recognizer_.T();
-  rec.situation = m.situation_of(rec.M, rec.T);
+  rec.situation = situation_of_[(rec.M ? 1u : 0u) | (rec.T ? 2u : 0u)];  // = m.situation_of(M, T)
 
-  double toward = group_facing_deg(m, percepts_.last_robot_group(), body_);
+  const int toward_group = percepts_.last_robot_group();
+  const double toward = toward_group >= 0 && static_cast<size_t>(toward_group) < group_facing_deg_.size()
+                            ? group_facing_deg_[static_cast<size_t>(toward_group)]
+                            : 0.0;  // = group_facing_deg(m, toward_group, body_)
   wheel_command cmd;
   bool have = false;
   if (pause_left_ > 0) {

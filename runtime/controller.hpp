@@ -3,7 +3,9 @@
 // states -> recognizer (M, T) -> situation -> its set's decision table -> behavior or
 // default -> action -> wheel command. One controller per robot; controllers share nothing
 // but the (immutable) compiled rules.
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "lang/compile.hpp"
 #include "runtime/actions.hpp"
@@ -50,6 +52,9 @@ class controller {
   const robot_model& body() const { return body_; }
 
  private:
+  /// Recomputes what step() takes from the rules alone (on construction and set_rules).
+  void derive();
+
   std::shared_ptr<const compiled_rules> rules_;
   robot_model body_;
   percepts percepts_;
@@ -60,6 +65,10 @@ class controller {
   int behavior_ = -1, action_index_ = -1;
   int pause_left_ = 0;          ///< cycles of the current pause still to stand
   double last_pause_end_s_ = 0;  ///< when the last pause ended (or the run began), s
+  /// From the rules, once per set (step() ran these every cycle): model::situation_of(M, T)
+  /// at index M | T << 1, and each group's mean sensor facing, deg (turn-toward(robot)).
+  std::array<int, 4> situation_of_{};
+  std::vector<double> group_facing_deg_;
 };
 
 /// Reads `r`'s sensors, runs one cycle of `c`, sends the command. Stops the motors if

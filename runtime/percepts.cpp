@@ -19,13 +19,16 @@ bool any_at_least(const sensor_frame& f, const std::vector<int>& sensors, double
   return false;
 }
 
+// The forward group's sensors without a copy (update() runs every cycle of every robot).
+const std::vector<int>& forward_sensors_ref(const model& m) {
+  static const std::vector<int> paper{1, 2, 3, 4};
+  int g = m.find_group(m.params.push_group);
+  return g >= 0 ? m.groups[static_cast<size_t>(g)].sensors : paper;
+}
+
 }  // namespace
 
-std::vector<int> percepts::forward_sensors(const model& m) {
-  int g = m.find_group(m.params.push_group);
-  if (g >= 0) return m.groups[static_cast<size_t>(g)].sensors;
-  return {1, 2, 3, 4};
-}
+std::vector<int> percepts::forward_sensors(const model& m) { return forward_sensors_ref(m); }
 
 percept_result percepts::update(const model& m, const sensor_frame& f, double commanded_left_mm_s,
                                 double commanded_right_mm_s, const robot_model& g) {
@@ -41,7 +44,7 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
   r.motors_commanded = commanded_left_mm_s != 0 || commanded_right_mm_s != 0;
   r.stalled = r.has_previous && r.motors_commanded && r.wheels_still;
   bool any_front = false;
-  for (int i : forward_sensors(m)) {
+  for (int i : forward_sensors_ref(m)) {
     if (i < 0 || i >= 8) continue;
     r.forward_max = std::max(r.forward_max, f.proximity[static_cast<size_t>(i)]);
     if (std::abs(g.sensors[static_cast<size_t>(i)].facing_deg) <= 30) {
@@ -69,7 +72,8 @@ percept_result percepts::update(const model& m, const sensor_frame& f, double co
   const size_t ng = m.groups.size();
   robot_on_.resize(ng, 0);
   leaving_left_.resize(ng, 0);
-  std::vector<char> robot_now(ng, 0);
+  auto& robot_now = robot_now_;
+  robot_now.assign(ng, 0);
   int strongest = -1, strongest_reading = -1;
   for (size_t g = 0; g < ng; ++g) {
     const auto& sensors = m.groups[g].sensors;

@@ -55,6 +55,7 @@ class percepts {
   std::optional<sensor_frame> prev_;
   std::vector<char> robot_on_;    ///< per group: robot(g) last cycle
   std::vector<int> leaving_left_; ///< per group: cycles robot-leaving(g) stays true
+  std::vector<char> robot_now_;   ///< per group: robot(g) this cycle (update()'s scratch, kept to reuse)
   int last_robot_group_ = -1;
   bool still_before_ = false;  ///< the wheels were still over the previous cycle too
 };
