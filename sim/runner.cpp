@@ -18,6 +18,11 @@ struct robot_slot {
   std::unique_ptr<controller> ctl;
   double start_s = 0;  ///< switched on at (placement.start_spread_s)
   std::string last_situation_name;
+  /// The situation index of the last cycle (-2: none yet, or the rules changed since) and its
+  /// time entry in the summary's situation_s, so that a cycle in the same situation as the
+  /// last touches no string and no map.
+  int last_situation = -2;
+  double* situation_time = nullptr;
   std::vector<long> fired;  ///< per behavior index of the present rules; back() = default
 };
 
@@ -234,6 +239,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       sum.name = w.robot_name(slots.size() - 1);
       sum.added_s = w.time_s();
       res.robots.push_back(std::move(sum));
+      for (auto& t : slots) t.last_situation = -2;  // res.robots may have moved: no stale situation_time
       if (o.keep_paths) res.robot_paths.emplace_back();
     }
     if (o.keep_paths)
@@ -254,6 +260,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
           flush_fired(slots[i], res.robots[i], slots[i].ctl->rules());
           slots[i].ctl->set_rules(next);
           slots[i].fired.assign(next->model.behaviors.size() + 1, 0);
+          slots[i].last_situation = -2;  // the new rules may number their situations otherwise
         }
         rules = next;
       }
@@ -274,12 +281,16 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
       const auto& rec = recs[i] = run_cycle(w.robot(i), *s.ctl);
       const auto& m = s.ctl->rules().model;
       sum.active_s += cycle;
-      std::string name = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].name : "?";
-      if (name != s.last_situation_name) {
-        sum.changes.push_back({rec.time_s, s.last_situation_name, name});
-        s.last_situation_name = name;
+      if (rec.situation != s.last_situation) {
+        std::string name = rec.situation >= 0 ? m.situations[static_cast<size_t>(rec.situation)].name : "?";
+        if (name != s.last_situation_name) {
+          sum.changes.push_back({rec.time_s, s.last_situation_name, name});
+          s.last_situation_name = name;
+        }
+        s.last_situation = rec.situation;
+        s.situation_time = &sum.situation_s[s.last_situation_name];  // std::map: the entry stays put
       }
-      sum.situation_s[s.last_situation_name] += cycle;
+      *s.situation_time += cycle;
       if (rec.selected) ++s.fired[rec.behavior >= 0 ? static_cast<size_t>(rec.behavior) : s.fired.size() - 1];
       if (rec.pause) ++sum.pause_cycles;
       if (rec.wheels_still) ++sum.still_cycles;
