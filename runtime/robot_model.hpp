@@ -79,17 +79,8 @@ struct robot_model {
   double quantize(double mm_s) const {
     if (!std::isfinite(mm_s)) return 0;
     mm_s = std::clamp(mm_s, -max_wheel_speed_mm_s, max_wheel_speed_mm_s);
-    if (speed_step_mm_s > 0) mm_s = round_half_away(mm_s / speed_step_mm_s) * speed_step_mm_s;
+    if (speed_step_mm_s > 0) mm_s = std::round(mm_s / speed_step_mm_s) * speed_step_mm_s;
     return mm_s;
-  }
-
-  /// std::round (halves away from zero, the sign of a zero kept), inline: quantize runs for
-  /// every wheel of every robot every cycle, and std::round is a call into libm.
-  static double round_half_away(double v) {
-    if (!(std::abs(v) < 0x1p52)) return std::round(v);
-    const double t = std::copysign(static_cast<double>(static_cast<long long>(v)), v);  // trunc, exact
-    const double f = v - t;                                                             // exact
-    return f >= 0.5 ? t + 1 : f <= -0.5 ? t - 1 : t;
   }
 };
 
