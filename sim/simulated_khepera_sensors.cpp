@@ -181,29 +181,17 @@ void simulated_khepera::compute_frame() {
     if (my_phi + window > pi) take(-inf, my_phi + window - 2 * pi);
   }
 
-  // Locals, not members, in the loop: the stores to frame_ could alias them, which made the
-  // compiler reload every parameter and the noise state once a sensor (the same arithmetic).
-  const near_body* const near_begin = near_.data();
-  const near_body* const near_end = near_begin + near_.size();
-  const int walls = walls_near_;
-  const double width_u = w_.width_u, height_u = w_.height_u;
-  const double proximity_sd = p.proximity_noise_sd, light_relative = p.light_noise_relative;
-  const double dark = p.light_dark_reading;
-  const int count_max = p.robot.ir_reading_max;
-  rng noise = noise_;
-  std::array<int, 8> proximity, light_counts;
   for (std::size_t s = 0; s < 8; ++s) {
     const auto& m = w_.mounts[s];
     const b2Vec2 pos = b2Mul(xf, m.pos);
     // Proximity: the best of three rays; a ray's hit counts at its distance along the axis.
     double nearest = 1e301;
-    if (near_begin != near_end || walls) {
+    if (!near_.empty() || walls_near_) {
       for (int k = 0; k < 3; ++k) {
         const b2Vec2 dir = b2Mul(xf.q, m.ray[k]);
         const b2Vec2 origin = pos - static_cast<float>(back_u) * dir;
         double t = -1;
-        for (const near_body* np = near_begin; np != near_end; ++np) {
-          const near_body& n = *np;
+        for (const auto& n : near_) {
           double tk;
           if (n.disc)
             tk = ray_disc(origin, dir, n.xf.p, n.r, max_u);
@@ -212,17 +200,17 @@ void simulated_khepera::compute_frame() {
                                                               : ray_rect(origin, dir, n.xf, n.lo, n.hi, max_u);
           if (tk >= 0 && (t < 0 || tk < t)) t = tk;
         }
-        if (walls) {
+        if (walls_near_) {
           // The inner faces of the walls: x = 0, x = W, y = 0, y = H.
           double tw = -1;
-          if ((walls & 1) && dir.x < 0) tw = std::max(0.0, -static_cast<double>(origin.x) / dir.x);
-          if ((walls & 2) && dir.x > 0) tw = std::max(0.0, (width_u - origin.x) / dir.x);
-          if ((walls & 4) && dir.y < 0) {
+          if ((walls_near_ & 1) && dir.x < 0) tw = std::max(0.0, -static_cast<double>(origin.x) / dir.x);
+          if ((walls_near_ & 2) && dir.x > 0) tw = std::max(0.0, (w_.width_u - origin.x) / dir.x);
+          if ((walls_near_ & 4) && dir.y < 0) {
             const double ty = std::max(0.0, -static_cast<double>(origin.y) / dir.y);
             tw = tw < 0 ? ty : std::min(tw, ty);
           }
-          if ((walls & 8) && dir.y > 0) {
-            const double ty = std::max(0.0, (height_u - origin.y) / dir.y);
+          if ((walls_near_ & 8) && dir.y > 0) {
+            const double ty = std::max(0.0, (w_.height_u - origin.y) / dir.y);
             tw = tw < 0 ? ty : std::min(tw, ty);
           }
           if (tw >= 0 && tw <= max_u && (t < 0 || tw < t)) t = tw;
@@ -234,7 +222,7 @@ void simulated_khepera::compute_frame() {
     }
     // The response falls with distance, so the best ray is the nearest hit.
     const double best = nearest < 1e300 ? w_.proximity_curve(nearest) : 0.0;  // proximity_response
-    proximity[s] = to_count(best + proximity_sd * noise.normal(), count_max);
+    frame_.proximity[s] = to_count(best + p.proximity_noise_sd * noise_.normal(), p.robot.ir_reading_max);
 
     // Light: cosine law toward the lamp, dark if a robot stands in between.
     const b2Vec2 axis = b2Mul(xf.q, m.axis);
@@ -242,7 +230,7 @@ void simulated_khepera::compute_frame() {
     const double dd = b2Dot(d, d);
     const double dist_u = std::sqrt(dd);
     const double cosang = b2Dot(axis, d) / std::max(dist_u, 1e-9);
-    double light = dark;
+    double light = p.light_dark_reading;
     if (cosang > 0) {
       bool occluded = false;
       for (std::size_t o = 0; o < occluders.size() && !occluded; ++o) {
@@ -255,14 +243,11 @@ void simulated_khepera::compute_frame() {
       // light_response (sim/sensor_curves.cpp), with the curve's bucket index.
       if (!occluded && cosang > 1e-9) {
         const double d_eq = (units::mm(dist_u) / w_.light_scale) / std::sqrt(std::min(1.0, cosang));
-        light = std::min(dark, w_.light_curve(d_eq));
+        light = std::min(p.light_dark_reading, w_.light_curve(d_eq));
       }
     }
-    light *= 1.0 + light_relative * noise.normal();
-    light_counts[s] = to_count(light, count_max);
+    light *= 1.0 + p.light_noise_relative * noise_.normal();
+    frame_.light[s] = to_count(light, p.robot.ir_reading_max);
   }
-  noise_ = noise;
-  frame_.proximity = proximity;
-  frame_.light = light_counts;
 }
 }  // namespace sbs::sim
