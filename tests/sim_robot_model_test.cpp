@@ -181,9 +181,14 @@ count = 5
   const auto grid = run(sim::box2d_pair_search::grid);
   const auto c2 = sim::box2d_override_calls();
   const auto automatic = run(sim::box2d_pair_search::automatic);
+  const auto c3 = sim::box2d_override_calls();
   CHECK(c1.grid_pair_search == c0.grid_pair_search);  // the tree only
   CHECK(c1.find_new_contacts - c0.find_new_contacts > 1000);
   CHECK(c2.grid_pair_search - c1.grid_pair_search == c2.find_new_contacts - c1.find_new_contacts);  // the grid only
+  // The automatic run took both ways (else its comparison below would repeat one of the others).
+  const long automatic_grid = static_cast<long>(c3.grid_pair_search - c2.grid_pair_search);
+  CHECK(automatic_grid > 0);
+  CHECK(automatic_grid < static_cast<long>(c3.find_new_contacts - c2.find_new_contacts));
   CHECK(grid == tree);
   CHECK(automatic == tree);
 }
