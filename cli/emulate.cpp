@@ -47,8 +47,8 @@ int emulate(const emulate_args& a) {
     auto scen = sbs::sim::load_scenario(path);
     // A real robot's encoders and sensors change continuously; a world stepped once per
     // 100 ms control cycle would show a driver, unsynchronised with it, frozen frames (zero
-    // encoder travel: a false stall) and double ones. So the world steps finer, with physics
-    // steps of about the scenario's length.
+    // encoder travel: a false stall) and double ones. So the world steps finer, with Box2D
+    // steps of at most the scenario's step_s.
     auto& ph = scen.physics;
     if (!(ph.robot.speed_step_mm_s > 0))
       throw std::runtime_error(fmt::format("{}: key 'physics.speed_quantum_mm_s': the emulator needs a speed step "
@@ -59,7 +59,8 @@ int emulate(const emulate_args& a) {
       return sbs::cli::exit_usage;
     }
     if (a.step_s > 0 && a.step_s < ph.robot.control_cycle_s) {
-      ph.substeps = std::max(1, static_cast<int>(std::lround(ph.substeps * a.step_s / ph.robot.control_cycle_s)));
+      // Whole Box2D steps of at most the scenario's length in each emulator step.
+      ph.step_s = a.step_s / std::ceil(a.step_s / ph.step_s - 1e-9);
       ph.robot.control_cycle_s = a.step_s;
     }
     world = std::make_unique<sbs::sim::world>(scen, a.seed_given ? a.seed : scen.seed);

@@ -25,10 +25,81 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The [physics] table's numeric keys: name, member, range (one list: read, override, print).
+struct physics_key { std::string_view name; double physics_params::*m; double lo, hi; };
+/// The robot model's keys in [physics] (runtime/robot_model.hpp).
+struct robot_key { std::string_view name; double robot_model::*m; double lo, hi; };
+inline constexpr physics_key physics_keys[] = {
+    {"step_s", &physics_params::step_s, 1e-5, 10},
+    {"gravity_m_s2", &physics_params::gravity_m_s2, 0.01, 100},
+    {"robot_mass_g", &physics_params::robot_mass_g, 1, 1e5},
+    {"wheel_force_max_n", &physics_params::wheel_force_max_n, 0, 1000},
+    {"wheel_response_time_s", &physics_params::wheel_response_time_s, 0, 10},
+    {"wheel_speed_noise_relative", &physics_params::wheel_speed_noise_relative, 0, 1},
+    {"wheel_speed_noise_time_s", &physics_params::wheel_speed_noise_time_s, 0, 1e6},
+    {"robot_restitution", &physics_params::robot_restitution, 0, 1},
+    {"robot_friction", &physics_params::robot_friction, 0, 10},
+    {"light_box_size_x_mm", &physics_params::light_box_size_x_mm, 5, 1e4},
+    {"light_box_size_y_mm", &physics_params::light_box_size_y_mm, 5, 1e4},
+    {"light_box_mass_g", &physics_params::light_box_mass_g, 0.1, 1e6},
+    {"heavy_box_size_x_mm", &physics_params::heavy_box_size_x_mm, 5, 1e4},
+    {"heavy_box_size_y_mm", &physics_params::heavy_box_size_y_mm, 5, 1e4},
+    {"heavy_box_mass_g", &physics_params::heavy_box_mass_g, 0.1, 1e6},
+    {"box_table_friction", &physics_params::box_table_friction, 0, 100},
+    {"box_torque_radius_mm", &physics_params::box_torque_radius_mm, 0, 1e4},
+    {"box_friction", &physics_params::box_friction, 0, 10},
+    {"goal_tolerance_mm", &physics_params::goal_tolerance_mm, 0, 1000},
+    {"proximity_ray_half_angle_deg", &physics_params::proximity_ray_half_angle_deg, 0, 89},
+    {"proximity_noise_sd", &physics_params::proximity_noise_sd, 0, 1023},
+    {"light_dark_reading", &physics_params::light_dark_reading, 0, 10000},
+    {"light_noise_relative", &physics_params::light_noise_relative, 0, 1},
+};
+inline constexpr robot_key robot_keys[] = {
+    {"control_cycle_s", &robot_model::control_cycle_s, 1e-3, 10},
+    {"robot_diameter_mm", &robot_model::body_diameter_mm, 5, 1000},
+    {"wheel_base_mm", &robot_model::wheel_base_mm, 1, 1000},
+    {"max_wheel_speed_mm_s", &robot_model::max_wheel_speed_mm_s, 1, 1e4},
+    {"encoder_mm_per_pulse", &robot_model::mm_per_pulse, 1e-4, 100},
+    {"speed_quantum_mm_s", &robot_model::speed_step_mm_s, 0, 1000},
+};
+/// Integer keys: name, member, range.
+struct physics_int_key { std::string_view name; int physics_params::*m; int lo, hi; };
+inline constexpr physics_int_key physics_int_keys[] = {
+    {"velocity_iterations", &physics_params::velocity_iterations, 1, 100},
+    {"position_iterations", &physics_params::position_iterations, 0, 100},
+};
+/// Curve keys: distances, readings.
+struct physics_curve_key { std::string_view x, y; std::vector<double> physics_params::*xm, physics_params::*ym; };
+inline const physics_curve_key physics_curve_keys[] = {
+    {"proximity_distance_mm", "proximity_reading", &physics_params::proximity_distance_mm, &physics_params::proximity_reading},
+    {"light_distance_mm", "light_reading", &physics_params::light_distance_mm, &physics_params::light_reading},
+};
+
+/// The control cycle must be a whole number of Box2D steps.
+void check_step(const physics_params& p, const std::string& where) {
+  const double n = p.robot.control_cycle_s / p.step_s;
+  if (std::round(n) < 1 || std::abs(n - std::round(n)) > 1e-6 * n)
+    throw scenario_error(fmt::format("{}: key 'physics.step_s': the control cycle ({} s) must be a whole "
+                                     "multiple of step_s ({} s)", where, p.robot.control_cycle_s, p.step_s));
+}
+
+/// Every [physics] key.
+const std::set<std::string>& physics_key_names() {
+  static const std::set<std::string> names = [] {
+    std::set<std::string> n;
+    for (auto& k : physics_keys) n.insert(std::string(k.name));
+    for (auto& k : robot_keys) n.insert(std::string(k.name));
+    for (auto& k : physics_int_keys) n.insert(std::string(k.name));
+    for (auto& k : physics_curve_keys) n.insert(std::string(k.x)), n.insert(std::string(k.y));
+    return n;
+  }();
+  return names;
+}
+
 /// Reads one file's tables into a scenario, throwing with place and key.
 class reader {
  public:
-  reader(std::string file, scenario& s) : file_(std::move(file)), s_(s) {}
+  reader(std::string file, scenario& s, bool lines = true) : file_(std::move(file)), s_(s), lines_(lines) {}
 
   [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
     int line = 0, col = 0;
@@ -36,7 +107,7 @@ class reader {
       line = static_cast<int>(n->source().begin.line);
       col = static_cast<int>(n->source().begin.column);
     }
-    if (line > 0)
+    if (line > 0 && lines_)
       throw scenario_error(fmt::format("{}:{}:{}: key '{}': {}", file_, line, col, key, msg));
     throw scenario_error(fmt::format("{}: key '{}': {}", file_, key, msg));
   }
@@ -251,58 +322,16 @@ class reader {
   void physics(const toml::table& t) {
     auto& p = s_.physics;
     const std::string pre = "physics";
-    // One list of the numeric keys: name, member, range.
-    struct key { std::string_view name; double physics_params::*m; double lo, hi; };
-    static const key keys[] = {
-        {"max_substep_travel_mm", &physics_params::max_substep_travel_mm, 0, 1000},
-        {"gravity_m_s2", &physics_params::gravity_m_s2, 0.01, 100},
-        {"robot_mass_g", &physics_params::robot_mass_g, 1, 1e5},
-        {"wheel_force_max_n", &physics_params::wheel_force_max_n, 0, 1000},
-        {"wheel_servo_response", &physics_params::wheel_servo_response, 0.01, 1},
-        {"wheel_servo_ki_n_per_mm", &physics_params::wheel_servo_ki_n_per_mm, 0, 100},
-        {"wheel_lateral_friction", &physics_params::wheel_lateral_friction, 0, 100},
-        {"wheel_speed_noise_relative", &physics_params::wheel_speed_noise_relative, 0, 1},
-        {"wheel_speed_noise_time_s", &physics_params::wheel_speed_noise_time_s, 0, 1e6},
-        {"robot_restitution", &physics_params::robot_restitution, 0, 1},
-        {"robot_friction", &physics_params::robot_friction, 0, 10},
-        {"light_box_size_x_mm", &physics_params::light_box_size_x_mm, 5, 1e4},
-        {"light_box_size_y_mm", &physics_params::light_box_size_y_mm, 5, 1e4},
-        {"light_box_mass_g", &physics_params::light_box_mass_g, 0.1, 1e6},
-        {"heavy_box_size_x_mm", &physics_params::heavy_box_size_x_mm, 5, 1e4},
-        {"heavy_box_size_y_mm", &physics_params::heavy_box_size_y_mm, 5, 1e4},
-        {"heavy_box_mass_g", &physics_params::heavy_box_mass_g, 0.1, 1e6},
-        {"box_table_friction", &physics_params::box_table_friction, 0, 100},
-        {"box_torque_radius_mm", &physics_params::box_torque_radius_mm, 0, 1e4},
-        {"box_friction", &physics_params::box_friction, 0, 10},
-        {"goal_tolerance_mm", &physics_params::goal_tolerance_mm, 0, 1000},
-        {"proximity_ray_half_angle_deg", &physics_params::proximity_ray_half_angle_deg, 0, 89},
-        {"proximity_noise_sd", &physics_params::proximity_noise_sd, 0, 1023},
-        {"light_dark_reading", &physics_params::light_dark_reading, 0, 10000},
-        {"light_noise_relative", &physics_params::light_noise_relative, 0, 1},
-    };
-    // The robot model's keys (runtime/robot_model.hpp).
-    struct robot_key { std::string_view name; double robot_model::*m; double lo, hi; };
-    static const robot_key robot_keys[] = {
-        {"control_cycle_s", &robot_model::control_cycle_s, 1e-3, 10},
-        {"robot_diameter_mm", &robot_model::body_diameter_mm, 5, 1000},
-        {"wheel_base_mm", &robot_model::wheel_base_mm, 1, 1000},
-        {"max_wheel_speed_mm_s", &robot_model::max_wheel_speed_mm_s, 1, 1e4},
-        {"encoder_mm_per_pulse", &robot_model::mm_per_pulse, 1e-4, 100},
-        {"speed_quantum_mm_s", &robot_model::speed_step_mm_s, 0, 1000},
-    };
-    std::set<std::string> allowed{"substeps", "velocity_iterations", "position_iterations",
-                                  "proximity_distance_mm", "proximity_reading",
-                                  "light_distance_mm", "light_reading"};
-    for (auto& k : keys) allowed.insert(std::string(k.name));
-    for (auto& k : robot_keys) allowed.insert(std::string(k.name));
-    only(t, pre, allowed);
-    for (auto& k : keys) num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
+    // The step-based keys of an earlier model: the step is now one fixed length.
+    for (const char* old : {"substeps", "max_substep_travel_mm"})
+      if (auto* n = t.get(old))
+        fail(n, fmt::format("physics.{}", old),
+             "no longer a key: the Box2D step is physics.step_s, in seconds (a whole fraction of the control cycle)");
+    only(t, pre, physics_key_names());
+    for (auto& k : physics_keys) num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
     for (auto& k : robot_keys) num(t, pre, k.name, p.robot.*(k.m), k.lo, k.hi);
-    integer(t, pre, "substeps", p.substeps, 1, 1000);
-    integer(t, pre, "velocity_iterations", p.velocity_iterations, 1, 100);
-    integer(t, pre, "position_iterations", p.position_iterations, 0, 100);
-    curve(t, "proximity_distance_mm", "proximity_reading", p.proximity_distance_mm, p.proximity_reading);
-    curve(t, "light_distance_mm", "light_reading", p.light_distance_mm, p.light_reading);
+    for (auto& k : physics_int_keys) integer(t, pre, k.name, p.*(k.m), k.lo, k.hi);
+    for (auto& k : physics_curve_keys) curve(t, k.x, k.y, p.*(k.xm), p.*(k.ym));
     if (p.robot.wheel_base_mm > p.robot.body_diameter_mm)
       fail(t.get("wheel_base_mm") ? t.get("wheel_base_mm") : &t, "physics.wheel_base_mm",
            "wider than the robot");
@@ -328,6 +357,7 @@ class reader {
  private:
   std::string file_;
   scenario& s_;
+  bool lines_ = true;  ///< messages give line:col (false: the text is a command-line flag's)
 };
 
 std::string read_text(const std::string& path) {
@@ -476,6 +506,7 @@ void check(scenario& s, const std::string& file) {
   for (auto& b : s.boxes) inside(b.x_mm, b.y_mm, 1, b.line, "boxes." + b.name);
   if (s.time_limit_s < s.physics.robot.control_cycle_s)
     throw scenario_error(fmt::format("{}: key 'time_limit_s': shorter than one control cycle", file));
+  check_step(s.physics, file);
 }
 
 }  // namespace
@@ -494,6 +525,53 @@ scenario load_scenario(const std::string& path) {
   scenario s = parse_scenario(text, path, fs::path(path).parent_path().string());
   s.path = path;
   return s;
+}
+
+physics_override parse_physics_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw scenario_error(fmt::format("--physics: expected KEY=VALUE, got '{}'", text));
+  physics_override o{text.substr(0, eq), text.substr(eq + 1)};
+  if (!physics_key_names().count(o.key))
+    throw scenario_error(fmt::format("--physics {}: unknown key '{}' (the [physics] keys are in docs/simulator.md)",
+                                     text, o.key));
+  return o;
+}
+
+void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides) {
+  for (const auto& o : overrides) {
+    const std::string flag = fmt::format("--physics {}={}", o.key, o.value);
+    if (!physics_key_names().count(o.key))
+      throw scenario_error(fmt::format("{}: unknown key '{}' (the [physics] keys are in docs/simulator.md)", flag, o.key));
+    toml::table t;
+    try {
+      const std::string line = fmt::format("{} = {}\n", o.key, o.value);
+      t = toml::parse(std::string_view(line), std::string_view("--physics"));
+    } catch (const toml::parse_error&) {
+      throw scenario_error(fmt::format("{}: '{}' is not a number or a list of numbers", flag, o.value));
+    }
+    if (t.size() != 1 || !t.get(o.key))
+      throw scenario_error(fmt::format("{}: '{}' is not a number or a list of numbers", flag, o.value));
+    reader(flag, s, false).physics(t);
+  }
+  check_step(s.physics, overrides.empty() ? s.path : "--physics");
+}
+
+std::string physics_json(const physics_params& p) {
+  std::map<std::string, std::string> v;  // sorted by key: the same text for the same physics
+  auto num = [](double d) { return fmt::format("{}", d); };
+  for (auto& k : physics_keys) v[std::string(k.name)] = num(p.*(k.m));
+  for (auto& k : robot_keys) v[std::string(k.name)] = num(p.robot.*(k.m));
+  for (auto& k : physics_int_keys) v[std::string(k.name)] = fmt::format("{}", p.*(k.m));
+  auto list = [&](const std::vector<double>& xs) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + num(xs[i]);
+    return out + "]";
+  };
+  for (auto& k : physics_curve_keys) v[std::string(k.x)] = list(p.*(k.xm)), v[std::string(k.y)] = list(p.*(k.ym));
+  std::string out = "{";
+  for (auto& [k, x] : v) out += fmt::format("{}\"{}\": {}", out.size() > 1 ? ", " : "", k, x);
+  return out + "}";
 }
 
 const char* to_string(event_action a) {

@@ -33,30 +33,30 @@ struct physics_params {
   /// speed_quantum_mm_s and max_wheel_speed_mm_s set it. The world, the controllers and the
   /// emulator all get this one.
   robot_model robot;
-  /// Physics substeps per control cycle (2 -> 50 ms steps; the tests pass with it). More is
-  /// finer and slower.
-  int substeps = 2;
-  /// A cycle gets more substeps when a robot would move more than this in one, mm (fast
-  /// bodies sink into what they hit before the contact is seen). 6 mm: up to 120 mm/s the
-  /// 2 default substeps do; at 1 m/s a cycle takes 17. 0 = always `substeps`.
-  double max_substep_travel_mm = 6;
-  /// Box2D solver iterations per substep (velocity, position).
+  /// The Box2D step, s. The control cycle must be a whole multiple of it (the scenario is
+  /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
+  /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
+  /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
+  double step_s = 0.01;
+  /// Box2D solver iterations per step (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;
   /// Gravity used to turn friction coefficients into forces, m/s^2.
   double gravity_m_s2 = 9.81;
 
   // --- the Khepera ---
-  double robot_mass_g = 70;        ///< whole robot
-  double wheel_force_max_n = 0.15; ///< traction limit of ONE wheel's servo, N
-  /// Servo response per substep, 0..1: the share of the velocity error the servo removes in
-  /// one substep when unobstructed (1 = deadbeat). Tied to the step so it stays stable.
-  double wheel_servo_response = 0.6;
-  /// Servo integral gain: force per mm of a wheel's lag behind its commanded travel, N/mm.
-  /// 0.03: a stalled wheel reaches wheel_force_max_n after 5 mm of lag (50 ms at 100 mm/s).
-  double wheel_servo_ki_n_per_mm = 0.03;
-  /// Sideways friction coefficient of the wheels (no sideways slip below mu * weight).
-  double wheel_lateral_friction = 1.0;
+  double robot_mass_g = 70;        ///< whole robot (khepera.md: about 70 g)
+  /// Traction limit of ONE wheel, N: the most the motor and tyre push with when the wheel is
+  /// held (the robot pushes at most twice this). 0.15: one robot pushes a light box (0.08 N of
+  /// table friction) but stalls against the heavy one (0.35 N), two move it (khepera.md: a
+  /// Khepera stalls against what it cannot move; AS-2). The same cap holds sideways: below it
+  /// the wheels do not slip (a tyre's friction circle; simulation.md).
+  double wheel_force_max_n = 0.15;
+  /// Response time of the on-board speed PID, s: each wheel's speed follows its command as a
+  /// first-order lag with this time constant (exact for any step), within the traction limit.
+  /// 0.02: the PID samples every 10 ms (a speed unit is a pulse per 10 ms) and settles within a
+  /// few samples. 0 = the wheels take the command at once.
+  double wheel_response_time_s = 0.02;
   /// Wheel speed error, relative sd (0.05 = 5%): each wheel's servo target is the command
   /// times (1 + e), e an AR(1) drift per wheel drawn from the robot's seeded stream once a
   /// control cycle (real Kheperas: a few % from slip, tyres and servo tolerance). It bends
@@ -212,6 +212,25 @@ scenario load_scenario(const std::string& path);
 /// relative to `base_dir` (default: the current directory).
 scenario parse_scenario(const std::string& text, const std::string& name,
                         const std::string& base_dir = ".");
+
+/// One `--physics KEY=VALUE`: a [physics] key set in every scenario of a run or batch.
+struct physics_override {
+  std::string key;    ///< a [physics] key, e.g. "step_s"
+  std::string value;  ///< its value as TOML text: "0.002", "[0, 8, 10]"
+};
+
+/// Parses "KEY=VALUE"; throws scenario_error naming the flag and the key when the form is wrong
+/// or the key unknown (the value is checked when applied).
+physics_override parse_physics_override(const std::string& text);
+
+/// Sets each override's key in `s.physics`, as if it were the last line of its [physics]
+/// table, with the same checks (range, type, the control cycle a whole number of steps);
+/// throws scenario_error naming the flag and the key.
+void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides);
+
+/// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
+/// the same physics gives the same text (experiment, compare and improve record it).
+std::string physics_json(const physics_params& p);
 
 /// "add_robot", "heavy", ... (for traces and messages).
 const char* to_string(event_action a);

@@ -1,10 +1,11 @@
 #pragma once
-// The simulated Khepera: a disc on the table driven by two force-limited wheel servos, with no
-// sideways slip (lateral grip) and encoders that count the real travel of each wheel's contact
-// point (simulation.md, AS-2). Its body, wheel base, speed step and limit, encoder scale and
-// sensor mounts come from the scenario's robot model (runtime/robot_model.hpp). What it senses
-// is in sim/simulated_khepera_sensors.cpp; the world (sim/world.cpp) creates it, and calls,
-// every substep: apply_drive, mark_substep, Box2D's step, hold_lateral, count_encoders.
+// The simulated Khepera: a disc on the table driven through a force-capped velocity constraint
+// (a b2FrictionJoint to a kinematic "drive" body that moves as the wheels command), with no
+// sideways slip below the traction limit, and encoders that count the real travel of each
+// wheel's contact point (simulation.md, AS-2). Its body, wheel base, speed step and limit,
+// encoder scale and sensor mounts come from the scenario's robot model
+// (runtime/robot_model.hpp). What it senses is in sim/simulated_khepera_sensors.cpp; the world
+// (sim/world.cpp) creates it, and calls, every Box2D step: drive, Box2D's step, count_encoders.
 // Internal to sim/ (included by world_impl.hpp).
 #include <box2d/box2d.h>
 
@@ -25,6 +26,7 @@ class simulated_khepera final : public sbs::robot {
   /// Drives `body` in world `w`; `seed` seeds its sensor noise and (a derived stream) its
   /// wheel speed drift.
   simulated_khepera(world::impl& w, std::size_t index, std::string name, b2Body* body, std::uint64_t seed);
+  ~simulated_khepera() override;
 
   /// The frame of the present cycle; computed once a cycle, on the first read.
   sensor_frame read_sensors() override;
@@ -32,20 +34,14 @@ class simulated_khepera final : public sbs::robot {
   /// speed step); ignored unless active.
   void set_wheel_speeds(double left_mm_s, double right_mm_s) override;
 
-  /// Servo forces for one substep of `dt` s; called before b2World::Step.
-  void apply_drive(double dt);
-  /// Before b2World::Step: where the body stands, to measure the substep's sideways slide.
-  void mark_substep();
-  /// After b2World::Step: no sideways slip (takes back the sideways part of the substep's
-  /// motion, as far as the wheels' lateral friction can).
-  void hold_lateral(double dt);
-  /// After b2World::Step: the encoders count the wheels' contact points' travel in the substep.
+  /// Before b2World::Step of `dt` s: the wheels' speeds follow their commands (a first-order
+  /// lag, in closed form) and the drive body takes their mean over the step.
+  void drive(double dt);
+  /// After b2World::Step: the encoders count the wheels' contact points' travel in the step.
   void count_encoders(double dt);
   /// Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
   void drift_wheels();
 
-  /// The larger of the commanded wheel speeds and the body's speed, mm/s.
-  double top_speed_mm_s() const;
   pose current_pose() const;
   /// Takes it off the table (its body is destroyed; it reads zeros/dark from now on).
   void remove();
@@ -61,8 +57,8 @@ class simulated_khepera final : public sbs::robot {
   std::array<double, 2> command() const { return cmd_; }
 
  private:
-  /// apply_drive's gains for a substep of dt (the same for every substep of that length).
-  void cache_drive(double dt);
+  /// The kinematic body the drive joint holds the robot to, and the joint (one per robot).
+  void make_drive();
   /// A signed 32-bit counter that wraps like the robot's.
   static std::int32_t wrap(double pulses);
   void compute_frame();
@@ -75,13 +71,11 @@ class simulated_khepera final : public sbs::robot {
   rng noise_;
   rng wheel_rng_;                          ///< wheel speed drift only
   std::array<double, 2> wheel_err_{0, 0};  ///< relative speed error of each wheel
-  b2Vec2 mark_pos_{0, 0}, mark_left_{0, 1};  ///< body position and left axis at substep start
+  b2Body* drive_body_ = nullptr;           ///< kinematic, no fixtures: moves as the wheels command
   robot_state state_ = robot_state::active;
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped
-  std::array<double, 2> lag_{0, 0};     ///< servo integral: wheel lag behind command, units
-  double drive_dt_ = -1;                ///< the substep cache_drive computed the gains for
-  double drive_fmax_ = 0, drive_ki_ = 0, drive_lag_cap_ = 0, drive_flat_max_ = 0;
+  std::array<double, 2> wheel_{0, 0};   ///< each wheel's speed as the PID has it, mm/s
   pose last_{};
   sensor_frame frame_{};
   std::int64_t cache_cycle_ = -1;

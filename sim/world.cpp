@@ -280,6 +280,11 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
                         ? std::exp(-m.p.robot.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
   m.wheel_drift_k = std::sqrt(1 - m.wheel_drift_a * m.wheel_drift_a) * m.p.wheel_speed_noise_relative;
+  m.steps_per_cycle = std::max(1, static_cast<int>(std::lround(m.p.robot.control_cycle_s / m.p.step_s)));
+  m.step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
+  const double tau = m.p.wheel_response_time_s;
+  m.lag_end = tau > 0 ? std::exp(-m.step_s / tau) : 0.0;
+  m.lag_mean = tau > 0 ? tau * (1 - m.lag_end) / m.step_s : 0.0;
   m.build_table();
   m.width_u = units::len(m.sc.arena.width_mm);
   m.height_u = units::len(m.sc.arena.height_mm);
@@ -328,23 +333,13 @@ void world::step() {
   const double now = m.time_s();
   while (m.next_event < m.sc.events.size() && m.sc.events[m.next_event].time_s <= now + 1e-9)
     m.fire(m.sc.events[m.next_event++]);
-  // Fast robots get finer steps: a body moving more than max_substep_travel_mm in one
-  // substep sinks that deep into what it hits before the contact is seen (no continuous
-  // collision). Slow cycles keep the cheap default.
-  int n = m.p.substeps;
-  if (m.p.max_substep_travel_mm > 0) {
-    double vmax = 0;
-    for (auto& r : m.robots) vmax = std::max(vmax, r->top_speed_mm_s());
-    const double need = std::ceil(vmax * m.p.robot.control_cycle_s / m.p.max_substep_travel_mm - 1e-9);
-    n = std::max(n, static_cast<int>(std::min(need, 1000.0)));
-  }
-  const double dt = m.p.robot.control_cycle_s / n;
+  const double dt = m.step_s;
   box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
-  for (int k = 0; k < n; ++k) {
-    for (auto& r : m.robots) r->apply_drive(dt), r->mark_substep();
+  for (int k = 0; k < m.steps_per_cycle; ++k) {
+    for (auto& r : m.robots) r->drive(dt);
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
-    for (auto& r : m.robots) r->hold_lateral(dt), r->count_encoders(dt);
+    for (auto& r : m.robots) r->count_encoders(dt);
   }
   if (m.sc.placement.replace_boxes_at_goal) m.replace_boxes_at_goal();
   ++m.cycle;

@@ -1,7 +1,7 @@
 #pragma once
 // The simulated arena: a Box2D world with the walled table, the lamp, boxes and Kheperas.
 // Time is simulated: step() advances one control cycle (scenario physics.control_cycle_s,
-// default 100 ms = physics.substeps Box2D steps) as fast as the machine allows.
+// default 100 ms, a whole number of Box2D steps of physics.step_s) as fast as the machine allows.
 // Coordinates: mm from the table's bottom-left corner, x toward the goal (right) wall,
 // y up; headings/angles in degrees counterclockwise from +x.
 // Same scenario + same seed => the same run, bit for bit (state_hash() checks it).
@@ -49,7 +49,7 @@ class world {
   world& operator=(const world&) = delete;
 
   /// Advances one control cycle: events with time_s <= time_s() fire first (see events()),
-  /// then physics runs the substeps, then time advances by cycle_s(). Wheel commands given
+  /// then physics runs its steps, then time advances by cycle_s(). Wheel commands given
   /// before the call apply throughout the cycle.
   void step();
   /// Simulated time, s, since the start (0 before the first step).

@@ -89,7 +89,14 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
         "bad.toml:2:18: key 'placement.start_spread_s': -1 is out of range [0, 1000000]");
   CHECK(error_of("[placement]\nreplace_boxes_at_goal = 1\n") ==
         "bad.toml:2:25: key 'placement.replace_boxes_at_goal': expected true or false, found an integer");
-  CHECK(error_of("[physics]\nsubsteps = 0\n") == "bad.toml:2:12: key 'physics.substeps': 0 is out of range [1, 1000]");
+  CHECK(error_of("[physics]\nsubsteps = 4\n") ==
+        "bad.toml:2:12: key 'physics.substeps': no longer a key: the Box2D step is physics.step_s, in seconds (a "
+        "whole fraction of the control cycle)");
+  CHECK(error_of("[physics]\nmax_substep_travel_mm = 6\n").find("key 'physics.max_substep_travel_mm': no longer a key: "
+                                                              "the Box2D step is physics.step_s") != std::string::npos);
+  CHECK(error_of("[[robots]]\n[physics]\nstep_s = 0.03\n") ==
+        "bad.toml: key 'physics.step_s': the control cycle (0.1 s) must be a whole multiple of step_s (0.03 s)");
+  CHECK(error_of("[physics]\nstep_s = 0\n") == "bad.toml:2:10: key 'physics.step_s': 0 is out of range [1e-05, 10]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
         "bad.toml:1: key 'events.robot': no robot 'ghost' on the table at 3 s");

@@ -1,0 +1,130 @@
+// The simulator's answer must not depend on its Box2D step (simulation.md): fixed scenes with
+// every noise off, each observable measured at steps of 50 ms down to 0.5 ms. The shipped step
+// must be within tolerance of the 0.5 ms answer, and 1 ms and 0.5 ms within the same tolerance
+// of each other (the answer has settled). The table this prints is docs/simulator.md's.
+#include <doctest/doctest.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "sim/world.hpp"
+
+using namespace sbs::sim;
+
+namespace {
+
+/// What an observable is and how close two steps must agree.
+enum class unit { mm, deg };
+
+struct scene {
+  std::string name;      ///< as the docs' table names it
+  std::string bodies;    ///< [[robots]] / [[boxes]] tables, fixed poses
+  double seconds;        ///< how long the wheels run
+  std::vector<std::array<double, 2>> wheels;  ///< each robot's command, mm/s (left, right)
+  unit u;
+  /// The observable, read from the world at the end.
+  std::function<double(world&)> measure;
+};
+
+/// Runs `sc` with Box2D steps of `step_s` and returns its observable.
+double run(const scene& sc, double step_s) {
+  const std::string text = fmt::format(
+      "time_limit_s = 100\n[physics]\nstep_s = {}\nwheel_speed_noise_relative = 0\n"
+      "proximity_noise_sd = 0\nlight_noise_relative = 0\n{}",
+      step_s, sc.bodies);
+  const scenario s = parse_scenario(text, "convergence.toml");
+  world w(s, 1);
+  const int cycles = static_cast<int>(std::lround(sc.seconds / w.cycle_s()));
+  for (int c = 0; c < cycles; ++c) {
+    for (std::size_t i = 0; i < w.robot_count(); ++i) w.robot(i).set_wheel_speeds(sc.wheels[i][0], sc.wheels[i][1]);
+    w.step();
+  }
+  return sc.measure(w);
+}
+
+std::string robot(double x, double y, double heading) {
+  return fmt::format("[[robots]]\nx_mm = {}\ny_mm = {}\nheading_deg = {}\n", x, y, heading);
+}
+std::string box(const char* kind, double x, double y) {
+  return fmt::format("[[boxes]]\nkind = \"{}\"\nx_mm = {}\ny_mm = {}\n", kind, x, y);
+}
+
+/// The seven scenes of simulation.md's convergence test.
+std::vector<scene> scenes() {
+  const double r = 27.5;  // the Khepera's radius, mm
+  return {
+      {"acceleration from rest: mm in 1 s at 300 mm/s", robot(200, 450, 0), 1.0, {{300, 300}}, unit::mm,
+       [](world& w) { return w.robot_pose(0).x_mm - 200; }},
+      {"spin in place at 48 mm/s: deg in 1 s", robot(550, 450, 0), 1.0, {{-48, 48}}, unit::deg,
+       [](world& w) { return w.robot_pose(0).heading_deg; }},
+      {"pressed into a wall at 30 deg: heading after 2 s", robot(1100 - r - 15, 450, 30), 2.0, {{300, 300}}, unit::deg,
+       [](world& w) { return w.robot_pose(0).heading_deg; }},
+      {"pressed into a wall at 30 deg: mm slid along it in 2 s", robot(1100 - r - 15, 450, 30), 2.0, {{300, 300}},
+       unit::mm, [](world& w) { return w.robot_pose(0).y_mm - 450; }},
+      {"one robot pushes a light box: box mm in 3 s at 200 mm/s", robot(300, 450, 0) + box("light", 400, 455), 3.0,
+       {{200, 200}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 400; }},
+      {"one robot pushes a light box: box deg after 3 s", robot(300, 450, 0) + box("light", 400, 455), 3.0,
+       {{200, 200}}, unit::deg, [](world& w) { return w.box_pose(0).heading_deg; }},
+      {"two robots push the heavy box: box mm in 3 s at 200 mm/s",
+       robot(500 - 45 - r - 2, 410, 0) + robot(500 - 45 - r - 2, 490, 0) + box("heavy", 500, 450), 3.0,
+       {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 500; }},
+      // Starts touching it: an impact would move the box a few mm, which is not the question.
+      {"one robot against the heavy box: box mm in 3 s", robot(500 - 45 - r - 0.2, 450, 0) + box("heavy", 500, 450), 3.0,
+       {{300, 300}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 500; }},
+      {"head-on, 10 mm off centre: r1 mm along y after 2 s", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
+       {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.robot_pose(0).y_mm - 445; }},
+      {"head-on, 10 mm off centre: r1 heading after 2 s", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
+       {{200, 200}, {200, 200}}, unit::deg, [](world& w) { return w.robot_pose(0).heading_deg; }},
+  };
+}
+
+/// Within tolerance: 2% of the reference, or 1 mm / 2 deg, whichever is larger.
+bool agree(double a, double reference, unit u) {
+  const double floor = u == unit::mm ? 1.0 : 2.0;
+  return std::abs(a - reference) <= std::max(0.02 * std::abs(reference), floor);
+}
+
+}  // namespace
+
+TEST_CASE("every observable converges as the step shrinks, and the shipped step is within tolerance") {
+  const double shipped = physics_params{}.step_s;
+  const std::vector<double> steps{0.05, 0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
+  std::string table = "| scene | shipped |";
+  for (double h : steps) table += fmt::format(" {:g} ms |", h * 1000);
+  table += "\n|---|---|";
+  for (std::size_t i = 0; i < steps.size(); ++i) table += "---|";
+  table += "\n";
+  for (const auto& sc : scenes()) {
+    CAPTURE(sc.name);
+    std::vector<double> at;
+    for (double h : steps) at.push_back(run(sc, h));
+    const double ship = run(sc, shipped);
+    table += fmt::format("| {} | {:.1f} |", sc.name, ship);
+    for (double v : at) table += fmt::format(" {:.1f} |", v);
+    table += "\n";
+    const double fine = at.back(), next = at[at.size() - 2];
+    CAPTURE(ship);
+    CAPTURE(next);
+    CAPTURE(fine);
+    CHECK(agree(next, fine, sc.u));  // 1 ms and 0.5 ms: settled
+    CHECK(agree(ship, fine, sc.u));  // the shipped step gives the settled answer
+  }
+  fmt::print("step convergence (shipped step {:g} ms):\n{}", shipped * 1000, table);
+}
+
+TEST_CASE("the physical facts the scenes stand for") {
+  // The converged answers themselves, at 0.5 ms, so that a model that converges to the wrong
+  // thing fails too: one robot moves the light box, stalls against the heavy one, two move it.
+  for (const auto& sc : scenes()) {
+    CAPTURE(sc.name);
+    const double v = run(sc, 0.0005);
+    if (sc.name.rfind("one robot against the heavy box", 0) == 0) CHECK(std::abs(v) < 1);
+    if (sc.name.rfind("two robots push the heavy box", 0) == 0) CHECK(v > 200);
+    if (sc.name.rfind("one robot pushes a light box: box mm", 0) == 0) CHECK(v > 400);
+    if (sc.name.rfind("acceleration from rest", 0) == 0) CHECK(v > 250);
+  }
+}
