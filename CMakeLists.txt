@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.20)
 project(sbs LANGUAGES CXX VERSION 0.1.0)
 
-# One project, five libraries, one executable:
-#   sbs_lang <- sbs_runtime <- sbs_sim, sbs_robot; sbs_sim <- sbs_studio; all <- sbs (cli)
+# One project, seven libraries, one executable:
+#   sbs_lang <- sbs_runtime <- sbs_sim, sbs_robot; sbs_sim <- sbs_lab, sbs_view;
+#   sbs_view <- sbs_studio; all <- sbs (cli)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -31,6 +32,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(lang)
 add_subdirectory(runtime)
 add_subdirectory(sim)
+add_subdirectory(lab)
+add_subdirectory(view)
 add_subdirectory(robot)
 add_subdirectory(lsp)
 add_subdirectory(studio)

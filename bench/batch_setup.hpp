@@ -8,7 +8,7 @@
 #include <fmt/core.h>
 
 #include "lang/compile.hpp"
-#include "sim/experiment.hpp"
+#include "lab/experiment.hpp"
 
 namespace sbs::bench {
 

@@ -12,8 +12,8 @@
 #include <fmt/core.h>
 
 #include "bench/batch_setup.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 
 int main(int argc, char** argv) {
   std::string rules_file = argc > 1 ? argv[1] : "rules/yamada-saito.sbs";

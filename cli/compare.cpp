@@ -14,9 +14,9 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
-#include "sim/compare.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/compare.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 
 namespace sbs::cli {
 namespace {

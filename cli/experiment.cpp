@@ -17,10 +17,10 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
-#include "sim/replay_html.hpp"
-#include "sim/trajectory_svg.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
+#include "view/replay_html.hpp"
+#include "view/trajectory_svg.hpp"
 
 namespace sbs::cli {
 namespace {

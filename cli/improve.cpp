@@ -18,9 +18,9 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
-#include "sim/improve.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
+#include "lab/improve.hpp"
 #include "sim/scenario.hpp"
 
 namespace sbs::cli {

@@ -10,7 +10,7 @@
 #include "command.hpp"
 #include "files.hpp"
 #include "lang/file_reader.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment_report.hpp"
 
 namespace sbs::cli {
 namespace {

@@ -22,8 +22,8 @@
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
-#include "sim/replay_html.hpp"
-#include "sim/trajectory_svg.hpp"
+#include "view/replay_html.hpp"
+#include "view/trajectory_svg.hpp"
 
 namespace sbs::cli {
 namespace {

@@ -9,6 +9,3 @@ else()  # a stage not written yet: headers only
 endif()
 target_include_directories(sbs_sim ${scope} ${PROJECT_SOURCE_DIR})
 target_link_libraries(sbs_sim ${scope} sbs_runtime box2d::box2d tomlplusplus::tomlplusplus fmt::fmt)
-# The replay's player, shared with the studio page (one way to draw a run).
-sbs_embed(sbs_sim replay_player_js ${CMAKE_CURRENT_SOURCE_DIR}/replay_player.js)
-sbs_embed(sbs_sim replay_html_js ${CMAKE_CURRENT_SOURCE_DIR}/replay_html.js)

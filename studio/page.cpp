@@ -2,7 +2,7 @@
 
 #include <string_view>
 
-#include "sim/replay_player.hpp"
+#include "view/replay_player.hpp"
 
 namespace sbs::embedded {
 extern const std::string_view studio_page_html, studio_page_css, studio_page_js;

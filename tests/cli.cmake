@@ -6,5 +6,5 @@ add_dependencies(cli_errors_test sbs)
 sbs_add_test(cli_doc_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_doc_test.cpp TIMEOUT 120)
 add_dependencies(cli_doc_test sbs)
 sbs_add_test(cli_input_errors_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_input_errors_test.cpp
-             LIBS sbs_sim nlohmann_json::nlohmann_json TIMEOUT 60)
+             LIBS sbs_lab nlohmann_json::nlohmann_json TIMEOUT 60)
 sbs_add_test(cli_output_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_output_file_test.cpp LIBS sbs_lang TIMEOUT 60)

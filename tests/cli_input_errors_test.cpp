@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sbs::sim;

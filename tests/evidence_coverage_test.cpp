@@ -18,8 +18,8 @@
 #include "lang/lint_runs.hpp"
 #include "lang/reference.hpp"
 #include "lang/run_coverage.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 
 using namespace sbs;
 using namespace sbs::sim;

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "sim/compare.hpp"
-#include "sim/experiment_report.hpp"
-#include "sim/paired_stats.hpp"
+#include "lab/compare.hpp"
+#include "lab/experiment_report.hpp"
+#include "lab/paired_stats.hpp"
 
 using namespace sbs::sim;
 

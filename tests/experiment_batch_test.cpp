@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "lang/compile.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 
 using namespace sbs;
 using namespace sbs::sim;

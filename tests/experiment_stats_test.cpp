@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 
 using namespace sbs::sim;
 

@@ -23,8 +23,8 @@
 #include "lang/format.hpp"
 #include "lang/rule_edit.hpp"
 #include "runtime/robot_model.hpp"
-#include "sim/experiment.hpp"
-#include "sim/improve.hpp"
+#include "lab/experiment.hpp"
+#include "lab/improve.hpp"
 
 namespace fs = std::filesystem;
 

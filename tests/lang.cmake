@@ -10,4 +10,4 @@ sbs_add_test(lang_robustness_test SOURCES lang_robustness_test.cpp LIBS sbs_lang
 sbs_add_test(lang_golden_test SOURCES lang_golden_test.cpp LIBS sbs_lang)
 sbs_add_test(lang_cli_test SOURCES lang_cli_test.cpp LIBS sbs_lang nlohmann_json::nlohmann_json TIMEOUT 120)
 add_dependencies(lang_cli_test sbs)
-sbs_add_test(lang_situation_names_test SOURCES lang_situation_names_test.cpp LIBS sbs_sim TIMEOUT 120)
+sbs_add_test(lang_situation_names_test SOURCES lang_situation_names_test.cpp LIBS sbs_lab TIMEOUT 120)

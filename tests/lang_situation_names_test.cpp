@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "lang_test_util.hpp"
-#include "sim/experiment.hpp"
+#include "lab/experiment.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sbs;

@@ -10,7 +10,7 @@
 #include "lang/compile.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
-#include "sim/trajectory_svg.hpp"
+#include "view/trajectory_svg.hpp"
 
 using namespace sbs;
 

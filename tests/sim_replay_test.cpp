@@ -14,7 +14,7 @@
 
 #include "lang/compile.hpp"
 #include "lang_test_util.hpp"
-#include "sim/replay_html.hpp"
+#include "view/replay_html.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 

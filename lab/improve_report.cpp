@@ -2,7 +2,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "sim/improve.hpp"
+#include "lab/improve.hpp"
 
 namespace sbs::sim {
 namespace {

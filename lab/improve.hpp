@@ -20,8 +20,8 @@
 
 #include "lang/rule_edit.hpp"
 #include "runtime/robot_model.hpp"
-#include "sim/compare.hpp"
-#include "sim/improve_batch.hpp"
+#include "lab/compare.hpp"
+#include "lab/improve_batch.hpp"
 
 namespace sbs::sim {
 

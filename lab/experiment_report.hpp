@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/experiment.hpp"
+#include "lab/experiment.hpp"
 
 namespace sbs::sim {
 

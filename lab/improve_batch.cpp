@@ -5,8 +5,8 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
 #include "sim/rng.hpp"
 #include "sim/scenario.hpp"
 

@@ -9,9 +9,9 @@
 
 #include "lang/lint.hpp"
 #include "lang/lint_runs.hpp"
-#include "sim/experiment.hpp"
-#include "sim/experiment_report.hpp"
-#include "sim/paired_stats.hpp"
+#include "lab/experiment.hpp"
+#include "lab/experiment_report.hpp"
+#include "lab/paired_stats.hpp"
 #include "sim/rng.hpp"
 #include "sim/scenario.hpp"
 

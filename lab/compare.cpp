@@ -5,7 +5,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "sim/experiment_report.hpp"
+#include "lab/experiment_report.hpp"
 
 namespace sbs::sim {
 namespace {

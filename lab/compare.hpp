@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/experiment.hpp"
-#include "sim/paired_stats.hpp"
+#include "lab/experiment.hpp"
+#include "lab/paired_stats.hpp"
 
 namespace sbs::sim {
 

@@ -5,7 +5,7 @@
 
 #include <fmt/core.h>
 
-#include "sim/experiment.hpp"
+#include "lab/experiment.hpp"
 
 namespace sbs::sim {
 
