@@ -4,7 +4,7 @@
 // The batch is a flat list of tasks; a task's seed derives from (base seed, its name, its
 // index) only, so any split of the list (threads, --shard K/N over a cluster) runs the same
 // trials and gives the same numbers. Raw per-trial results are kept so that shards can be
-// merged and the statistics recomputed exactly (sim/experiment_report.hpp).
+// merged and the statistics recomputed exactly (lab/experiment_report.hpp).
 #include <cstdint>
 #include <functional>
 #include <map>

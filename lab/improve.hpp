@@ -6,9 +6,9 @@
 // seeds, block after block, dropping a candidate that is worse than the best with
 // significance (exact McNemar on the paired trials, 5%); the best of a round becomes the
 // incumbent. The budget counts simulated runs. The winner is then compared with FILE
-// (sim/compare.hpp) on held-out seeds that the search never used.
+// (lab/compare.hpp) on held-out seeds that the search never used.
 //
-// Every run of a round is one task of a batch (sim/improve_batch.hpp): a batch runs on local
+// Every run of a round is one task of a batch (lab/improve_batch.hpp): a batch runs on local
 // threads or is dispatched to other machines, and its outcomes come back in task order, so
 // the search is the same for any --jobs and any split of its batches.
 #include <cstdint>

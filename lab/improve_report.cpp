@@ -1,4 +1,4 @@
-// The reports of `sbs improve` (sim/improve.hpp): text for stdout, JSON for --json.
+// The reports of `sbs improve` (lab/improve.hpp): text for stdout, JSON for --json.
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 // application of a list of edits to the original text, each marked by a comment on its own
 // line, the result laid out like `sbs fmt`. Works on the parser's syntax tree, so every
 // comment of the file stays where it was; knows nothing of robots (the limits a number must
-// keep are the caller's: sim/improve.cpp takes them from runtime/robot_model.hpp).
+// keep are the caller's: lab/improve.cpp takes them from runtime/robot_model.hpp).
 #include <cstddef>
 #include <optional>
 #include <string>

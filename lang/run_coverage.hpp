@@ -1,7 +1,7 @@
 #pragma once
 // Runtime coverage (evidence.md): how many robot-cycles the robots spent in each set and
 // state, and which behavior the set's decision table picks there (or the default). Counted by
-// `sbs experiment` (sim/experiment.cpp) and from an `sbs run --trace` CSV; read by
+// `sbs experiment` (lab/experiment.cpp) and from an `sbs run --trace` CSV; read by
 // `sbs lint --runs` (lint_runs.hpp). Keyed by names, not indices, so that counts from
 // different processes and shards add up.
 #include <map>

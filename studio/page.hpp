@@ -1,6 +1,6 @@
 #pragma once
 // The studio's page: studio/page/index.html with its style and scripts (the shared player of
-// sim/replay_player.js first) put in place, all embedded at build time: no file is read and
+// view/replay_player.js first) put in place, all embedded at build time: no file is read and
 // nothing is fetched from elsewhere.
 #include <string>
 

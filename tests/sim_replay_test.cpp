@@ -1,4 +1,4 @@
-// The browser replay (sim/replay_html.*): the data the player reads is the run, frame for
+// The browser replay (view/replay_html.*): the data the player reads is the run, frame for
 // frame; bodies that events add or take away say so; nothing in the data can end the script.
 #include <doctest/doctest.h>
 #include <unistd.h>  // getpid: scratch names of this process (two runs may share /tmp)

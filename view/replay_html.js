@@ -1,4 +1,4 @@
-// The static replay's timeline (sim/replay_html.cpp): reads the JSON block #run, turns the
+// The static replay's timeline (view/replay_html.cpp): reads the JSON block #run, turns the
 // cycle under the playhead into a frame, and has the shared player (replay_player.js) draw it.
 const run = JSON.parse(document.getElementById('run').textContent);
 const arena = new SbsPlayer.Arena(document.getElementById('view'), run);

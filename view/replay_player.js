@@ -1,5 +1,5 @@
 // The sbs player: draws one moment of a run on a canvas. One file, embedded in the static
-// replay (sim/replay_html.cpp) and in the studio page (studio/page/), so both draw the same
+// replay (view/replay_html.cpp) and in the studio page (studio/page/), so both draw the same
 // way. Plain ES2015, no library. Coordinates: mm from the table's bottom-left corner, y up.
 //
 //   const arena = new SbsPlayer.Arena(canvas, {arena: {w, h}, lamp: {x, y}, robot_d});
