@@ -1,8 +1,8 @@
-// The reports of `sbs improve` (sim/improve.hpp): text for stdout, JSON for --json.
+// The reports of `sbs improve` (lab/improve.hpp): text for stdout, JSON for --json.
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "sim/improve.hpp"
+#include "lab/improve.hpp"
 
 namespace sbs::sim {
 namespace {
