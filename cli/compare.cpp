@@ -14,6 +14,7 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
+#include "physics_option.hpp"
 #include "lab/compare.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
@@ -28,6 +29,7 @@ struct compare_options {
   std::uint64_t seed = 1;
   unsigned jobs = 0;
   double time_s = 0;
+  std::vector<sim::physics_override> physics;
 };
 
 bool is_json_file(const std::string& path) {
@@ -87,6 +89,7 @@ int run_compare(const compare_options& o) {
   c.trials = o.trials;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  c.physics_overrides = o.physics;
   if (o.situation != "all") {
     c.situations = {o.situation};
     c.transitions = false;
@@ -141,6 +144,7 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   cmd->add_option("--json", o->json, "write the comparison as JSON");
   cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
+  add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
   cmd->callback([&result, o] { result = run_compare(*o); });

@@ -17,6 +17,7 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
+#include "physics_option.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "view/replay_html.hpp"
@@ -35,6 +36,7 @@ struct experiment_options {
   unsigned jobs = 0;
   double time_s = 0;
   bool no_coverage = false;
+  std::vector<sim::physics_override> physics;
 };
 
 /// Progress on stderr: "[#####.....] 45/132 trials  0:12 left".
@@ -64,6 +66,7 @@ int run_experiment_command(const experiment_options& o) {
   c.trials = o.trials;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  c.physics_overrides = o.physics;
   c.coverage = !o.no_coverage;
   if (o.situation != "all") {
     c.situations = {o.situation};
@@ -130,7 +133,7 @@ int run_experiment_command(const experiment_options& o) {
         }
       if (!first) continue;
       try {
-        auto scen = sim::load_scenario(sim::situation_scenario_path(c.scenario_dir, s));
+        auto scen = sim::load_task_scenario(c, s);
         sim::run_options ro;
         ro.keep_paths = true;
         ro.time_limit_s = c.time_limit_s;
@@ -168,6 +171,7 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
                    "K/N: run only every N-th run starting at K (0 <= K < N)");
   cmd->add_option("--json", o->json, "write the results as JSON (mergeable with sbs merge)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
+  add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--no-coverage", o->no_coverage,

@@ -18,6 +18,7 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
+#include "physics_option.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "lab/improve.hpp"
@@ -38,6 +39,7 @@ struct improve_options {
   int shard_index = 0, shard_count = 1;
   bool shard_given = false;
   double time_s = 0;
+  std::vector<sim::physics_override> physics;
 };
 
 std::optional<std::string> read_text(const std::string& path) {
@@ -174,6 +176,7 @@ int run_improve_command(const improve_options& o) {
   c.held_out_trials = o.held_out;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  c.physics_overrides = o.physics;
   c.block = o.block;
   c.candidates = o.candidates;
   const auto plan = sim::plan_search(c);
@@ -239,6 +242,7 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
   cmd->add_flag("--own-set", o->own_set, "edit only the sets the searched situations activate (add behaviors, change their actions; no numbers)");
   add_integer_option(cmd, "--held-out", o->held_out, 1, 100000, "trials per situation of the held-out comparison (default 100)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per trial, simulated s (default: the scenario's)");
+  add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
   add_integer_option(cmd, "--block", o->block, 1, 100000, "trials per situation a racing step runs (default: from the budget, 2-10)");

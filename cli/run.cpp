@@ -15,6 +15,7 @@
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
+#include "physics_option.hpp"
 #include "lang/compile.hpp"
 #include "lang/diagnostic_printer.hpp"
 #include "run_options.hpp"
@@ -48,6 +49,7 @@ int run_on_simulator(const run_options& o) {
   sim::scenario scen;
   try {
     scen = sim::load_scenario(scenario_path);
+    sim::apply_physics_overrides(scen, o.physics);
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_failure;
@@ -178,6 +180,7 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024,
                      "threads for the robots' sensors and controllers (default 0: all cores; the same run for any N)")
       ->needs(scen);
+  add_physics_option(cmd, o->physics)->needs(scen);
   add_positive_option(cmd, "--time-scale", o->time_scale,
                       "robot time runs this many times faster than the wall clock (emulated robots)", "X")
       ->needs(robot);

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "sim/scenario.hpp"
 
 namespace sbs::cli {
 
@@ -19,6 +22,7 @@ struct run_options {
   std::string replay;               ///< --html HTML: a replay a browser plays ("" = none)
   bool watch = false;               ///< --watch: reload FILE when it changes
   unsigned jobs = 0;                ///< --jobs N: sensor/controller threads; 0 = all cores
+  std::vector<sim::physics_override> physics;  ///< --physics KEY=VALUE, set in the scenario
   // serial robot
   std::string robot;                ///< --robot DEVICE, e.g. /dev/ttyUSB0 or a pty of `sbs emulate`
   int baud = 38400;                 ///< --baud B: 9600, 19200 or 38400

@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "files.hpp"
+#include "physics_option.hpp"
 #include "studio/server.hpp"
 #include "studio/session.hpp"
 
@@ -28,6 +29,7 @@ struct studio_args {
   std::optional<std::uint64_t> seed;
   int port = 8765;
   double speed = 1;
+  std::vector<sim::physics_override> physics;
 };
 
 int run(const studio_args& a) {
@@ -44,6 +46,7 @@ int run(const studio_args& a) {
   }
   so.seed = a.seed;
   so.speed = a.speed;
+  so.physics = a.physics;
   so.log = [](const std::string& line) { fmt::print(stderr, "sbs studio: {}\n", line); };
   std::unique_ptr<studio::session> session;
   try {
@@ -84,6 +87,7 @@ const command_registration studio_command{"studio", [](CLI::App& app, int& resul
   cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--scenario", a->scenario, "scenario TOML file or shipped name (default s3)");
   cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
+  add_physics_option(cmd, a->physics);
   cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)");
   cmd->add_option("--port", a->port, "port (default 8765; 0 = any free port)")->check(CLI::Range(0, 65535));
   cmd->add_option("--speed", a->speed, "simulated seconds per second (default 1; 0 = as fast as possible)")

@@ -36,7 +36,10 @@ comparison compare_batches(const experiment_data& a, const experiment_data& b) {
   if (ca.situations != cb.situations || ca.transitions != cb.transitions) throw differ("the situations");
   if (a.shards != b.shards || (!a.shards.empty() && ca.shard_count != cb.shard_count))
     throw differ("the shards");
+  if (const auto why = first_physics_difference(a.physics, b.physics); !why.empty())
+    throw differ(fmt::format("the physics ({})", why));
   comparison c;
+  c.physics = a.physics;
   c.a_file = ca.rules_file;
   c.b_file = cb.rules_file;
   c.seed = ca.seed;
@@ -177,6 +180,7 @@ std::string comparison_json(const comparison& c) {
             {"changes_recognized", {{"a", k.a_successes()}, {"b", k.b_successes()}, {"of", k.n()},
                                     {"both", k.both}, {"a_only", k.a_only}, {"b_only", k.b_only},
                                     {"neither", k.neither}}}};
+  if (!c.physics.empty()) j["physics"] = json::parse(c.physics);
   if (!c.shards.empty()) j["shard"] = {{"count", c.shard_count}, {"held", c.shards}};
   return j.dump(2) + "\n";
 }

@@ -40,6 +40,7 @@ struct comparison {
   std::vector<compared_situation> situations;
   std::vector<compared_change> changes;
   paired_counts change_counts;  ///< the changes as a paired table (recognized = success)
+  std::string physics;          ///< the physics in effect, a JSON object (experiment_data::physics)
 };
 
 /// Pairs A's and B's trials by (situation, index). Throws experiment_error when the batches

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "sim/rng.hpp"
 
 namespace sbs::sim {
@@ -287,6 +289,14 @@ std::map<std::string, std::vector<behavior_ref>> behaviors_by_situation(const co
   return out;
 }
 
+scenario load_task_scenario(const experiment_config& c, const std::string& situation, const std::string& from,
+                            const std::string& to) {
+  scenario s = load_scenario(from.empty() ? situation_scenario_path(c.scenario_dir, situation)
+                                          : transition_scenario_path(c.scenario_dir, from, to));
+  apply_physics_overrides(s, c.physics_overrides);
+  return s;
+}
+
 experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
                                const experiment_config& c, unsigned threads,
                                const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -300,10 +310,15 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
   std::map<std::string, scenario> scenarios;
   for (const auto& t : tasks) {
     if (scenarios.count(t.situation)) continue;
-    scenarios[t.situation] = load_scenario(
-        t.is_transition ? transition_scenario_path(c.scenario_dir, t.from, t.to)
-                        : situation_scenario_path(c.scenario_dir, t.situation));
+    scenarios[t.situation] = t.is_transition ? load_task_scenario(c, t.situation, t.from, t.to)
+                                             : load_task_scenario(c, t.situation);
+    const std::string physics = physics_json(scenarios[t.situation].physics);
+    if (d.physics.empty()) d.physics = physics;
+    if (physics != d.physics)
+      throw scenario_error(fmt::format("{}: its physics differ from the batch's other scenarios' ({})",
+                                         scenarios[t.situation].path, first_physics_difference(d.physics, physics)));
   }
+  if (d.physics.empty()) d.physics = physics_json(load_task_scenario(c, c.situations.empty() ? "S1" : c.situations.front()).physics);
 
   std::vector<trial_result> trials(tasks.size());
   std::vector<transition_result> changes(tasks.size());

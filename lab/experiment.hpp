@@ -76,6 +76,8 @@ struct experiment_config {
   int shard_index = 0, shard_count = 1;   ///< run tasks j with j % count == index
   /// Count robot-cycles per set and state in the static trials (evidence.md, runtime coverage).
   bool coverage = true;
+  /// --physics KEY=VALUE: set in every scenario of the batch, after its file (sim/scenario.hpp).
+  std::vector<physics_override> physics_overrides;
 };
 
 /// A batch's results (one shard's, or merged). Tasks are kept in task order.
@@ -89,7 +91,18 @@ struct experiment_data {
   std::vector<int> shards;
   /// Robot-cycles per set and state over the static trials (empty without config.coverage).
   run_coverage coverage;
+  /// The physics in effect, a JSON object (sim::physics_json of the batch's scenarios, which
+  /// must agree); "" for results written before it was recorded.
+  std::string physics;
 };
+
+/// The first [physics] key whose values differ between two physics JSON objects (text), as
+/// "key 'step_s': 0.01 vs 0.002"; "" when they agree. A missing record counts as a difference.
+std::string first_physics_difference(const std::string& a, const std::string& b);
+
+/// The batch's scenario for a task's situation or change, with the config's --physics set.
+scenario load_task_scenario(const experiment_config& c, const std::string& situation, const std::string& from = "",
+                            const std::string& to = "");
 
 /// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
 std::vector<std::pair<std::string, std::string>> all_transitions();

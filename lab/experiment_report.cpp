@@ -166,10 +166,23 @@ std::string format_table(const experiment_data& d) {
   return o;
 }
 
+std::string first_physics_difference(const std::string& a, const std::string& b) {
+  if (a == b) return "";
+  if (a.empty() || b.empty()) return "one has no physics record";
+  const json ja = json::parse(a), jb = json::parse(b);
+  for (const auto& [k, v] : ja.items())
+    if (!jb.contains(k) || jb[k] != v)
+      return fmt::format("key '{}': {} vs {}", k, v.dump(), jb.contains(k) ? jb[k].dump() : "missing");
+  for (const auto& [k, v] : jb.items())
+    if (!ja.contains(k)) return fmt::format("key '{}': missing vs {}", k, v.dump());
+  return "";
+}
+
 std::string to_json_text(const experiment_data& d) {
   json j;
   const auto& c = d.config;
   j["rules"] = c.rules_file;
+  if (!d.physics.empty()) j["physics"] = json::parse(d.physics);
   j["seed"] = c.seed;
   j["trials_per_situation"] = c.trials;
   j["time_limit_s"] = c.time_limit_s;
@@ -245,6 +258,10 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
   c.time_limit_s = get<double>(j, "time_limit_s", file);
   c.situations = get<std::vector<std::string>>(j, "situation_list", file);
   c.transitions = get<bool>(j, "with_transitions", file);
+  if (j.contains("physics")) {
+    if (!j["physics"].is_object()) throw experiment_error(file + ": 'physics' is not an object");
+    d.physics = j["physics"].dump();
+  }
   for (const auto& t : get<json>(j, "trial_results", file)) {
     trial_result r;
     r.situation = get<std::string>(t, "situation", file);
@@ -304,6 +321,7 @@ experiment_data merge(const std::vector<experiment_data>& parts,
   auto name = [&](std::size_t i) { return i < names.size() ? names[i] : fmt::format("part {}", i + 1); };
   experiment_data out;
   out.config = parts[0].config;
+  out.physics = parts[0].physics;
   out.coverage = parts[0].coverage;
   out.set_behaviors = parts[0].set_behaviors;
   std::set<int> held;
@@ -324,6 +342,9 @@ experiment_data merge(const std::vector<experiment_data>& parts,
     if (a.situations != b.situations || a.transitions != b.transitions) differs("the situation list");
     if (parts[i].set_behaviors != out.set_behaviors) differs("the rules' behaviors");
     if (a.coverage != b.coverage) differs("the coverage counting (--no-coverage)");
+    if (const auto why = first_physics_difference(parts[0].physics, parts[i].physics); !why.empty())
+      throw experiment_error(fmt::format("{}: its physics differ from {}'s ({}); parts of one batch must share "
+                                         "their physics", name(i), name(0), why));
     if (i > 0) out.coverage.add(parts[i].coverage);
     if (parts[i].shards.empty()) {
       complete_part = true;

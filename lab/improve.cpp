@@ -270,7 +270,9 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     if (base->rules->model.find_situation(rule_situation(base->rules->model, s)) < 0)
       throw improve_error(fmt::format("{} declares no situation {}", c.rules_file, s));
   // The one robot model: the scenario's (runtime/robot_model.hpp, built from its physics keys).
-  const robot_model robot = load_scenario(situation_scenario_path(c.scenario_dir, c.situations.front())).physics.robot;
+  scenario first = load_scenario(situation_scenario_path(c.scenario_dir, c.situations.front()));
+  apply_physics_overrides(first, c.physics_overrides);
+  const robot_model robot = first.physics.robot;
 
   res.search_seed = derive_seed(c.seed, "improve-search", 0);
   res.held_out_seed = derive_seed(c.seed, "improve-held-out", 0);
@@ -291,6 +293,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     b.base_seed = res.search_seed;
     b.time_limit_s = c.time_limit_s;
     b.scenario_dir = c.scenario_dir;
+    b.physics_overrides = c.physics_overrides;
     for (std::size_t k = 0; k < cands.size(); ++k)
       for (const auto& s : c.situations)
         for (int i = 0; i < plan.block; ++i) b.tasks.push_back({static_cast<int>(k), s, next_index[s] + i});
@@ -415,6 +418,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
   hc.transitions = c.situations.size() == 4;
   hc.time_limit_s = c.time_limit_s;
   hc.scenario_dir = c.scenario_dir;
+  hc.physics_overrides = c.physics_overrides;
   hc.coverage = false;
   hc.rules_file = c.rules_file;
   auto original = make_candidate(c, {});

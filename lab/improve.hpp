@@ -40,6 +40,7 @@ struct improve_config {
   int held_out_trials = 100;     ///< trials per situation of the held-out comparison
   double time_limit_s = 0;       ///< per trial, simulated s; 0 = the scenario's
   std::string scenario_dir;      ///< folder of s1.toml .. (sim/scenarios)
+  std::vector<physics_override> physics_overrides;  ///< --physics, set in every scenario
   /// Trials per situation per racing step (a block), and candidates per round (incumbent
   /// included); 0 = from the budget (improve_plan).
   int block = 0;

@@ -16,13 +16,16 @@ namespace {
 nlohmann::json batch_body(const improve_batch& b) {
   nlohmann::json tasks = nlohmann::json::array();
   for (const auto& t : b.tasks) tasks.push_back({t.candidate, t.situation, t.index});
+  nlohmann::json physics = nlohmann::json::array();
+  for (const auto& o : b.physics_overrides) physics.push_back({o.key, o.value});
   // The seed as a string: JSON readers in other tools lose 64-bit integers.
   return {{"rules_file", b.rules_file},
           {"candidates", b.texts},
           {"tasks", tasks},
           {"base_seed", std::to_string(b.base_seed)},
           {"time_limit_s", b.time_limit_s},
-          {"scenario_dir", b.scenario_dir}};
+          {"scenario_dir", b.scenario_dir},
+          {"physics", physics}};
 }
 
 }  // namespace
@@ -35,8 +38,10 @@ std::vector<std::optional<batch_outcome>> run_batch_shard(const improve_batch& b
   // Scenarios are loaded before any thread starts (a bad file fails the batch at once).
   std::map<std::string, scenario> scenarios;
   for (std::size_t j : mine)
-    if (!scenarios.count(b.tasks[j].situation))
-      scenarios[b.tasks[j].situation] = load_scenario(situation_scenario_path(b.scenario_dir, b.tasks[j].situation));
+    if (!scenarios.count(b.tasks[j].situation)) {
+      auto& s = scenarios[b.tasks[j].situation] = load_scenario(situation_scenario_path(b.scenario_dir, b.tasks[j].situation));
+      apply_physics_overrides(s, b.physics_overrides);
+    }
   std::vector<std::optional<batch_outcome>> out(b.tasks.size());
   parallel_for(mine.size(), jobs, [&](std::size_t i) {
     const auto& t = b.tasks[mine[i]];
@@ -87,6 +92,7 @@ improve_batch batch_from_json(const std::string& text, const std::string& file) 
     b.base_seed = std::stoull(j.at("base_seed").get<std::string>());
     b.time_limit_s = j.at("time_limit_s").get<double>();
     b.scenario_dir = j.at("scenario_dir").get<std::string>();
+    for (const auto& o : j.at("physics")) b.physics_overrides.push_back({o.at(0).get<std::string>(), o.at(1).get<std::string>()});
     if (j.at("fingerprint").get<std::string>() != std::to_string(batch_fingerprint(b)))
       throw fail("its fingerprint does not match its contents (an edited or truncated file)");
   } catch (const nlohmann::json::exception& e) {

@@ -14,6 +14,7 @@
 
 #include "lang/compile.hpp"
 #include "lang/run_coverage.hpp"
+#include "sim/scenario.hpp"
 
 namespace sbs::sim {
 
@@ -34,6 +35,7 @@ struct improve_batch {
   std::uint64_t base_seed = 0;        ///< trial seeds derive from it
   double time_limit_s = 0;            ///< per run, simulated s; 0 = the scenario's
   std::string scenario_dir;
+  std::vector<physics_override> physics_overrides;  ///< --physics, set in every scenario
 };
 
 /// What one run gave.

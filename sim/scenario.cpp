@@ -532,6 +532,9 @@ physics_override parse_physics_override(const std::string& text) {
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw scenario_error(fmt::format("--physics: expected KEY=VALUE, got '{}'", text));
   physics_override o{text.substr(0, eq), text.substr(eq + 1)};
+  if (o.key == "substeps" || o.key == "max_substep_travel_mm")
+    throw scenario_error(fmt::format("--physics {}: '{}' is no longer a key: the Box2D step is step_s, in seconds "
+                                     "(a whole fraction of the control cycle)", text, o.key));
   if (!physics_key_names().count(o.key))
     throw scenario_error(fmt::format("--physics {}: unknown key '{}' (the [physics] keys are in docs/simulator.md)",
                                      text, o.key));
@@ -554,7 +557,9 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
       throw scenario_error(fmt::format("{}: '{}' is not a number or a list of numbers", flag, o.value));
     reader(flag, s, false).physics(t);
   }
-  check_step(s.physics, overrides.empty() ? s.path : "--physics");
+  std::string flags;
+  for (const auto& o : overrides) flags += fmt::format("{}--physics {}={}", flags.empty() ? "" : " ", o.key, o.value);
+  check_step(s.physics, overrides.empty() ? s.path : flags);
 }
 
 std::string physics_json(const physics_params& p) {

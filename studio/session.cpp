@@ -119,6 +119,7 @@ session::session(session_options o) : o_(std::move(o)) {
   sim::scenario first;
   try {
     first = sim::load_scenario(o_.scenario);
+    sim::apply_physics_overrides(first, o_.physics);
   } catch (const std::exception& e) {
     throw session_error(e.what());
   }
@@ -334,6 +335,7 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   sim::scenario scen;
   try {
     scen = sim::load_scenario(path);
+    sim::apply_physics_overrides(scen, o_.physics);
   } catch (const std::exception& e) {
     if (o_.log) o_.log(e.what());
     return;

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/scenario.hpp"
 #include "studio/snapshot.hpp"
 
 namespace sbs::studio {
@@ -42,6 +43,7 @@ struct session_options {
   double speed = 1;                     ///< simulated s per wall s; 0 = as fast as possible
   double reload_poll_s = 0.2;           ///< wall s between looks at the rule file
   double publish_hz = 30;               ///< most snapshots a wall second while running
+  std::vector<sim::physics_override> physics;  ///< --physics KEY=VALUE, set in every scenario run
   /// Where the session says what it did (reloads, refused saves); may be empty.
   std::function<void(const std::string&)> log;
 };

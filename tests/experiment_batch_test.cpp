@@ -4,7 +4,10 @@
 
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "lang/compile.hpp"
+#include "lab/compare.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 
@@ -60,6 +63,56 @@ TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the who
   auto merged = merge(parts, {});
   CHECK(to_json_text(merged) == text);
   CHECK(format_table(merged) == format_table(one));
+}
+
+TEST_CASE("a batch records the physics in effect; --physics sets it; parts of other physics do not merge") {
+  auto rules = paper_rules();
+  auto c = quick();
+  c.situations = {"S1"};
+  c.time_limit_s = 2;
+  auto shipped = run_experiment(rules, c, 1);
+  auto j = nlohmann::json::parse(to_json_text(shipped));
+  REQUIRE(j.contains("physics"));
+  CHECK(j["physics"]["step_s"] == physics_params{}.step_s);
+  CHECK(j["physics"]["heavy_box_mass_g"] == physics_params{}.heavy_box_mass_g);
+  CHECK(j["physics"]["proximity_reading"].size() == physics_params{}.proximity_reading.size());
+
+  auto fine = c;
+  fine.physics_overrides = {{"step_s", "0.005"}, {"box_friction", "0.5"}};
+  auto f = run_experiment(rules, fine, 1);
+  auto jf = nlohmann::json::parse(to_json_text(f));
+  CHECK(jf["physics"]["step_s"] == 0.005);
+  CHECK(jf["physics"]["box_friction"] == 0.5);
+  // sbs compare pairs worlds of one physics only, and records it.
+  std::string cmp_why;
+  try {
+    compare_batches(shipped, f);
+  } catch (const experiment_error& e) {
+    cmp_why = e.what();
+  }
+  CHECK(cmp_why.find("the physics (key 'box_friction': 0.6 vs 0.5) differ") != std::string::npos);
+  CHECK(nlohmann::json::parse(comparison_json(compare_batches(shipped, shipped)))["physics"]["step_s"] == 0.01);
+  // The JSON round-trips the record.
+  CHECK(parse_json_text(to_json_text(f), "f").physics == parse_json_text(to_json_text(f), "g").physics);
+
+  // Two shards of one batch, one of them at another step: merge refuses, naming the key.
+  auto a = c, b = fine;
+  a.shard_index = 0, a.shard_count = 2;
+  b.shard_index = 1, b.shard_count = 2;
+  b.physics_overrides = {{"step_s", "0.005"}};
+  std::vector<experiment_data> parts{parse_json_text(to_json_text(run_experiment(rules, a, 1)), "a.json"),
+                                     parse_json_text(to_json_text(run_experiment(rules, b, 1)), "b.json")};
+  std::string why;
+  try {
+    merge(parts, {"a.json", "b.json"});
+  } catch (const experiment_error& e) {
+    why = e.what();
+  }
+  CHECK(why.find("b.json: its physics differ from a.json's (key 'step_s': 0.01 vs 0.005)") == 0);
+  // The same physics merges.
+  b.physics_overrides.clear();
+  parts[1] = parse_json_text(to_json_text(run_experiment(rules, b, 1)), "b.json");
+  CHECK_NOTHROW(merge(parts, {"a.json", "b.json"}));
 }
 
 namespace {
