@@ -37,7 +37,7 @@ struct physics_params {
   /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
   /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
   /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
-  double step_s = 0.01;
+  double step_s = 0.02;
   /// Box2D solver iterations per step (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;

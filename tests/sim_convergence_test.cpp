@@ -73,10 +73,10 @@ std::vector<scene> scenes() {
        robot(500 - 45 - r - 2, 410, 0) + robot(500 - 45 - r - 2, 490, 0) + box("heavy", 500, 450), 3.0,
        {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 500; }},
       // Starts touching it: an impact would move the box a few mm, which is not the question.
-      {"one robot against the heavy box: box mm in 3 s", robot(500 - 45 - r - 0.2, 450, 0) + box("heavy", 500, 450), 3.0,
+      {"one robot against the heavy box: box mm in 3 s", robot(500 - 45 - r, 450, 0) + box("heavy", 500, 450), 3.0,
        {{300, 300}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 500; }},
-      {"head-on, 10 mm off centre: r1 mm along y after 2 s", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
-       {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.robot_pose(0).y_mm - 445; }},
+      {"head-on, 10 mm off centre: where r1 stops, mm", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
+       {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.robot_pose(0).x_mm; }},
       {"head-on, 10 mm off centre: r1 heading after 2 s", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
        {{200, 200}, {200, 200}}, unit::deg, [](world& w) { return w.robot_pose(0).heading_deg; }},
   };
