@@ -37,7 +37,7 @@ std::string alone(double wheel_base_mm, double cycle_s = 0.1) {
   return "[physics]\nwheel_base_mm = " + std::to_string(wheel_base_mm) +
          "\nrobot_diameter_mm = " + std::to_string(std::max(55.0, wheel_base_mm + 10)) +
          "\ncontrol_cycle_s = " + std::to_string(cycle_s) +
-         "\nwheel_speed_noise_relative = 0\n"
+         "\nstep_s = 0.01\nwheel_speed_noise_relative = 0\n"
          "[[robots]]\nx_mm = 550\ny_mm = 450\nheading_deg = 0\n";
 }
 
@@ -183,7 +183,9 @@ count = 5
   const auto automatic = run(sim::box2d_pair_search::automatic);
   const auto c3 = sim::box2d_override_calls();
   CHECK(c1.grid_pair_search == c0.grid_pair_search);  // the tree only
-  CHECK(c1.find_new_contacts - c0.find_new_contacts > 1000);
+  // Box2D searches new pairs at least once every step: 60 cycles of whole steps.
+  const long steps = 60 * std::lround(scen.physics.robot.control_cycle_s / scen.physics.step_s);
+  CHECK(c1.find_new_contacts - c0.find_new_contacts >= steps);
   CHECK(c2.grid_pair_search - c1.grid_pair_search == c2.find_new_contacts - c1.find_new_contacts);  // the grid only
   // The automatic run took both ways (else its comparison below would repeat one of the others).
   const long automatic_grid = static_cast<long>(c3.grid_pair_search - c2.grid_pair_search);
