@@ -95,9 +95,9 @@ def robot_pixels_drawn(d):
       });""")
 
 
-def start_studio(args, rules, scenario, speed, env):
+def start_studio(args, rules, scenario, speed, env, cwd=None):
     p = subprocess.Popen([args.sbs, "studio", rules, "--scenario", scenario, "--port", "0", "--speed", str(speed)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=args.source, env=env)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd or args.source, env=env)
     url = p.stdout.readline().strip()
     if not url.startswith("http://127.0.0.1:"):
         p.kill()
@@ -112,9 +112,14 @@ def api(url, path):
 
 def test_studio(args, d, work, env):
     rules = os.path.join(work, "rules.sbs")
+    rules_arg, cwd = rules, None
+    if args.screenshot:  # the README's picture names the file as a user types it, not the scratch folder
+        os.makedirs(os.path.join(work, "rules"))
+        rules_arg, cwd = os.path.join("rules", "yamada-saito.sbs"), work
+        rules = os.path.join(work, rules_arg)
     shutil.copy(os.path.join(args.source, "rules", "yamada-saito.sbs"), rules)
     good = open(rules).read()
-    p, url = start_studio(args, rules, "s3", 1, env)
+    p, url = start_studio(args, rules_arg, "s3", 1, env, cwd)
     try:
         d.get(url)
         eventually("the page draws the first picture", lambda: js(d, "return window.sbsStudio && window.sbsStudio.frames > 0"))
@@ -186,7 +191,7 @@ def test_studio(args, d, work, env):
         with open(rules, "w") as f:
             f.write(good + "\nsbs SBS-9 {\n  B-99: if no-such-state then go-ahead\n}\n")
         diag = eventually("the diagnostic text", lambda: d.find_element(By.ID, "diagnostics").text)
-        if "rules.sbs:" not in diag or "error" not in diag or "no-such-state" not in diag:
+        if os.path.basename(rules) + ":" not in diag or "error" not in diag or "no-such-state" not in diag:
             fail("the diagnostics panel does not show the error with its place: " + diag)
         if api(url, "/api/state")["rules"]["version"] != version:
             fail("a broken save changed the rules version")
