@@ -7,7 +7,7 @@ foreach(src ${sbs_bench_sources})
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
 
-# bench_sim_bench runs Enki (Debian's libenki-dev, script/bootstrap) beside sbs for the speed
+# bench_sim_bench runs Enki (Debian's libenki-dev, script/bootstrap --test) beside sbs for the speed
 # ratio. Found by hand: enki's own CMake config also looks for Qt5 (its viewer), noisily.
 find_path(SBS_ENKI_INCLUDE_DIR enki/PhysicalEngine.h)
 find_library(SBS_ENKI_LIBRARY enki)

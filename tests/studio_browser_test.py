@@ -53,7 +53,7 @@ def browser(out):
         socket.getaddrinfo("localhost", None)
     except OSError as e:
         fail("'localhost' does not resolve (%s): chromedriver needs it; add '127.0.0.1 localhost' "
-             "to /etc/hosts (script/bootstrap does)" % e)
+             "to /etc/hosts (script/bootstrap --test does)" % e)
     o = webdriver.ChromeOptions()
     o.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
     for a in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
