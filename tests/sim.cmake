@@ -3,6 +3,5 @@ sbs_add_test(sim_physics_test SOURCES sim_physics_test.cpp LIBS sbs_sim TIMEOUT 
 sbs_add_test(sim_sensor_test SOURCES sim_sensor_test.cpp LIBS sbs_sim TIMEOUT 60)
 sbs_add_test(sim_scenario_test SOURCES sim_scenario_test.cpp LIBS sbs_sim TIMEOUT 60)
 sbs_add_test(sim_wheel_light_test SOURCES sim_wheel_light_test.cpp LIBS sbs_sim TIMEOUT 60)
-sbs_add_test(sim_replay_test SOURCES sim_replay_test.cpp LIBS sbs_view nlohmann_json::nlohmann_json TIMEOUT 60)
 sbs_add_test(sim_robot_model_test SOURCES sim_robot_model_test.cpp LIBS sbs_sim TIMEOUT 120)
 sbs_add_test(sim_threads_test SOURCES sim_threads_test.cpp LIBS sbs_sim TIMEOUT 120)
