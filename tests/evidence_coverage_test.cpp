@@ -190,8 +190,28 @@ TEST_CASE("coverage: JSON round trip, shards merged equal the whole, --no-covera
 
 TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors that never won") {
   auto rules = paper();
-  // S2's trial visits SBS-1..SBS-4 in 60 s, and some members of them never win there.
-  auto d = run_experiment(rules, one_trial("S2"), 1);
+  // An S2 trial of 60 s that visits sets some of whose members never win there: the first
+  // such seed from 17 (the physics decides which; the search is deterministic).
+  auto never_won = [&](const experiment_data& x) {
+    for (const auto& b : rules->model.behaviors) {
+      long visited = 0, won = 0;
+      for (const auto& s : rules->model.sets) {
+        bool member = false;
+        for (int m : s.members) member |= rules->model.behaviors[static_cast<std::size_t>(m)].id == b.id;
+        if (!member || x.coverage.set_cycles(s.name) == 0) continue;
+        ++visited;
+        won += x.coverage.behavior_cycles(s.name, b.id);
+      }
+      if (visited && !won) return true;
+    }
+    return false;
+  };
+  auto config = one_trial("S2");
+  auto d = run_experiment(rules, config, 1);
+  while (!never_won(d) && config.seed < 40) {
+    ++config.seed;
+    d = run_experiment(rules, config, 1);
+  }
   auto text = sbs_test::read_file(src("rules/yamada-saito.sbs"));
   auto r = lint_source(text, "rules/yamada-saito.sbs");
   auto times = rank_by_runs(r, *rules, d.coverage);

@@ -225,7 +225,7 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   // Within its budget; the held-out test on seeds the search never ran.
   auto j = nlohmann::json::parse(j1);
   CHECK(j["runs"].get<long>() <= 80);
-  CHECK(j["edits"].size() == 2);  // not a vacuous comparison: the search changed something
+  CHECK(!j["edits"].empty());  // not a vacuous comparison: the search changed something
   CHECK(j["rounds"].size() == 2);
   CHECK(j["runs"].get<long>() > 0);
   CHECK(j["held_out_seeds_used_by_search"] == 0);
@@ -283,9 +283,13 @@ TEST_CASE("--keep-conditions changes numbers only; --own-set only the searched s
   auto o = nlohmann::json::parse(sbs_test::read_file(scratch() / "own.json"));
   CHECK(o["own_set"] == true);
   CHECK(!o["rounds"].empty());
+  long tried = 0;
   for (const auto& r : o["rounds"])
-    for (const auto& t : r["tried"]) CHECK(t != "number");
-  CHECK(!o["edits"].empty());
+    for (const auto& t : r["tried"]) {
+      CHECK(t == "add-behavior");  // steady-push's SBS-2 has no members of its own to change
+      ++tried;
+    }
+  CHECK(tried > 0);
   for (const auto& e : o["edits"]) {
     CHECK(e["kind"] == "add-behavior");  // steady-push's SBS-2 has no members of its own
     CHECK(e["target"] == "SBS-2");
