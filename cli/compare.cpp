@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "lang/file_reader.hpp"
 #include "number_options.hpp"
 #include "sim/compare.hpp"
 #include "sim/experiment.hpp"
@@ -30,30 +31,32 @@ struct compare_options {
   double time_s = 0;
 };
 
-bool is_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char c = 0;
-  while (in.get(c))
-    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
-  return false;
+/// One side's file, read once and bounded (a results JSON can be larger than a rule file);
+/// nullopt with the `[file]` diagnostic printed when it cannot be read.
+std::optional<std::string> read_side(const std::string& file) {
+  std::string why;
+  auto text = read_whole_file(file, why, max_results_bytes);
+  if (!text)
+    report({{file, {}, severity::error, "file", fmt::format("cannot read `{}`: {}", file, why), file, {}}}, "");
+  return text;
 }
 
-/// The batch of one side: read from a results JSON, or run on the simulator.
-std::optional<sim::experiment_data> batch(const std::string& file, const sim::experiment_config& base,
-                                          unsigned jobs, int& exit) {
-  if (is_json_file(file)) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
+/// The batch of one side: `text` is a results JSON, or rules to run on the simulator.
+std::optional<sim::experiment_data> batch(const std::string& file, const std::string& text,
+                                          const sim::experiment_config& base, unsigned jobs, int& exit) {
+  auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') {
     try {
-      return sim::parse_json_text(s.str(), file);
+      return sim::parse_json_text(text, file);
     } catch (const sim::experiment_error& e) {
       fmt::print(stderr, "sbs compare: {}\n", e.what());
       exit = exit_failure;
       return std::nullopt;
     }
   }
-  auto compiled = compile_and_report(file);
+  auto out = compile_source(text, file);
+  report(out.diagnostics, text);
+  auto compiled = std::move(out.rules);
   if (!compiled) {
     exit = exit_failure;
     return std::nullopt;
@@ -102,9 +105,11 @@ int run_compare(const compare_options& o) {
     }
   }
   int exit = exit_ok;
-  auto a = batch(o.a, c, o.jobs, exit);
+  auto text_a = read_side(o.a), text_b = read_side(o.b);  // both judged before any run
+  if (!text_a || !text_b) return exit_usage;
+  auto a = batch(o.a, *text_a, c, o.jobs, exit);
   if (!a) return exit;
-  auto b = batch(o.b, c, o.jobs, exit);
+  auto b = batch(o.b, *text_b, c, o.jobs, exit);
   if (!b) return exit;
   try {
     auto cmp = sim::compare_batches(*a, *b);

@@ -40,6 +40,9 @@ int run_diff(const diff_args& a) {
     auto out = sbs::compile_file(*paths[i]);
     if (!out.rules || sbs::has_errors(out.diagnostics)) {
       fmt::print(stderr, "{}", sbs::format_diagnostics(out.diagnostics, out.source));
+      bool unreadable = false;  // over the size limit, or gone since the check
+      for (auto& d : out.diagnostics) unreadable |= d.code == "file";
+      if (unreadable) return sbs::cli::exit_usage;
       fmt::print(stderr, "sbs diff: '{}' has errors\n", *paths[i]);
       return sbs::cli::exit_failure;  // cli.md: the input has errors
     }

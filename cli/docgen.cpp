@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "lang/file_reader.hpp"
 
 namespace sbs::cli {
 namespace {
@@ -237,12 +238,11 @@ int run_docgen(const CLI::App& app, const docgen_options& o) {
       for (const auto* c : commands(app))
         write(fs::path(o.man_dir) / "man1" / ("sbs-" + c->get_name() + ".1"), man_command(*c, o.version));
       if (!o.language_md.empty()) {
-        std::ifstream in(o.language_md, std::ios::binary);
-        if (!in) throw std::runtime_error("cannot read '" + o.language_md + "'");
-        std::ostringstream s;
-        s << in.rdbuf();
+        std::string why;
+        auto text = read_whole_file(o.language_md, why, max_rules_bytes);
+        if (!text) throw std::runtime_error("cannot read '" + o.language_md + "': " + why);
         fs::create_directories(fs::path(o.man_dir) / "man5");
-        write(fs::path(o.man_dir) / "man5/sbs.5", man_language(s.str(), o.version));
+        write(fs::path(o.man_dir) / "man5/sbs.5", man_language(*text, o.version));
       }
     }
     if (!o.bash.empty()) write(o.bash, bash_completion(app));

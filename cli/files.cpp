@@ -28,6 +28,9 @@ bool check_input_file(const std::string& path) {
     reason = std::strerror(errno);
   } else if (S_ISDIR(st.st_mode)) {
     reason = "is a directory";
+  } else if (!S_ISREG(st.st_mode)) {
+    // Not opened: a FIFO's open waits for a writer, and closing it would end that writer.
+    if (::access(path.c_str(), R_OK) != 0) reason = std::strerror(errno);
   } else {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) reason = std::strerror(errno);

@@ -17,6 +17,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "lang/file_reader.hpp"
 #include "number_options.hpp"
 #include "sim/experiment.hpp"
 #include "sim/experiment_report.hpp"
@@ -40,12 +41,10 @@ struct improve_options {
   double time_s = 0;
 };
 
+/// A batch or outcome file, read bounded (lang/file_reader.hpp).
 std::optional<std::string> read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string why;
+  return read_whole_file(path, why, max_results_bytes);
 }
 
 /// Where shard K of batch BATCH writes its outcomes: BATCH without ".json", then ".K.json".

@@ -35,7 +35,7 @@ bool load_runs(const std::vector<std::string>& files, const sbs::compiled_rules&
                sbs::run_coverage& out) {
   for (const auto& f : files) {
     std::string why;
-    auto read = sbs::read_whole_file(f, why);
+    auto read = sbs::read_whole_file(f, why, sbs::max_results_bytes);
     if (!read) {
       fmt::print(stderr, "sbs lint: error: --runs: cannot read '{}': {}\n", f, why);
       return false;

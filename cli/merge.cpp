@@ -50,7 +50,7 @@ int run_merge(const merge_options& o) {
   try {
     for (const auto& p : o.parts) {
       std::string why;
-      auto text = read_whole_file(p, why);
+      auto text = read_whole_file(p, why, max_results_bytes);
       if (!text) {
         fmt::print(stderr, "sbs merge: cannot read '{}': {}\n", p, why);
         return exit_usage;

@@ -48,6 +48,9 @@ int run_on_simulator(const run_options& o) {
   sim::scenario scen;
   try {
     scen = sim::load_scenario(scenario_path);
+  } catch (const sim::scenario_unreadable& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return exit_usage;
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_failure;

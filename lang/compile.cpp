@@ -33,7 +33,8 @@ compile_output compile_source(std::string_view text, const std::string& file_nam
 }
 
 std::optional<std::string> read_source_file(const std::string& path, std::string& error) {
-  return read_whole_file(path, error, parse_limits{}.max_bytes);
+  static_assert(parse_limits{}.max_bytes == max_rules_bytes);
+  return read_whole_file(path, error, max_rules_bytes);
 }
 
 compile_output compile_file(const std::string& path, std::string& text) {

@@ -1,42 +1,84 @@
 #include "file_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <algorithm>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/core.h>
 
 namespace sbs {
+namespace {
+
+std::string too_large(std::size_t max_bytes) {
+  return fmt::format("file too large: more than the limit of {} bytes", max_bytes);
+}
+
+struct fd_closer {
+  int fd;
+  ~fd_closer() { ::close(fd); }
+};
+
+}  // namespace
 
 std::optional<std::string> read_whole_file(const std::string& path, std::string& error,
-                                           std::size_t max_bytes) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+                                           const read_options& options) {
+  if (options.regular_only) {  // judged before opening: opening a device can do things
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      error = S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
+      return std::nullopt;
+    }
+  }
+  // O_NONBLOCK: a FIFO put there since the stat must not block the open itself.
+  int flags = O_RDONLY | O_CLOEXEC | (options.regular_only ? O_NONBLOCK : 0);
+  int fd;
+  do fd = ::open(path.c_str(), flags);
+  while (fd < 0 && errno == EINTR);
+  if (fd < 0) {
+    error = errno == EISDIR ? "is a directory" : std::strerror(errno);
+    return std::nullopt;
+  }
+  fd_closer closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    error = std::strerror(errno);
+    return std::nullopt;
+  }
+  if (S_ISDIR(st.st_mode)) {
     error = "is a directory";
     return std::nullopt;
   }
-  auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > max_bytes) {
-    error = fmt::format("file too large: {} bytes (the limit is {} bytes)", size, max_bytes);
+  if (!S_ISREG(st.st_mode) && options.regular_only) {
+    error = "not a regular file";
     return std::nullopt;
   }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = errno ? std::strerror(errno) : "cannot open";
+  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > options.max_bytes) {
+    error = fmt::format("file too large: {} bytes (the limit is {} bytes)", st.st_size, options.max_bytes);
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    error = errno ? std::strerror(errno) : "read error";
-    return std::nullopt;
+  std::string text;
+  // A pipe's size is unknown: room for the limit + 1 up front, so the text is never copied
+  // while it grows (untouched pages cost no memory).
+  text.reserve(S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : options.max_bytes + 1);
+  char chunk[1 << 16];
+  // One byte past the limit is enough to know the input is too large.
+  while (text.size() <= options.max_bytes) {
+    std::size_t want = std::min(sizeof chunk, options.max_bytes + 1 - text.size());
+    ssize_t n = ::read(fd, chunk, want);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      error = errno == EISDIR ? "is a directory" : std::strerror(errno);
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    text.append(chunk, static_cast<std::size_t>(n));
   }
-  std::string text = std::move(ss).str();
-  if (text.size() > max_bytes) {  // grew while being read, or a pipe
-    error = fmt::format("file too large: more than {} bytes", max_bytes);
+  if (text.size() > options.max_bytes) {  // grew while being read, a pipe, a device
+    error = too_large(options.max_bytes);
     return std::nullopt;
   }
   return text;

@@ -332,8 +332,8 @@ class reader {
 
 std::string read_text(const std::string& path) {
   std::string why;
-  auto text = read_whole_file(path, why);
-  if (!text) throw scenario_error(fmt::format("{}: cannot open the scenario file: {}", path, why));
+  auto text = read_whole_file(path, why, max_scenario_bytes);
+  if (!text) throw scenario_unreadable(fmt::format("{}: cannot open the scenario file: {}", path, why));
   return std::move(*text);
 }
 

@@ -19,6 +19,12 @@ class scenario_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+/// The scenario file itself cannot be read (missing, a directory, over the size limit): wrong
+/// usage rather than an error in the file.
+class scenario_unreadable : public scenario_error {
+ public:
+  using scenario_error::scenario_error;
+};
 
 /// Which kind of box: a light one moves under one robot, a heavy one needs two.
 enum class box_kind { light, heavy };

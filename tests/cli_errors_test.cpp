@@ -4,6 +4,8 @@
 // or the file. Then lint, fmt, diff, experiment and merge as processes on good input.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,11 +64,30 @@ std::string expand(std::string s) {
   return s;
 }
 
+// FIFO in a row's arguments: a named pipe that `yes` feeds without end (a new one per row).
+const fs::path& endless_fifo() {
+  static const fs::path p = scratch() / "endless.fifo";
+  return p;
+}
+
 result sbs(const std::string& args) {
   auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  std::string cmd = std::string(SBS_BINARY_DIR) + "/sbs " + expand(args) + " </dev/null >" + out.string() +
-                    " 2>" + err.string();
+  std::string line = expand(args), writer;
+  if (auto at = line.find("FIFO"); at != std::string::npos) {
+    fs::remove(endless_fifo());
+    REQUIRE(::mkfifo(endless_fifo().c_str(), 0600) == 0);
+    for (; at != std::string::npos; at = line.find("FIFO")) line.replace(at, 4, endless_fifo().string());
+    // The open is inside timeout's bound too, and the writer holds none of the suite's output.
+    writer = "(timeout -s KILL 120 sh -c 'exec yes >" + endless_fifo().string() + "' </dev/null >/dev/null 2>&1 &); ";
+  }
+  // A hang is a failure (exit 137), never a suite that waits for ever.
+  std::string cmd = writer + "timeout -s KILL 120 " + std::string(SBS_BINARY_DIR) + "/sbs " + line +
+                    " </dev/null >" + out.string() + " 2>" + err.string();
   int status = std::system(cmd.c_str());
+  if (!writer.empty()) {  // a writer still waiting for a reader (sbs never opened it) is let go
+    int fd = ::open(endless_fifo().c_str(), O_RDONLY | O_NONBLOCK);
+    if (fd >= 0) ::close(fd);
+  }
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
@@ -159,6 +180,49 @@ TEST_CASE("lint --format sarif|json on a missing file still writes a valid log t
   auto jj = nlohmann::json::parse(js.out);
   REQUIRE(jj["diagnostics"].size() == 1);
   CHECK(jj["diagnostics"][0]["code"] == "file");
+}
+
+TEST_CASE("every reader stops at its limit, whatever the file: /dev/zero, a FIFO fed without end") {
+  check_rows({
+      {"check /dev/zero", 2, "cannot read `/dev/zero`: file too large: more than the limit of 8388608 bytes [file]"},
+      {"check FIFO", 2, "file too large: more than the limit of 8388608 bytes [file]"},
+      {"lint /dev/zero", 2, "file too large"},
+      {"lint FIFO", 2, "file too large"},
+      {"lint PAPER --runs /dev/zero", 2, "--runs: cannot read '/dev/zero': file too large"},
+      {"lint PAPER --runs FIFO", 2, "file too large"},
+      {"table /dev/zero", 2, "file too large"},
+      {"table FIFO", 2, "file too large"},
+      {"explain FIFO --set SBS-1 --state forward-object", 2, "file too large"},
+      {"fmt FIFO", 2, "file too large"},
+      {"diff PAPER FIFO", 2, "file too large"},
+      {"compare /dev/zero PAPER --trials 1", 2, "cannot read `/dev/zero`: file too large"},
+      {"compare PAPER FIFO --trials 1", 2, "file too large"},
+      {"merge /dev/zero", 2, "cannot read '/dev/zero': file too large"},
+      {"merge FIFO", 2, "file too large"},
+      {"run PAPER --scenario /dev/zero", 2, "file too large"},
+      {"run PAPER --scenario FIFO", 2, "file too large"},
+      {"run FIFO --scenario S1", 2, "file too large"},
+      {"experiment FIFO --trials 1", 2, "file too large"},
+      {"improve FIFO --budget 10", 2, "file too large"},
+      {"studio FIFO --port 0", 2, "not a regular file [file]"},
+      {"studio /dev/zero --port 0", 2, "not a regular file [file]"},
+  });
+}
+
+TEST_CASE("studio: --speed in its range, --seed parsed as sbs run parses it") {
+#define RANGE "--speed: must be 0 (as fast as it goes) or from 0.1 to 1000"
+  check_rows({
+      {"studio PAPER --port 0 --speed nan", 2, RANGE ", got 'nan'"},
+      {"studio PAPER --port 0 --speed 1e-300", 2, RANGE ", got '1e-300'"},
+      {"studio PAPER --port 0 --speed 1e-10", 2, RANGE ", got '1e-10'"},
+      {"studio PAPER --port 0 --speed -1", 2, RANGE ", got '-1'"},
+      {"studio PAPER --port 0 --speed 1001", 2, RANGE ", got '1001'"},
+      {"studio PAPER --port 0 --speed fast", 2, RANGE ", got 'fast'"},
+      {"studio PAPER --port 0 --seed -1", 2, "--seed: must be at least 0, got '-1'"},
+      {"studio PAPER --port 0 --seed 99999999999999999999999", 2, "--seed: must be at most 18446744073709551615"},
+      {"studio PAPER --port 0 --seed 1x", 2, "--seed: must be a whole number"},
+  });
+#undef RANGE
 }
 
 TEST_CASE("fmt and diff: missing inputs, bad flags") {
