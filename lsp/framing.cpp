@@ -115,23 +115,16 @@ frame_reader::result frame_reader::next(std::string& body) {
     resync();
     return result::broken;
   }
-  pos_ = body_start;
   if (length > max_body_) {
-    // Discard the announced bytes without keeping them.
-    std::size_t left = length;
-    while (left > 0) {
-      std::size_t have = std::min(left, buf_.size() - pos_);
-      pos_ += have;
-      left -= have;
-      if (left > 0) {
-        buf_.clear();
-        pos_ = 0;
-        if (!fill()) break;
-      }
-    }
-    body = "frame of " + std::to_string(length) + " bytes is over the limit";
-    return result::broken;
+    // Refused unread: waiting for (or discarding) the announced bytes would silence the
+    // server. Reading goes on after the header: a body that does come is not a header, so it
+    // is skipped up to the next `Content-Length:` as after a broken header.
+    body = "a frame of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(max_body_) +
+           " bytes";
+    pos_ = body_start;
+    return result::too_large;
   }
+  pos_ = body_start;
   if (buf_.capacity() < pos_ + length) buf_.reserve(pos_ + length + (1 << 16));
   while (buf_.size() - pos_ < length)
     if (!fill()) {

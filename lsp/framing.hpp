@@ -16,11 +16,13 @@ namespace sbs::lsp {
 /// Reads frames from a file descriptor.
 class frame_reader {
  public:
-  /// `max_body`: a frame announcing more bytes than this is skipped (its bytes discarded).
+  /// `max_body`: a frame announcing more bytes than this is refused at once, unread.
   frame_reader(int fd, std::size_t max_body) : fd_(fd), max_body_(max_body) {}
-  enum class result { frame, broken, eof };
+  enum class result { frame, broken, too_large, eof };
   /// The next frame's body in `body`; `broken` (with the reason in `body`) when a header was
-  /// malformed or a frame too large: it was skipped and the next call reads on.
+  /// malformed: it was skipped and the next call reads on; `too_large` (the reason in `body`)
+  /// when a header announced more than `max_body`: its bytes are not awaited, the input is
+  /// read on from the next `Content-Length:`, as after a broken header.
   result next(std::string& body);
 
  private:

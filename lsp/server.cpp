@@ -82,6 +82,11 @@ class server {
         log("skipped a frame: " + body);
         continue;
       }
+      if (r == frame_reader::result::too_large) {  // said to the client too: its request is lost
+        log("refused a frame: " + body);
+        fail(nullptr, invalid_request, body);
+        continue;
+      }
       handle_frame(body);
     }
     {

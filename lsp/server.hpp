@@ -8,7 +8,7 @@ namespace sbs::lsp {
 
 /// Knobs of the server; the defaults are what `sbs lsp` uses.
 struct server_options {
-  std::size_t max_frame_bytes = 512u << 20;  ///< a frame over this is skipped (a 50 MB file fits)
+  std::size_t max_frame_bytes = 512u << 20;  ///< a frame over this is refused unread (a 50 MB file fits)
   std::size_t output_queue = 64;             ///< messages waiting for a slow client, at most
   double exit_drain_s = 5;                   ///< at exit, how long to wait for output to leave
 };

@@ -343,6 +343,21 @@ TEST_CASE("bad input gets the protocol's answer and the server goes on") {
   CHECK(c.wait_exit() == 0);
 }
 
+TEST_CASE("a frame announcing 600 MB is refused at once with an error; the next request is answered") {
+  lsp_client c(sbs_path());
+  c.initialize();
+  // Only the header: a server that waited for (or discarded) the 600 MB would never answer.
+  c.write_raw("Content-Length: 600000000\r\n\r\n");
+  auto refused = c.response_to(nullptr);
+  CHECK(refused["error"]["code"] == -32600);
+  CHECK(refused["error"]["message"].get<std::string>().find("600000000") != std::string::npos);
+  // Resynchronised on the next Content-Length: a request right after it gets its answer.
+  int id = c.request("shutdown");
+  CHECK(c.response(id).contains("result"));
+  c.notify("exit");
+  CHECK(c.wait_exit() == 0);
+}
+
 TEST_CASE("exit without shutdown exits 1; the end of input ends the server") {
   {
     lsp_client c(sbs_path());
