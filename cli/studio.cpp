@@ -1,6 +1,7 @@
 // `sbs studio FILE [--scenario SCEN] [--seed N] [--host H] [--port P] [--speed X]`: the live
 // page (studio.md). Wiring only: the run and the server are studio/'s.
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -13,6 +14,8 @@
 
 #include "command.hpp"
 #include "files.hpp"
+#include "number_options.hpp"
+#include "studio/save_watcher.hpp"
 #include "studio/server.hpp"
 #include "studio/session.hpp"
 
@@ -23,6 +26,15 @@ namespace fs = std::filesystem;
 std::atomic<bool> g_stop{false};
 extern "C" void on_studio_signal(int) { g_stop.store(true); }
 
+/// --speed: a number the studio runs at (studio/session.hpp), else a usage error naming it.
+double parse_speed(const std::string& text) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty() || !studio::speed_allowed(v))
+    throw CLI::ValidationError("--speed", fmt::format("must be {}, got '{}'", studio::speed_range_text(), text));
+  return v;
+}
+
 struct studio_args {
   std::string file, scenario = "s3", host = "127.0.0.1";
   std::optional<std::uint64_t> seed;
@@ -31,6 +43,10 @@ struct studio_args {
 };
 
 int run(const studio_args& a) {
+  if (!studio::stat_signature(a.file).regular) {  // a FIFO cannot be watched, and would block
+    fmt::print(stderr, "{}: error: cannot read `{}`: not a regular file [file]\n", a.file, a.file);
+    return exit_usage;
+  }
   studio::session_options so;
   so.rules_file = a.file;
   so.scenarios = studio::list_scenarios(find_scenario_dir(""));
@@ -71,6 +87,12 @@ int run(const studio_args& a) {
   fmt::print(stderr, "sbs studio: {} on {}; Ctrl-C stops\n", a.file, session->latest()->data().scenario.empty()
                                                                         ? so.scenario : session->latest()->data().scenario);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // A signal always ends the process: should a thread not stop (it never should), exit anyway.
+  std::thread([] {
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+    fmt::print(stderr, "sbs studio: stopping took more than 10 s; exiting\n");
+    std::_Exit(exit_ok);
+  }).detach();
   http.stop();
   session->stop();
   std::signal(SIGINT, old_int);
@@ -83,11 +105,16 @@ const command_registration studio_command{"studio", [](CLI::App& app, int& resul
   auto a = std::make_shared<studio_args>();
   cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--scenario", a->scenario, "scenario TOML file or shipped name (default s3)");
-  cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
+  cmd->add_option_function<std::string>(
+         "--seed", [a](const std::string& s) { a->seed = parse_seed("--seed", s); },
+         "random seed, 0 to 2^64-1 (default: the scenario's)")
+      ->type_name("N");
   cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)");
   cmd->add_option("--port", a->port, "port (default 8765; 0 = any free port)")->check(CLI::Range(0, 65535));
-  cmd->add_option("--speed", a->speed, "simulated seconds per second (default 1; 0 = as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<std::string>(
+         "--speed", [a](const std::string& s) { a->speed = parse_speed(s); },
+         fmt::format("simulated seconds per second, {} (default 1)", studio::speed_range_text()))
+      ->type_name("X");
   cmd->callback([&result, a] { result = run(*a); });
 }};
 

@@ -1,6 +1,6 @@
 # sbs_studio: `sbs studio`'s server over sbs_sim: the run on its own thread, snapshots at cycle
 # boundaries, the HTTP interface (cpp-httplib) and the page (page/, embedded at build time).
-add_library(sbs_studio STATIC session.cpp snapshot.cpp server.cpp page.cpp)
+add_library(sbs_studio STATIC session.cpp save_watcher.cpp snapshot.cpp server.cpp guarded_http.cpp page.cpp)
 target_include_directories(sbs_studio PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sbs_studio PUBLIC sbs_sim sbs_lang httplib::httplib nlohmann_json::nlohmann_json
                                         Threads::Threads)

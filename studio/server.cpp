@@ -1,11 +1,13 @@
 #include "server.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <stdexcept>
 
 #include <fmt/core.h>
 #include <httplib.h>
 
+#include "studio/guarded_http.hpp"
 #include "studio/page.hpp"
 
 namespace sbs::studio {
@@ -28,6 +30,70 @@ std::string host_with_port(const std::string& host, int port) {
   return fmt::format("{}{}{}:{}", v6 ? "[" : "", host, v6 ? "]" : "", port);
 }
 
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// A Content-Type is a media type: type/subtype, case-insensitive, then parameters.
+bool is_json_media_type(const std::string& content_type) {
+  return lower(trim(content_type.substr(0, content_type.find(';')))) == "application/json";
+}
+
+// The routes, by method: anything else is 404 before a byte of its body is read.
+bool known_route(const std::string& method, const std::string& path) {
+  if (method == "GET" || method == "HEAD")
+    return path == "/" || path == "/api/state" || path == "/api/events" || path == "/api/explain" ||
+           path == "/api/scenarios";
+  return method == "POST" && path == "/api/control";
+}
+
+// Whether the body may be read, judged on the head alone: 0 when it may, else the status
+// (with `why`). A POST's body is sized by Content-Length or sent chunked (then counted while
+// it is read); nothing else carries a body.
+int body_framing(const httplib::Request& req, std::size_t max_bytes, std::string& why) {
+  const auto lengths = req.get_header_value_count("Content-Length");
+  const auto encodings = req.get_header_value_count("Transfer-Encoding");
+  if (lengths > 1 || encodings > 1 || (lengths && encodings)) {
+    why = "one Content-Length or one Transfer-Encoding, not both or twice";
+    return 400;
+  }
+  if (encodings && lower(trim(req.get_header_value("Transfer-Encoding"))) != "chunked") {
+    why = "the only transfer encoding understood is chunked";
+    return 501;
+  }
+  std::uint64_t length = 0;
+  if (lengths) {
+    auto text = trim(req.get_header_value("Content-Length"));
+    if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos) {
+      why = "Content-Length must be a number";
+      return 400;
+    }
+    length = std::stoull(text);
+  }
+  if (req.method != "POST") {
+    if (encodings || length > 0) {
+      why = req.method + " requests carry no body";
+      return 400;
+    }
+    return 0;
+  }
+  if (!lengths && !encodings) {
+    why = "give Content-Length (or send the body chunked)";
+    return 411;
+  }
+  if (length > max_bytes) {
+    why = fmt::format("the body is larger than {} KiB", max_bytes / 1024);
+    return 413;
+  }
+  return 0;
+}
+
 // The page runs inline scripts and styles and talks to its own origin only.
 constexpr const char* page_policy =
     "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; connect-src 'self'; "
@@ -35,7 +101,10 @@ constexpr const char* page_policy =
 
 }  // namespace
 
-server::server(session& s, server_options o) : session_(s), o_(std::move(o)), http_(std::make_unique<httplib::Server>()) {}
+server::server(session& s, server_options o)
+    : session_(s),
+      o_(std::move(o)),
+      http_(std::make_unique<guarded_http_server>(connection_limits{o_.request_s, 5, o_.per_client})) {}
 
 server::~server() { stop(); }
 
@@ -54,11 +123,15 @@ void server::routes() {
   const int threads = o_.threads;
   h.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
   h.set_payload_max_length(o_.max_body_bytes);
-  h.set_keep_alive_timeout(2);
-  h.set_read_timeout(5, 0);
-  h.set_write_timeout(5, 0);  // a client that stops reading is dropped; the run never waits for it
+  // Reads and writes are guarded_http_server's: the request's deadline, a 5 s write timeout
+  // (a client that stops reading is dropped; the run never waits for it).
 
+  // Everything that can be judged on the head is judged here, before any body is read.
   h.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (req.get_header_value_count("Host") > 1) {
+      send_error(res, 400, "more than one Host header");
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (!host_allowed(req.get_header_value("Host"))) {
       send_error(res, 403, "this server answers to its own address only (Host: " + host_with_port(o_.host, port_) + ")");
       return httplib::Server::HandlerResponse::Handled;
@@ -67,13 +140,26 @@ void server::routes() {
       send_error(res, 403, "requests from another site are refused");
       return httplib::Server::HandlerResponse::Handled;
     }
+    if (!known_route(req.method, req.path)) {
+      res.status = 404;  // the error handler says which paths exist
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    std::string why;
+    if (int status = body_framing(req, o_.max_body_bytes, why)) {
+      send_error(res, status, why);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.method == "POST" && !is_json_media_type(req.get_header_value("Content-Type"))) {
+      send_error(res, 415, "send the command as application/json");
+      return httplib::Server::HandlerResponse::Handled;
+    }
     return httplib::Server::HandlerResponse::Unhandled;
   });
-  h.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+  h.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    const char* what = res.status == 404 ? "no such path: the studio serves /, /api/state, /api/events, "
+    const std::string what = res.status == 404 ? "no such path: the studio serves /, /api/state, /api/events, "
                                            "/api/explain, /api/control and /api/scenarios"
-                       : res.status == 413 ? "the body is larger than 64 KiB"
+                       : res.status == 413 ? fmt::format("the body is larger than {} KiB", o_.max_body_bytes / 1024)
                                            : "bad request";
     send_error(res, res.status, what);
     return httplib::Server::HandlerResponse::Handled;
@@ -104,15 +190,31 @@ void server::routes() {
     if (j.is_null()) return send_error(res, 409, fmt::format("robot '{}' has not decided anything yet", name));
     send_json(res, j.dump());
   });
-  h.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) {
-    auto type = req.get_header_value("Content-Type");
-    if (type.rfind("application/json", 0) != 0) return send_error(res, 415, "send the command as application/json");
-    json body = json::parse(req.body, nullptr, false);
+  auto control = [this](const std::string& text, httplib::Response& res) {
+    json body = json::parse(text, nullptr, false);
     if (body.is_discarded()) return send_error(res, 400, "the body is not JSON");
     auto r = session_.control(body);
     if (r.status != 200) return send_error(res, r.status, r.error);
     send_json(res, r.state->json());
+  };
+  // The body is read here, counted as it comes: a chunked body stops at the limit too.
+  h.Post("/api/control", [this, control](const httplib::Request&, httplib::Response& res,
+                                         const httplib::ContentReader& read) {
+    std::string body;
+    bool too_large = false;
+    bool whole = read([&](const char* data, size_t n) {
+      if (body.size() + n > o_.max_body_bytes) {
+        too_large = true;  // stop reading: the rest is never taken in
+        return false;
+      }
+      body.append(data, n);
+      return true;
+    });
+    if (too_large) return send_error(res, 413, fmt::format("the body is larger than {} KiB", o_.max_body_bytes / 1024));
+    if (!whole) return send_error(res, 400, "the body did not arrive whole");
+    control(body, res);
   });
+  h.Post("/api/control", [control](const httplib::Request& req, httplib::Response& res) { control(req.body, res); });
   h.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
     if (streams_.fetch_add(1) >= o_.max_streams) {
       --streams_;

@@ -1,9 +1,11 @@
 #pragma once
 // The studio's HTTP interface (studio.md) over a session, with cpp-httplib: the page, the
 // state, Server-Sent Events, explain, controls, scenarios. A local server that a web page
-// elsewhere must not drive: it binds loopback unless told otherwise, refuses a Host that is
-// not its own address (DNS rebinding) and an Origin of another site (403), bodies over
-// max_body_bytes (413) and every path not in its fixed list (404); it reads no file.
+// elsewhere must not drive: it binds loopback unless told otherwise (alone: a taken port is an
+// error), refuses a Host that is not its own address or is given twice (DNS rebinding) and an
+// Origin of another site (403), bodies over max_body_bytes however they are sent (413) and
+// every path not in its fixed list (404), both before reading any body; slow clients are cut
+// off (guarded_http.hpp); it reads no file.
 #include <atomic>
 #include <cstddef>
 #include <memory>
@@ -21,9 +23,11 @@ namespace sbs::studio {
 struct server_options {
   std::string host = "127.0.0.1";      ///< address to listen on
   int port = 8765;                     ///< 0 = any free port
-  std::size_t max_body_bytes = 64 * 1024;
+  std::size_t max_body_bytes = 64 * 1024;  ///< whatever the transfer encoding
   int max_streams = 16;                ///< /api/events clients at once; more get 503
-  int threads = 24;                    ///< request threads (each stream holds one)
+  int threads = 32;                    ///< request threads (each stream holds one)
+  double request_s = 5;                ///< a request must arrive whole within this
+  int per_client = 20;                 ///< connections at once from one address; more get 503
   double events_hz = 30;               ///< most `state` events a second per client
 };
 

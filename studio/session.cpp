@@ -9,17 +9,12 @@
 #include "lang/diagnostic_printer.hpp"
 #include "lang/lint.hpp"
 #include "lang/lint_report.hpp"
-#include "runtime/rule_watcher.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
+#include "studio/save_watcher.hpp"
 
 namespace sbs::studio {
-
-struct rule_watch {
-  explicit rule_watch(const std::string& path) : watcher(path) {}
-  rule_watcher watcher;
-};
 
 namespace {
 
@@ -82,7 +77,20 @@ void fill_world(snapshot_data& d, sim::world& w, std::vector<robot_view>& views)
   }
 }
 
+// The save's text compiled, or the `[file]` diagnostic when it could not be read.
+compile_output compile_save(const std::string& file, const rules_save& save) {
+  if (save.text) return compile_source(*save.text, file);
+  compile_output out;
+  out.diagnostics.push_back({file, {}, severity::error, "file",
+                             fmt::format("cannot read `{}`: {}", file, save.error), file, {}});
+  return out;
+}
+
 }  // namespace
+
+bool speed_allowed(double v) { return v == 0 || (v >= min_speed && v <= max_speed); }
+
+std::string speed_range_text() { return fmt::format("0 (as fast as it goes) or from {} to {}", min_speed, max_speed); }
 
 std::vector<scenario_entry> list_scenarios(const std::string& dir) {
   std::vector<scenario_entry> out;
@@ -105,16 +113,18 @@ std::vector<scenario_entry> list_scenarios(const std::string& dir) {
 }
 
 session::session(session_options o) : o_(std::move(o)) {
-  std::string text, error;
-  if (auto t = read_source_file(o_.rules_file, error)) text = *t;
-  auto out = compile_file(o_.rules_file);
+  if (!speed_allowed(o_.speed))
+    throw session_error(fmt::format("speed must be {}, got {}\n", speed_range_text(), o_.speed));
+  watch_ = std::make_unique<save_watcher>(o_.rules_file, o_.reload_quiet_s);
+  auto save = save_watcher::read_now(o_.rules_file);
+  const std::string text = save.text.value_or("");
+  auto out = compile_save(o_.rules_file, save);
   if (!out.rules) throw session_error(format_diagnostics(out.diagnostics, text));
   auto status = make_status(o_.rules_file, out, text);
   status->version = 1;
   status->lint = lint_summary(out.rules->model);
   status_ = std::move(status);
   rules_ = std::make_shared<const compiled_rules>(std::move(*out.rules));
-  watch_ = std::make_unique<rule_watch>(o_.rules_file);
   speed_ = o_.speed;
   sim::scenario first;
   try {
@@ -153,6 +163,11 @@ void session::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
+std::shared_ptr<const compiled_rules> session::rules() const {
+  std::lock_guard lock(m_);
+  return rules_;
+}
+
 std::shared_ptr<const snapshot> session::latest() const {
   std::lock_guard lock(m_);
   return latest_;
@@ -181,15 +196,15 @@ bool session::poll_rules(bool force) {
   auto now = clock::now();
   if (!force && now - last_poll_ < std::chrono::duration<double>(o_.reload_poll_s)) return false;
   last_poll_ = now;
-  auto out = watch_->watcher.poll();
-  if (!out) return false;
-  std::string text, error;
-  if (auto t = read_source_file(o_.rules_file, error)) text = *t;
-  auto status = make_status(o_.rules_file, *out, text);
+  auto save = watch_->poll(now);
+  if (!save) return false;
+  const std::string text = save->text.value_or("");
+  auto out = compile_save(o_.rules_file, *save);  // the bytes read once: checked and run
+  auto status = make_status(o_.rules_file, out, text);
   std::shared_ptr<const compiled_rules> next;
-  if (out->rules) {
-    status->lint = lint_summary(out->rules->model);
-    next = std::make_shared<const compiled_rules>(std::move(*out->rules));
+  if (out.rules) {
+    status->lint = lint_summary(out.rules->model);
+    next = std::make_shared<const compiled_rules>(std::move(*out.rules));
   }
   snapshot_data again;
   {
@@ -242,9 +257,9 @@ control_result session::control(const nlohmann::json& body) {
       if (!paused_) paused_ = true;
       else ++steps_;
     } else if (cmd == "speed") {
-      if (!value.is_number() || !(value.get<double>() >= 0) || !std::isfinite(value.get<double>())) {
+      if (!value.is_number() || !speed_allowed(value.get<double>())) {
         r.status = 400;
-        r.error = "speed: \"value\" must be a number >= 0 (0 = as fast as possible)";
+        r.error = fmt::format("speed: \"value\" must be {}, got {}", speed_range_text(), value.dump());
         return r;
       }
       speed_ = value.get<double>();
@@ -332,6 +347,10 @@ void session::thread_main() {
 
 void session::run_once(const std::string& path, const std::string& name, std::uint64_t seed) {
   sim::scenario scen;
+  if (!stat_signature(path).regular) {  // a FIFO put in its place would block the run thread
+    if (o_.log) o_.log(fmt::format("{}: not a regular file; the run is not started", path));
+    return;
+  }
   try {
     scen = sim::load_scenario(path);
   } catch (const std::exception& e) {

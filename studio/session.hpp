@@ -41,10 +41,19 @@ struct session_options {
   std::optional<std::uint64_t> seed;    ///< default: the scenario's
   double speed = 1;                     ///< simulated s per wall s; 0 = as fast as possible
   double reload_poll_s = 0.2;           ///< wall s between looks at the rule file
+  double reload_quiet_s = 1.0;          ///< a save is taken once unchanged this long (wall s)
   double publish_hz = 30;               ///< most snapshots a wall second while running
   /// Where the session says what it did (reloads, refused saves); may be empty.
   std::function<void(const std::string&)> log;
 };
+
+/// The speeds a run goes at, in simulated seconds per wall second: 0 (as fast as it goes)
+/// or from min_speed to max_speed. Slower would freeze the run between two cycles.
+inline constexpr double min_speed = 0.1, max_speed = 1000;
+/// Whether `v` is one of them.
+bool speed_allowed(double v);
+/// The rule in words: "0 (as fast as it goes) or from 0.1 to 1000".
+std::string speed_range_text();
 
 /// What a control request did.
 struct control_result {
@@ -82,6 +91,9 @@ class session {
   control_result control(const nlohmann::json& body);
   const std::vector<scenario_entry>& scenarios() const { return o_.scenarios; }
 
+  /// The rules in use (or about to be): what the last save that compiled holds.
+  std::shared_ptr<const compiled_rules> rules() const;
+
   /// Cycles run so far in this session, all runs together (for tests and benchmarks).
   long total_cycles() const { return total_cycles_.load(); }
 
@@ -115,7 +127,7 @@ class session {
   std::uint64_t seq_ = 0;
   long run_ = 0;
   std::chrono::steady_clock::time_point last_poll_{};
-  std::unique_ptr<struct rule_watch> watch_;
+  std::unique_ptr<class save_watcher> watch_;
 };
 
 }  // namespace sbs::studio

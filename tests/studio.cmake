@@ -1,6 +1,8 @@
 # The studio's suites (studio/): every endpoint through an HTTP client, streams, hot reload;
 # and the page and the static replay in a real browser (headless Chromium via Selenium).
 sbs_add_test(studio_server_test SOURCES studio_server_test.cpp LIBS sbs_studio TIMEOUT 300)
+sbs_add_test(studio_guard_test SOURCES studio_guard_test.cpp LIBS sbs_studio TIMEOUT 300)
+sbs_add_test(studio_reload_test SOURCES studio_reload_test.cpp LIBS sbs_studio TIMEOUT 300)
 
 find_program(SBS_CHROMEDRIVER chromedriver)
 # Debian's python3, where python3-selenium is (not a pyenv or venv earlier on PATH).
@@ -14,3 +16,5 @@ if(SBS_CHROMEDRIVER AND SBS_SYSTEM_PYTHON3)
 else()
   message(WARNING "chromium-driver or python3 missing: studio_browser_test is not registered (script/bootstrap installs them)")
 endif()
+add_dependencies(studio_guard_test sbs)
+add_dependencies(studio_reload_test sbs)

@@ -26,110 +26,12 @@
 #include "lang/explain.hpp"
 #include "studio/server.hpp"
 #include "studio/session.hpp"
+#include "studio_fixture.hpp"
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-namespace {
-
-// Polls `done` every 20 ms for up to `seconds` (a bound for a loaded machine, not a timing).
-bool eventually(const std::function<bool()>& done, double seconds = 120) {
-  auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return done();
-}
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void write_all(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-}
-
-// A session and a server on a free port over a private copy of the paper's file.
-struct studio_fixture {
-  std::string dir, rules;
-  std::unique_ptr<sbs::studio::session> session;
-  std::unique_ptr<sbs::studio::server> server;
-  std::unique_ptr<httplib::Client> client;
-
-  explicit studio_fixture(const std::string& scenario = "s3", double speed = 1) {
-    dir = (fs::temp_directory_path() / fs::path("sbs-studio-test-" + std::to_string(::getpid()) + "-" +
-                                                std::to_string(counter()++))).string();
-    fs::create_directories(dir);
-    rules = dir + "/rules.sbs";
-    write_all(rules, read_all(SBS_SOURCE_DIR + "/rules/yamada-saito.sbs"));
-    sbs::studio::session_options o;
-    o.rules_file = rules;
-    o.scenarios = sbs::studio::list_scenarios(SBS_SOURCE_DIR + "/sim/scenarios");
-    for (auto& e : o.scenarios)
-      if (e.name == scenario) o.scenario = e.path;
-    REQUIRE(!o.scenario.empty());
-    o.speed = speed;
-    o.reload_poll_s = 0.02;
-    session = std::make_unique<sbs::studio::session>(o);
-    server = std::make_unique<sbs::studio::server>(*session, sbs::studio::server_options{"127.0.0.1", 0});
-    server->start();
-    session->start();
-    client = std::make_unique<httplib::Client>("127.0.0.1", server->port());
-    client->set_read_timeout(30, 0);
-  }
-  ~studio_fixture() {
-    server->stop();
-    session->stop();
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-  json state() {
-    auto r = client->Get("/api/state");
-    REQUIRE(r);
-    REQUIRE(r->status == 200);
-    return json::parse(r->body);
-  }
-  json control(const json& body, int expect = 200) {
-    auto r = client->Post("/api/control", body.dump(), "application/json");
-    REQUIRE(r);
-    CHECK(r->status == expect);
-    return json::parse(r->body);
-  }
-};
-
-// Reads Server-Sent Events from `path` until `want` `state` events arrived; their JSON.
-std::vector<json> read_events(int port, int want, std::atomic<int>* rules_events = nullptr) {
-  httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(60, 0);
-  std::vector<json> got;
-  std::string buf;
-  c.Get("/api/events", [&](const char* data, size_t n) {
-    buf.append(data, n);
-    for (size_t end; (end = buf.find("\n\n")) != std::string::npos; buf.erase(0, end + 2)) {
-      std::string ev = buf.substr(0, end), name, payload;
-      for (size_t a = 0; a < ev.size();) {
-        size_t b = ev.find('\n', a);
-        if (b == std::string::npos) b = ev.size();
-        std::string line = ev.substr(a, b - a);
-        if (line.rfind("event: ", 0) == 0) name = line.substr(7);
-        if (line.rfind("data: ", 0) == 0) payload += line.substr(6);
-        a = b + 1;
-      }
-      if (rules_events && name == "rules") ++*rules_events;
-      if (name == "state") got.push_back(json::parse(payload));
-    }
-    return static_cast<int>(got.size()) < want;
-  });
-  return got;
-}
-
-}  // namespace
+using namespace sbs::test;
 
 TEST_CASE("the page and the state: every key of studio.md") {
   studio_fixture f;
