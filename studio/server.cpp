@@ -118,6 +118,35 @@ bool server::origin_allowed(const std::string& origin) const {
   return origin == "http://" + host_with_port(o_.host, port_) || origin == fmt::format("http://localhost:{}", port_);
 }
 
+bool server::judge_head(const httplib::Request& req, httplib::Response& res) const {
+  if (req.get_header_value_count("Host") > 1) {
+    send_error(res, 400, "more than one Host header");
+    return true;
+  }
+  if (!host_allowed(req.get_header_value("Host"))) {
+    send_error(res, 403, "this server answers to its own address only (Host: " + host_with_port(o_.host, port_) + ")");
+    return true;
+  }
+  if (req.has_header("Origin") && !origin_allowed(req.get_header_value("Origin"))) {
+    send_error(res, 403, "requests from another site are refused");
+    return true;
+  }
+  if (!known_route(req.method, req.path)) {
+    res.status = 404;  // the error handler says which paths exist
+    return true;
+  }
+  std::string why;
+  if (int status = body_framing(req, o_.max_body_bytes, why)) {
+    send_error(res, status, why);
+    return true;
+  }
+  if (req.method == "POST" && !is_json_media_type(req.get_header_value("Content-Type"))) {
+    send_error(res, 415, "send the command as application/json");
+    return true;
+  }
+  return false;
+}
+
 void server::routes() {
   auto& h = *http_;
   const int threads = o_.threads;
@@ -128,32 +157,11 @@ void server::routes() {
 
   // Everything that can be judged on the head is judged here, before any body is read.
   h.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (req.get_header_value_count("Host") > 1) {
-      send_error(res, 400, "more than one Host header");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (!host_allowed(req.get_header_value("Host"))) {
-      send_error(res, 403, "this server answers to its own address only (Host: " + host_with_port(o_.host, port_) + ")");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.has_header("Origin") && !origin_allowed(req.get_header_value("Origin"))) {
-      send_error(res, 403, "requests from another site are refused");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (!known_route(req.method, req.path)) {
-      res.status = 404;  // the error handler says which paths exist
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    std::string why;
-    if (int status = body_framing(req, o_.max_body_bytes, why)) {
-      send_error(res, status, why);
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.method == "POST" && !is_json_media_type(req.get_header_value("Content-Type"))) {
-      send_error(res, 415, "send the command as application/json");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
+    return judge_head(req, res) ? httplib::Server::HandlerResponse::Handled : httplib::Server::HandlerResponse::Unhandled;
+  });
+  // `Expect: 100-continue`: a head that will be refused is refused instead of inviting the body.
+  h.set_expect_100_continue_handler([this](const httplib::Request& req, httplib::Response& res) {
+    return judge_head(req, res) ? res.status : 100;
   });
   h.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;

@@ -16,6 +16,8 @@
 
 namespace httplib {
 class Server;
+struct Request;
+struct Response;
 }
 
 namespace sbs::studio {
@@ -51,6 +53,9 @@ class server {
 
  private:
   void routes();
+  /// Everything judged on a request's head, before any body is read: true when it is refused
+  /// (the answer is in `res`).
+  bool judge_head(const httplib::Request& req, httplib::Response& res) const;
   bool host_allowed(const std::string& host_header) const;
   bool origin_allowed(const std::string& origin) const;
 

@@ -29,20 +29,23 @@ using clock_type = std::chrono::steady_clock;
 
 // A TCP connection to 127.0.0.1:port, from `source` (another loopback address stands for
 // another client).
+// `connected` false when it could not connect (asserted by the main thread's users only:
+// the slow clients' threads just try again).
 struct raw_connection {
   int fd = -1;
-  raw_connection(int port, const char* source = "127.0.0.1") {
+  bool connected = false;
+  raw_connection(int port, const char* source = "127.0.0.1", bool must = true) {
     fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    REQUIRE(fd >= 0);
     sockaddr_in from{};
     from.sin_family = AF_INET;
     ::inet_pton(AF_INET, source, &from.sin_addr);
-    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&from), sizeof from) == 0);
     sockaddr_in to{};
     to.sin_family = AF_INET;
     to.sin_port = htons(static_cast<uint16_t>(port));
     to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(::connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0);
+    connected = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&from), sizeof from) == 0 &&
+                ::connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0;
+    if (must) REQUIRE(connected);
   }
   ~raw_connection() { ::close(fd); }
   bool send_all(const std::string& s) {
@@ -91,6 +94,14 @@ TEST_CASE("a path that does not exist is answered 404 before any of its body is 
   raw_connection sized(f.server->port());
   REQUIRE(sized.send_all(head(f, "POST", "/api/state", "Content-Length: 100000000\r\n")));
   CHECK(status_of(sized.read_until_closed()) == 404);
+  // A client that asks first (curl does) is not invited to send the body.
+  raw_connection asks(f.server->port());
+  REQUIRE(asks.send_all(head(f, "POST", "/nowhere", "Content-Length: 100000000\r\nExpect: 100-continue\r\n")));
+  CHECK(status_of(asks.read_until_closed()) == 404);
+  raw_connection asks_big(f.server->port());
+  REQUIRE(asks_big.send_all(head(f, "POST", "/api/control",
+                                 "Content-Length: 100000000\r\nContent-Type: application/json\r\nExpect: 100-continue\r\n")));
+  CHECK(status_of(asks_big.read_until_closed()) == 413);
 }
 
 TEST_CASE("the 64 KiB body limit holds for chunked bodies and announced lengths alike") {
@@ -232,7 +243,11 @@ TEST_CASE("thirty slow clients on one address: a page on another is still served
       auto end = clock_type::now() + std::chrono::seconds(60);
       while (!done && clock_type::now() < end) {
         if (connections.load() >= 30) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        raw_connection c(f.server->port(), "127.0.0.2");
+        raw_connection c(f.server->port(), "127.0.0.2", false);
+        if (!c.connected) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          continue;
+        }
         ++connections;
         bool open = c.send_all("GET /api/state HTTP/1.1\r\nX-Slow: ");
         while (open && !done && clock_type::now() < end) {
