@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <fmt/core.h>
+
 namespace sbs {
 
 rule_watcher::rule_watcher(std::string path) : path_(std::move(path)) { stat_changed(); }
@@ -16,6 +18,7 @@ bool rule_watcher::stat_changed() {
   // can leave mtime and size as they were (same second on a coarse clock, same length); the
   // ctime: a same-size edit within one mtime tick, or a touch that set mtime back.
   std::uint64_t dev = static_cast<std::uint64_t>(st.st_dev), ino = static_cast<std::uint64_t>(st.st_ino);
+  regular_ = S_ISREG(st.st_mode);
   bool changed = mtime != mtime_ns_ || size != size_ || ctime != ctime_ns_ || ino != inode_ || dev != device_;
   mtime_ns_ = mtime;
   ctime_ns_ = ctime;
@@ -27,6 +30,12 @@ bool rule_watcher::stat_changed() {
 
 std::optional<compile_output> rule_watcher::poll() {
   if (!stat_changed()) return std::nullopt;
+  if (!regular_) {  // a FIFO's open would wait for a writer, and the run with it
+    compile_output out;
+    out.diagnostics.push_back({path_, {}, severity::error, "file",
+                               fmt::format("cannot read `{}`: not a regular file", path_), path_, {}});
+    return out;
+  }
   return compile_file(path_);
 }
 

@@ -19,6 +19,7 @@ class rule_watcher {
   /// Looks at the file (a stat, cheap enough for every cycle; callers may poll every ~0.2 s).
   /// When it changed since the last look, recompiles it and returns the result; else nothing.
   /// A file that vanished counts as unchanged until it comes back (editors replace files).
+  /// Anything but a regular file is refused unopened (a `[file]` diagnostic).
   std::optional<compile_output> poll();
 
   const std::string& path() const { return path_; }
@@ -30,6 +31,7 @@ class rule_watcher {
   std::int64_t ctime_ns_ = -1;
   std::int64_t size_ = -1;
   std::uint64_t inode_ = 0, device_ = 0;
+  bool regular_ = true;
 };
 
 }  // namespace sbs

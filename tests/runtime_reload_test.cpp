@@ -1,10 +1,16 @@
 // Hot reload with a real file: rule_watcher notices a rewrite, the controller swaps the tables
-// at a cycle boundary keeping the recognizer's state, and a bad rewrite keeps the old tables.
+// at a cycle boundary keeping the recognizer's state, and a bad rewrite keeps the old tables;
+// a FIFO in the file's place is refused unopened.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -175,5 +181,29 @@ TEST_CASE("a reload that drops a state and the running behavior, through the tra
   }
   // After the reload another rule (or the default) decides the same scene.
   CHECK(rows.back()[behavior] != "B-4");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a FIFO put in the rule file's place is refused unopened, never waited on") {
+  auto dir = std::filesystem::temp_directory_path() / ("sbs-reload-fifo-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string path = (dir / "rules.sbs").string();
+  write(path, paper_text());
+  rule_watcher watcher(path);
+  std::filesystem::remove(path);
+  REQUIRE(::mkfifo(path.c_str(), 0600) == 0);
+  auto polled = std::async(std::launch::async, [&] { return watcher.poll(); });
+  bool answered = polled.wait_for(std::chrono::seconds(30)) == std::future_status::ready;
+  if (!answered) {  // it is waiting in open(): a writer lets it go, the verdict stands
+    int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) ::close(fd);
+  }
+  auto out = polled.get();
+  CHECK(answered);
+  REQUIRE(out);
+  CHECK_FALSE(out->rules);
+  REQUIRE(out->diagnostics.size() == 1);
+  CHECK(out->diagnostics[0].code == "file");
+  CHECK(out->diagnostics[0].message.find("not a regular file") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
