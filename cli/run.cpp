@@ -50,6 +50,9 @@ int run_on_simulator(const run_options& o) {
   try {
     scen = sim::load_scenario(scenario_path);
     sim::apply_physics_overrides(scen, o.physics);
+  } catch (const sim::scenario_unreadable& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return exit_usage;
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}\n", e.what());
     return exit_failure;
