@@ -3,7 +3,9 @@
 // Why they take effect: Debian's libbox2d.so is a shared library built with default symbol
 // visibility, so its own calls to b2Timer's members (from b2World::Step, b2World::Solve,
 // b2Island::Solve), to b2DynamicTree::MoveProxy (from b2BroadPhase::MoveProxy) and to
-// b2ContactManager::FindNewContacts (from b2World::Step and b2World::Solve) go through its PLT, and the dynamic linker binds them to the first definition in lookup order: the
+// b2ContactManager::FindNewContacts (from b2World::Step and b2World::Solve) go through its PLT,
+// and its vtables' slots for b2FrictionJoint::SolveVelocityConstraints are bound by symbol,
+// and the dynamic linker binds them to the first definition in lookup order: the
 // executable's, when it defines them. This object is in every link that has a world (world.cpp
 // uses box2d_clock_mute, so the static archive pulls it in). Against a static libbox2d.a, a
 // library built with -fvisibility=hidden or -Bsymbolic, or another Box2D version, the library
@@ -16,6 +18,8 @@
 #include <box2d/b2_broad_phase.h>
 #include <box2d/b2_contact_manager.h>
 #include <box2d/b2_dynamic_tree.h>
+#include <box2d/b2_friction_joint.h>
+#include <box2d/b2_time_step.h>
 #include <box2d/b2_timer.h>
 #include <sys/time.h>
 
@@ -313,4 +317,51 @@ void b2ContactManager::FindNewContacts() {
   }
   ++sbs::sim::counts.grid_pair_search;
   grid_update_pairs(m_broadPhase, *this);
+}
+
+// ---- b2FrictionJoint::SolveVelocityConstraints ----
+// One sequential-impulse pass of a friction joint (Catto's method, as Box2D solves it): the
+// relative angular and linear velocities driven to zero, each accumulated impulse capped at
+// step x the joint's torque and force. A wheel (user data: a sbs::sim::wheel_grip) caps its
+// linear impulse per axis of body B's heading instead, traction along it and grip across it:
+// a Khepera's wheels push with their motors' force but hold sideways with the tyres' friction
+// (no sideways slip, AS-2), and Box2D 2.4.1 has no joint with two caps.
+void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
+  b2Vec2 vA = data.velocities[m_indexA].v, vB = data.velocities[m_indexB].v;
+  float wA = data.velocities[m_indexA].w, wB = data.velocities[m_indexB].w;
+  const float h = data.step.dt;
+  {
+    const float cdot = wB - wA;
+    const float before = m_angularImpulse, cap = h * m_maxTorque;
+    m_angularImpulse = b2Clamp(before - m_angularMass * cdot, -cap, cap);
+    const float impulse = m_angularImpulse - before;
+    wA -= m_invIA * impulse;
+    wB += m_invIB * impulse;
+  }
+  {
+    const b2Vec2 cdot = vB + b2Cross(wB, m_rB) - vA - b2Cross(wA, m_rA);
+    const b2Vec2 before = m_linearImpulse;
+    m_linearImpulse += -b2Mul(m_linearMass, cdot);
+    const float cap = h * m_maxForce;
+    if (const auto* grip = reinterpret_cast<const sbs::sim::wheel_grip*>(GetUserData().pointer)) {
+      ++sbs::sim::counts.wheel_solve;
+      const b2Rot q(data.positions[m_indexB].a);
+      const float side_cap = h * grip->lateral_max_force;
+      const float along = b2Clamp(b2Dot(m_linearImpulse, q.GetXAxis()), -cap, cap);
+      const float side = b2Clamp(b2Dot(m_linearImpulse, q.GetYAxis()), -side_cap, side_cap);
+      m_linearImpulse = along * q.GetXAxis() + side * q.GetYAxis();
+    } else if (m_linearImpulse.LengthSquared() > cap * cap) {
+      m_linearImpulse.Normalize();
+      m_linearImpulse *= cap;
+    }
+    const b2Vec2 impulse = m_linearImpulse - before;
+    vA -= m_invMassA * impulse;
+    wA -= m_invIA * b2Cross(m_rA, impulse);
+    vB += m_invMassB * impulse;
+    wB += m_invIB * b2Cross(m_rB, impulse);
+  }
+  data.velocities[m_indexA].v = vA;
+  data.velocities[m_indexA].w = wA;
+  data.velocities[m_indexB].v = vB;
+  data.velocities[m_indexB].w = wB;
 }

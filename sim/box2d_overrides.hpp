@@ -18,6 +18,13 @@ class box2d_clock_mute {
   box2d_clock_mute& operator=(const box2d_clock_mute&) = delete;
 };
 
+/// A friction joint whose user data points to one of these is a wheel: its linear impulse is
+/// capped along body B's heading at step x maxForce (the wheel's traction) and sideways at
+/// step x lateral_max_force (the tyre's grip), instead of Box2D's one cap on its length.
+struct wheel_grip {
+  float lateral_max_force = 0;  ///< Box2D force units (kg cm / s^2)
+};
+
 /// How FindNewContacts searches pairs: from the tree or the grid by the number of moved proxies
 /// (automatic), or always one way (for tests: both must give the same pairs in the same order).
 enum class box2d_pair_search { automatic, tree, grid };
@@ -40,6 +47,7 @@ struct box2d_override_counts {
   long muted_timer = 0;  ///< b2Timer::Reset / GetMilliseconds under a box2d_clock_mute
   long find_new_contacts = 0;  ///< b2ContactManager::FindNewContacts (the pair search after moves)
   long grid_pair_search = 0;   ///< of those, the ones that searched a grid instead of the tree
+  long wheel_solve = 0;        ///< b2FrictionJoint::SolveVelocityConstraints on a wheel (a wheel_grip)
 };
 /// The counts of this thread since it started (each call is one thread-local increment).
 box2d_override_counts box2d_override_calls();

@@ -48,6 +48,7 @@ inline constexpr physics_key physics_keys[] = {
     {"box_table_friction", &physics_params::box_table_friction, 0, 100},
     {"box_torque_radius_mm", &physics_params::box_torque_radius_mm, 0, 1e4},
     {"box_friction", &physics_params::box_friction, 0, 10},
+    {"wall_friction", &physics_params::wall_friction, 0, 10},
     {"goal_tolerance_mm", &physics_params::goal_tolerance_mm, 0, 1000},
     {"proximity_ray_half_angle_deg", &physics_params::proximity_ray_half_angle_deg, 0, 89},
     {"proximity_noise_sd", &physics_params::proximity_noise_sd, 0, 1023},

@@ -43,7 +43,7 @@ struct physics_params {
   /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
   /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
   /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
-  double step_s = 0.02;
+  double step_s = 0.01;
   /// Box2D solver iterations per step (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;
@@ -55,9 +55,11 @@ struct physics_params {
   /// Traction limit of ONE wheel, N: the most the motor and tyre push with when the wheel is
   /// held (the robot pushes at most twice this). 0.15: one robot pushes a light box (0.08 N of
   /// table friction) but stalls against the heavy one (0.35 N), two move it (khepera.md: a
-  /// Khepera stalls against what it cannot move; AS-2). The same cap holds sideways: below it
-  /// the wheels do not slip (a tyre's friction circle; simulation.md).
+  /// Khepera stalls against what it cannot move; AS-2).
   double wheel_force_max_n = 0.15;
+  /// Sideways friction coefficient of the tyres: the wheels hold sideways up to this times the
+  /// robot's weight (0.69 N at 1.0, rubber on a table), so no sideways slip below it (AS-2).
+  double wheel_lateral_friction = 1.0;
   /// Response time of the on-board speed PID, s: each wheel's speed follows its command as a
   /// first-order lag with this time constant (exact for any step), within the traction limit.
   /// 0.02: the PID samples every 10 ms (a speed unit is a pulse per 10 ms) and settles within a
@@ -111,6 +113,13 @@ struct physics_params {
   /// acrylic or on the walls' plastic boards (kinetic ~0.5, static ~0.8). With robot_friction
   /// see there for the pairs.
   double box_friction = 0.6;
+  /// Wall contact friction (the walls' low boards; Box2D mixes a pair as sqrt(a * b)). 0.09:
+  /// robot-wall 0.3, a Khepera's plastic rim on painted board. At 0.77 (the walls' friction was
+  /// box_friction's) a robot spinning on the spot with its front against a wall at a slant
+  /// wedges itself: the rim's friction pushes it along its heading into the wall, which its
+  /// wheels' grip will not let it leave sideways (docs/results.md: the paper's file in S1, 40%
+  /// against 77% at 0.09, 100 trials, seed 8800).
+  double wall_friction = 0.09;
   /// A box is at the goal when its nearest point is within this of the goal (right) wall.
   double goal_tolerance_mm = 1.0;
 

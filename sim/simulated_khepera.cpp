@@ -17,19 +17,21 @@ simulated_khepera::simulated_khepera(world::impl& w, std::size_t index, std::str
 simulated_khepera::~simulated_khepera() = default;  // the world destroys every body with itself
 
 // The drive (ARGoS's control body, in Box2D's terms): a kinematic body with no fixtures that
-// moves as the wheels command, and three joints that hold the robot to it. A friction joint at
-// each wheel's contact point drives that point toward the drive body's velocity there with at
-// most the wheel's traction (so a robot that pushes with both wheels cannot also turn with
-// full torque); its impulse is capped at step x force, so a stalled push and the free response
-// do not depend on the step. A wheel joint (the centre on the body's forward axis) is the
-// wheels' grip: no sideways slip, whatever pushes (AS-2). The solver meets the drive, the grip
-// and the contacts in one solve, every step.
+// moves as the wheels command, put on the robot at each step's start, and a friction joint at
+// each wheel's contact point that drives that point toward the drive body's velocity there.
+// Along the heading the joint pushes with at most the wheel's traction (so a robot that pushes
+// with both wheels cannot also turn with full torque); across it, it holds with the tyre's
+// grip (no sideways slip below it, AS-2; sim/box2d_overrides.cpp caps the two axes apart).
+// The impulses are capped at step x force, so a stalled push, a slide and the free response do
+// not depend on the step: the solver meets the drive and the contacts in one solve.
 void simulated_khepera::make_drive() {
   b2BodyDef bd;
   bd.type = b2_kinematicBody;
   bd.position = body_->GetPosition();
   bd.angle = body_->GetAngle();
   drive_body_ = w_.w.CreateBody(&bd);
+  grip_.lateral_max_force =
+      static_cast<float>(units::force(w_.p.wheel_lateral_friction * units::kg(w_.p.robot_mass_g) * w_.p.gravity_m_s2 / 2));
   for (float side : {1.0f, -1.0f}) {
     b2FrictionJointDef jd;
     jd.bodyA = drive_body_;
@@ -38,23 +40,9 @@ void simulated_khepera::make_drive() {
     jd.localAnchorB = jd.localAnchorA;
     jd.maxForce = static_cast<float>(units::force(w_.p.wheel_force_max_n));
     jd.maxTorque = 0;
+    jd.userData.pointer = reinterpret_cast<std::uintptr_t>(&grip_);
     w_.w.CreateJoint(&jd);
   }
-  // The grip holds the centre to a line that does not turn within a step (a body of its own,
-  // still, put on the robot each step): on the drive body, whose line turns with the commanded
-  // rate about its own centre, a robot stalled behind it would be swept sideways. Created
-  // last, so solved first (Box2D lists a body's joints newest first): the grip takes the
-  // sideways load, and the wheels' budget stays for traction.
-  grip_body_ = w_.w.CreateBody(&bd);
-  b2WheelJointDef gd;
-  gd.bodyA = grip_body_;
-  gd.bodyB = body_;
-  gd.localAnchorA.SetZero();
-  gd.localAnchorB.SetZero();
-  gd.localAxisA.Set(1, 0);  // free along the heading; no spring, no motor, no limit
-  gd.stiffness = 0;
-  gd.damping = 0;
-  w_.w.CreateJoint(&gd);
 }
 
 sensor_frame simulated_khepera::read_sensors() {
@@ -83,9 +71,8 @@ void simulated_khepera::drive(double dt) {
     mean[i] = c + (wheel_[i] - c) * k;
     wheel_[i] = c + (wheel_[i] - c) * a;
   }
-  // The drive and grip bodies start each step on the robot (the grip's axis is its heading).
+  // The drive body starts each step on the robot (the wheels' anchors on both coincide).
   drive_body_->SetTransform(body_->GetPosition(), body_->GetAngle());
-  grip_body_->SetTransform(body_->GetPosition(), body_->GetAngle());
   const b2Vec2 fwd = body_->GetWorldVector(b2Vec2(1, 0));
   const double v = units::len(0.5 * (mean[0] + mean[1]));
   const double omega = units::len(mean[1] - mean[0]) / (2 * w_.half_base_u);
@@ -126,10 +113,8 @@ void simulated_khepera::remove() {
   cmd_ = {0, 0};
   w_.w.DestroyBody(body_);  // also destroys the drive joint
   w_.w.DestroyBody(drive_body_);
-  w_.w.DestroyBody(grip_body_);
   body_ = nullptr;
   drive_body_ = nullptr;
-  grip_body_ = nullptr;
   cache_cycle_ = -1;
 }
 

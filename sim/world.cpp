@@ -75,7 +75,7 @@ void world::impl::build_table() {
     s.SetAsBox(hx, hy, b2Vec2(cx, cy), 0);
     b2FixtureDef fd;
     fd.shape = &s;
-    fd.friction = static_cast<float>(p.box_friction);
+    fd.friction = static_cast<float>(p.wall_friction);
     fd.userData.pointer = static_cast<std::uintptr_t>(tag::wall);
     walls->CreateFixture(&fd);
   };
