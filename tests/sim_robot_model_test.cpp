@@ -128,10 +128,12 @@ TEST_CASE("the world commands the model's speeds: saturated, then whole speed st
 }
 
 TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D is loud)") {
-  // sim/box2d_overrides.cpp replaces b2DynamicTree::MoveProxy, b2Timer and
-  // b2ContactManager::FindNewContacts; each counts the calls Box2D makes to it. A moving
-  // robot moves its broad-phase proxy, and every b2World::Step times itself and looks for
-  // new contacts: if the library called its own definitions, nothing counts.
+  // sim/box2d_overrides.cpp replaces b2DynamicTree::MoveProxy, b2Timer,
+  // b2ContactManager::FindNewContacts and b2FrictionJoint::SolveVelocityConstraints; each
+  // counts the calls Box2D makes to it. A moving robot moves its broad-phase proxy, every
+  // b2World::Step times itself and looks for new contacts, and solves the robot's wheel joints
+  // (two, each velocity iteration of each step): if the library called its own definitions,
+  // nothing counts, and a robot's wheels would hold sideways only with their traction.
   auto scen = sim::parse_scenario("[[robots]]\nx_mm = 550\ny_mm = 450\nheading_deg = 0\n", "o.toml");
   sim::world w(scen, 1);
   const auto before = sim::box2d_override_calls();
@@ -141,6 +143,8 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   CHECK(after.move_proxy > before.move_proxy);
   CHECK(after.muted_timer > before.muted_timer);
   CHECK(after.find_new_contacts > before.find_new_contacts);
+  const long steps = 10 * std::lround(scen.physics.robot.control_cycle_s / scen.physics.step_s);
+  CHECK(after.wheel_solve - before.wheel_solve == 2 * steps * scen.physics.velocity_iterations);
 }
 
 TEST_CASE("the pair search from a grid files Box2D's pairs in the tree's order (the same run)") {
