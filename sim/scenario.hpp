@@ -76,8 +76,8 @@ struct physics_params {
   double wheel_speed_noise_time_s = 2;
   double robot_restitution = 0.0;
   /// Body-to-body contact friction of the robot (vs box/wall/robot). Box2D mixes a pair as
-  /// sqrt(a * b): with box_friction 0.6, robot-box and robot-wall are 0.77 (hard plastic on
-  /// acrylic, static ~0.8), robot-robot 1.0 (the Khepera's rim with its sensor bumps). Why so
+  /// sqrt(a * b): with box_friction 0.6, robot-box is 0.77 (hard plastic on acrylic, static
+  /// ~0.8), robot-wall 0.3 (wall_friction), robot-robot 1.0 (the Khepera's rim with its sensor bumps). Why so
   /// high (S1, 9 seeds x 40 trials, docs/simulator.md): a round pusher on a flat face keeps
   /// the box only while the contact angle's tangent is below this; 0.3 lost most off-centre
   /// pushes (S1 19%), 0.77 keeps them (with the box values below, ~70%).
@@ -109,9 +109,8 @@ struct physics_params {
   /// passes within this of the centre slides the box without turning it. S1: 25 -> 40
   /// raised 19% to 33% (frictions 0.3), 41% to 43% (0.6).
   double box_torque_radius_mm = 40;
-  /// Box contact friction (box vs robot/wall/box; the walls use it too): 0.6, acrylic on
-  /// acrylic or on the walls' plastic boards (kinetic ~0.5, static ~0.8). With robot_friction
-  /// see there for the pairs.
+  /// Box contact friction (box vs robot/wall/box): 0.6, acrylic on acrylic (kinetic ~0.5,
+  /// static ~0.8). With robot_friction and wall_friction see there for the pairs.
   double box_friction = 0.6;
   /// Wall contact friction (the walls' low boards; Box2D mixes a pair as sqrt(a * b)). 0.09:
   /// robot-wall 0.3, a Khepera's plastic rim on painted board. At 0.77 (the walls' friction was
