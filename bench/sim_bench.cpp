@@ -120,8 +120,8 @@ figures run_wander(const scenario& s, double seconds, std::uint64_t seed) {
 /// our generator: Enki has no placement), and the same wander at the same 100 ms cycle. Enki
 /// has no light sensor: the wander's drift toward the light uses the lamp's bearing from the
 /// robot's pose. Enki's IR response peaks near 3731 (Khepera.cpp); scaled to 0..1023 for the
-/// same threshold. physicsOversampling = the substeps sbs takes at these speeds (3: 130 mm/s
-/// plus the turn, see docs/simulator.md), so both engines step contacts equally often.
+/// same threshold. physicsOversampling = the Box2D steps sbs takes a cycle (control_cycle_s /
+/// step_s), so both engines step contacts equally often.
 figures run_enki(const scenario& s, double seconds, std::uint64_t seed, unsigned oversampling) {
   const double W = s.arena.width_mm / 10, H = s.arena.height_mm / 10;
   Enki::World world(W, H);
@@ -333,7 +333,8 @@ int main(int argc, char** argv) {
       // Enki is slower per robot at 400: a shorter run gives the same ratio.
       const double esecs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 30.0 : 600.0);
       std::vector<figures> fs;
-      for (int r = 0; r < repeats; ++r) fs.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r), 3));
+      for (int r = 0; r < repeats; ++r) fs.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r),
+                                                     static_cast<unsigned>(std::lround(s.physics.robot.control_cycle_s / s.physics.step_s))));
       const auto st = stats(fs);
       print_line("Enki wander", s.name, s.robots.size(), esecs, st);
       fmt::print("{:<22} {:<12} sbs wander / Enki wander = {:.2f} (per CPU s)\n", "", s.name, wander_med[k] / st.cpu_med);
