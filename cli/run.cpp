@@ -91,7 +91,7 @@ int run_on_simulator(const run_options& o) {
     };
   // --watch: poll the file every ~0.2 s of wall time; the simulation is paced in real time so
   // that a researcher can watch it (the trace is flushed every cycle, to
-  // its temporary `.NAME.tmp-XXXXXX` beside it: the file appears under its name at the end).
+  // its temporary `.tmp-XXXXXX` beside it: the file appears under its name at the end).
   std::optional<rule_watcher> watcher;
   auto wall_start = std::chrono::steady_clock::now();
   auto last_poll = wall_start;

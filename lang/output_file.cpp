@@ -60,11 +60,26 @@ class fd_buffer : public std::streambuf {
   int error_ = 0;
 };
 
+// The file a chain of symlinks at `path` ends at (relative links read from their own folder);
+// `path` itself when it is no symlink. A loop or a chain longer than 40 is left to open() to refuse.
+std::filesystem::path final_target(const std::string& path) {
+  std::filesystem::path p(path);
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!std::filesystem::is_symlink(std::filesystem::symlink_status(p, ec))) return p;
+    auto next = std::filesystem::read_symlink(p, ec);
+    if (ec) return p;
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  return p;
+}
+
 }  // namespace
 
 struct output_file::impl {
   int fd = -1;
-  std::string temp;  // "" when writing in place
+  std::string temp;    // "" when writing in place
+  std::string target;  // what the temporary is renamed to: path_, or the file its symlinks name
   fd_buffer buf;
   std::ostream os;
   bool done = false;
@@ -81,9 +96,11 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
     fd = ::open(path_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
     if (fd < 0) throw output_error(path_, std::strerror(errno));
   } else {
-    std::filesystem::path p(path_);
+    // A symlink is written through: the temporary goes beside its target and replaces that.
+    std::filesystem::path p = final_target(path_);
     std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
-    std::string tmpl = dir + "/." + p.filename().string() + ".tmp-XXXXXX";
+    // A short fixed name, not NAME's: a final name near NAME_MAX (255) must still work.
+    std::string tmpl = dir + "/.tmp-XXXXXX";
     std::vector<char> name(tmpl.begin(), tmpl.end());
     name.push_back('\0');
     fd = ::mkostemp(name.data(), O_CLOEXEC);
@@ -101,6 +118,7 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
   }
   impl_ = std::make_unique<impl>(fd);
   impl_->temp = temp;
+  impl_->target = temp.empty() ? path_ : final_target(path_).string();
 }
 
 output_file::~output_file() {
@@ -131,7 +149,7 @@ void output_file::commit() {
     if (!impl_->temp.empty()) ::unlink(impl_->temp.c_str());
     throw output_error(path_, std::strerror(e));
   }
-  if (!impl_->temp.empty() && ::rename(impl_->temp.c_str(), path_.c_str()) != 0) {
+  if (!impl_->temp.empty() && ::rename(impl_->temp.c_str(), impl_->target.c_str()) != 0) {
     int e = errno;
     ::unlink(impl_->temp.c_str());
     throw output_error(path_, std::strerror(e));

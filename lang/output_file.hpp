@@ -3,7 +3,9 @@
 // final path and are renamed over it only when every write, flush and close succeeded, so a
 // full disk or a vanished directory is an error naming the file and the OS reason, and no
 // partial file is left under the final name. Paths that are not regular files (/dev/stdout,
-// /dev/full, a FIFO) are written in place: they cannot be renamed over.
+// /dev/full, a FIFO) are written in place: they cannot be renamed over. A symlink is written
+// through: its target is replaced, the link stays. The temporary is `.tmp-XXXXXX`, shorter than
+// most final names, so any name the file system takes as final is taken.
 #include <memory>
 #include <ostream>
 #include <stdexcept>

@@ -119,3 +119,25 @@ TEST_CASE("write_output_file: the one-call form") {
   CHECK_THROWS_AS(sbs::write_output_file("/dev/full", "x"), output_error);
   fs::remove_all(dir());
 }
+
+TEST_CASE("the temporary's name is short: a 255-character final name is written") {
+  fs::create_directories(dir());
+  const std::string name(255, 'n');
+  sbs::write_output_file((dir() / name).string(), "long\n");
+  CHECK(slurp(dir() / name) == "long\n");
+  CHECK(entries() == 1);
+  fs::remove_all(dir());
+}
+
+TEST_CASE("a symlink is written through: its target is replaced and the link stays") {
+  fs::create_directories(dir() / "real");
+  std::ofstream(dir() / "real/t.sbs") << "old";
+  fs::create_symlink("real/t.sbs", dir() / "link.sbs");            // relative to its folder
+  fs::create_symlink(dir() / "link.sbs", dir() / "link2.sbs");     // a chain of two
+  sbs::write_output_file((dir() / "link2.sbs").string(), "new");
+  CHECK(fs::is_symlink(fs::symlink_status(dir() / "link.sbs")));
+  CHECK(fs::is_symlink(fs::symlink_status(dir() / "link2.sbs")));
+  CHECK(slurp(dir() / "real/t.sbs") == "new");
+  CHECK(entries() == 3);  // real/, link.sbs, link2.sbs: no temporary left
+  fs::remove_all(dir());
+}
