@@ -4,12 +4,12 @@
 // `sbs merge` for them (a batch run elsewhere, e.g. sharded on a cluster).
 #include <unistd.h>
 
-#include <fstream>
 #include <memory>
 #include <sstream>
 
 #include <fmt/core.h>
 
+#include "batch_signals.hpp"
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
@@ -99,14 +99,11 @@ int run_compare(const compare_options& o) {
   }
   c.shard_index = o.shard_index;
   c.shard_count = o.shard_count;
-  std::ofstream json_out;
-  if (!o.json.empty()) {
-    json_out.open(o.json, std::ios::binary);
-    if (!json_out) {
-      fmt::print(stderr, "sbs compare: cannot write '{}'\n", o.json);
-      return exit_usage;
-    }
-  }
+  // Opened before the runs (a bad path is refused before them), committed after: a full
+  // disk or a signal never leaves a partial file under the name (lang/output_file.hpp).
+  batch_signal_guard signals;  // before the output: Ctrl-C drops its temporary (batch_signals.hpp)
+  std::unique_ptr<output_file> json_out;
+  if (!o.json.empty() && !(json_out = open_output("compare", o.json))) return exit_usage;
   int exit = exit_ok;
   auto text_a = read_side(o.a), text_b = read_side(o.b);  // both judged before any run
   if (!text_a || !text_b) return exit_usage;
@@ -117,13 +114,9 @@ int run_compare(const compare_options& o) {
   try {
     auto cmp = sim::compare_batches(*a, *b);
     fmt::print("{}", sim::format_comparison(cmp));
-    if (!o.json.empty()) {
-      json_out << sim::comparison_json(cmp);
-      json_out.flush();
-      if (!json_out) {
-        fmt::print(stderr, "sbs compare: cannot write '{}'\n", o.json);
-        return exit_failure;
-      }
+    if (json_out) {
+      json_out->stream() << sim::comparison_json(cmp);
+      if (!commit_output("compare", *json_out)) return exit_failure;
     }
   } catch (const sim::experiment_error& e) {
     fmt::print(stderr, "sbs compare: {}\n", e.what());
@@ -146,7 +139,7 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   cmd->add_option("--seed", o->seed, "base seed; trial i of a situation is the same world for A and B");
   cmd->add_option("--jobs", o->jobs, "parallel runs (default: all cores)")->check(CLI::Range(0u, 1024u));
   add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
-  cmd->add_option("--json", o->json, "write the comparison as JSON");
+  add_output_option(cmd, "--json", o->json, "write the comparison as JSON");
   cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   add_physics_option(cmd, o->physics);

@@ -2,7 +2,6 @@
 // and zsh completions from the CLI11 app itself, so the help texts are written once (in each
 // subcommand's file); sbs(5) from the language page (rules/README.md) turned into roff.
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -10,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "files.hpp"
 #include "lang/file_reader.hpp"
 
 namespace sbs::cli {
@@ -223,12 +223,8 @@ std::string zsh_completion(const CLI::App& app) {
   return o;
 }
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write '" + p.string() + "'");
-}
+// The shared writer (lang/output_file.hpp): output_error names the file and the OS reason.
+void write(const fs::path& p, const std::string& text) { write_output_file(p.string(), text); }
 
 int run_docgen(const CLI::App& app, const docgen_options& o) {
   try {
@@ -247,6 +243,9 @@ int run_docgen(const CLI::App& app, const docgen_options& o) {
     }
     if (!o.bash.empty()) write(o.bash, bash_completion(app));
     if (!o.zsh.empty()) write(o.zsh, zsh_completion(app));
+  } catch (const output_error& e) {  // a failed write (README: exit 1)
+    fmt::print(stderr, "sbs generate-docs: error: {}\n", e.what());
+    return exit_failure;
   } catch (const std::exception& e) {
     fmt::print(stderr, "sbs generate-docs: {}\n", e.what());
     return exit_usage;
@@ -258,10 +257,10 @@ const command_registration docgen_command{"generate-docs", [](CLI::App& app, int
   auto* cmd = app.add_subcommand("generate-docs", "man pages and shell completions from these help texts");
   cmd->group("");  // hidden: the build runs it
   auto o = std::make_shared<docgen_options>();
-  cmd->add_option("--man-dir", o->man_dir, "write man1/sbs.1, man1/sbs-COMMAND.1 (and man5/sbs.5) here");
+  add_output_option(cmd, "--man-dir", o->man_dir, "write man1/sbs.1, man1/sbs-COMMAND.1 (and man5/sbs.5) here", "DIR");
   cmd->add_option("--language", o->language_md, "the language page (rules/README.md) for sbs(5)");
-  cmd->add_option("--bash", o->bash, "write the bash completion here");
-  cmd->add_option("--zsh", o->zsh, "write the zsh completion here");
+  add_output_option(cmd, "--bash", o->bash, "write the bash completion here");
+  add_output_option(cmd, "--zsh", o->zsh, "write the zsh completion here");
   cmd->add_option("--version-text", o->version, "the version the pages carry");
   const CLI::App* root = &app;
   cmd->callback([&result, o, root] { result = run_docgen(*root, *o); });

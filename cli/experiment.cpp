@@ -13,11 +13,13 @@
 
 #include <fmt/core.h>
 
+#include "batch_signals.hpp"
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
+#include "lab/batch_stop.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "view/replay_html.hpp"
@@ -85,7 +87,9 @@ int run_experiment_command(const experiment_options& o) {
     }
 
   // Every output is opened before the batch (lang/output_file.hpp): a bad path is refused
-  // before hours of runs; a failed write after them is exit 1.
+  // before hours of runs; a failed write after them is exit 1. Ctrl-C and SIGTERM stop the
+  // batch and drop the temporaries (batch_signals.hpp): the guard comes first.
+  batch_signal_guard signals;
   std::unique_ptr<output_file> json_out;
   if (!o.json.empty() && !(json_out = open_output("experiment", o.json))) return exit_usage;
   std::map<std::string, std::pair<std::unique_ptr<output_file>, std::unique_ptr<output_file>>> plots;
@@ -137,7 +141,12 @@ int run_experiment_command(const experiment_options& o) {
         sim::run_options ro;
         ro.keep_paths = true;
         ro.time_limit_s = c.time_limit_s;
+        ro.stop = &sim::batch_stop_flag();
         auto res = sim::run_scenario(*rules, scen, first->seed, ro);
+        if (res.interrupted) {  // the JSON is whole; a cut-short plot is not written
+          fmt::print(stderr, "sbs experiment: interrupted (Ctrl-C or SIGTERM) while plotting {}: its plot not written\n", s);
+          return exit_failure;
+        }
         auto& [svg, html] = plots.at(s);
         std::string path = svg->path(), replay_path = html->path();
         sim::write_trajectory_svg(svg->stream(), scen, res);
@@ -169,14 +178,14 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N: run only every N-th run starting at K (0 <= K < N)");
-  cmd->add_option("--json", o->json, "write the results as JSON (mergeable with sbs merge)");
+  add_output_option(cmd, "--json", o->json, "write the results as JSON (mergeable with sbs merge)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--no-coverage", o->no_coverage,
                 "do not count robot-cycles per set and state (the JSON then has no 'coverage')");
-  cmd->add_option("--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)");
+  add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");
   cmd->callback([&result, o] { result = run_experiment_command(*o); });
 }};
 

@@ -94,4 +94,18 @@ bool commit_output(const std::string& cmd, output_file& f) {
   }
 }
 
+CLI::Option* add_output_option(CLI::App* cmd, const std::string& flag, std::string& target, const std::string& help,
+                               const std::string& type_name) {
+  const std::string what = type_name == "DIR" ? "a folder name" : "a file name";
+  return cmd
+      ->add_option_function<std::string>(
+          flag,
+          [flag, what, &target](const std::string& s) {
+            if (s.empty()) throw CLI::ValidationError(flag, "needs " + what + ", got ''");
+            target = s;
+          },
+          help)
+      ->type_name(type_name);
+}
+
 }  // namespace sbs::cli

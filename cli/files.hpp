@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "lang/output_file.hpp"
 
 namespace sbs::cli {
@@ -30,5 +32,11 @@ std::unique_ptr<output_file> open_output(const std::string& cmd, const std::stri
 
 /// Commits `f` (flush, close, rename); on failure prints the error and returns false.
 bool commit_output(const std::string& cmd, output_file& f);
+
+/// An output flag (a file or a folder to write) into `target`. An empty name is a usage error
+/// naming the flag ("--json: needs a file name, got ''"): unchecked, it would write nothing
+/// and exit 0.
+CLI::Option* add_output_option(CLI::App* cmd, const std::string& flag, std::string& target, const std::string& help,
+                               const std::string& type_name = "FILE");
 
 }  // namespace sbs::cli

@@ -4,8 +4,10 @@
 // for a better rule file, then a held-out comparison with FILE (lab/improve.hpp).
 // `sbs improve --run-batch BATCH [--shard K/N] [--jobs N]` runs one shard of one racing step on
 // another machine (a Slurm array task, a GNU parallel job; docs/experiments.md).
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,12 +16,14 @@
 
 #include <fmt/core.h>
 
+#include "batch_signals.hpp"
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
 #include "lang/file_reader.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
+#include "lab/batch_stop.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "lab/improve.hpp"
@@ -64,6 +68,7 @@ int run_batch_command(const improve_options& o) {
     return exit_usage;
   }
   const std::string out_path = o.out.empty() ? outcome_path(o.run_batch, o.shard_index) : o.out;
+  batch_signal_guard signals;  // before the output: Ctrl-C drops its temporary
   auto out = open_output("improve", out_path);
   if (!out) return exit_usage;
   try {
@@ -90,6 +95,10 @@ sim::batch_runner dispatcher(const improve_options& o) {
       for (std::size_t at = cmd.find(key); at != std::string::npos; at = cmd.find(key, at + value.size()))
         cmd.replace(at, key.size(), value);
     const int rc = std::system(cmd.c_str());
+    // system() ignores SIGINT while the command runs: a command ended by it (or by SIGTERM)
+    // is the user's Ctrl-C, as is a SIGTERM that reached this process meanwhile.
+    if (rc != -1 && WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGTERM)) throw sim::batch_interrupted();
+    sim::throw_if_stopped();
     if (rc != 0)
       throw sim::experiment_error(fmt::format("--dispatch: the command exited with status {}: {}", rc, cmd));
     std::vector<std::optional<sim::batch_outcome>> slots(b.tasks.size());
@@ -186,7 +195,9 @@ int run_improve_command(const improve_options& o) {
                c.budget, plan.smallest_budget, plan.block, c.min_blocks);
     return exit_usage;
   }
-  // Outputs are opened before the search: a bad path is refused before the runs.
+  // Outputs are opened before the search: a bad path is refused before the runs. Ctrl-C and
+  // SIGTERM stop the search and drop the temporaries (batch_signals.hpp): the guard comes first.
+  batch_signal_guard signals;
   std::unique_ptr<output_file> out, json;
   if (!o.out.empty() && !(out = open_output("improve", o.out))) return exit_usage;
   if (!o.json.empty() && !(json = open_output("improve", o.json))) return exit_usage;
@@ -235,8 +246,8 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
   add_integer_option(cmd, "--budget", o->budget, 1, 100000000, "simulated runs the search may use (default 2000; the held-out test comes on top)");
   add_seed_option(cmd, "--seed", o->seed, "base seed of the search's trials, its mutations and the held-out trials");
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores); the result is the same for any");
-  cmd->add_option("--out", o->out, "write the new file here (FILE's comments kept, each edit marked)");
-  cmd->add_option("--json", o->json, "write the report as JSON");
+  add_output_option(cmd, "--out", o->out, "write the new file here (FILE's comments kept, each edit marked)");
+  add_output_option(cmd, "--json", o->json, "write the report as JSON");
   cmd->add_flag("--keep-conditions", o->keep_conditions, "change numbers only: how far FILE's own IF parts go");
   cmd->add_flag("--own-set", o->own_set, "edit only the sets the searched situations activate (add behaviors, change their actions; no numbers)");
   add_integer_option(cmd, "--held-out", o->held_out, 1, 100000, "trials per situation of the held-out comparison (default 100)");
@@ -250,7 +261,7 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
                   "run each racing step's batch with this shell command, which must run shards 0..N-1 of {batch} "
                   "(`sbs improve --run-batch {batch} --shard K/{shards}`) and return when all are done");
   add_integer_option(cmd, "--shards", o->shards, 1, 100000, "N: the shards the --dispatch command runs");
-  cmd->add_option("--work-dir", o->work_dir, "folder for the batches and outcomes of --dispatch (one every shard sees)");
+  add_output_option(cmd, "--work-dir", o->work_dir, "folder for the batches and outcomes of --dispatch (one every shard sees)", "DIR");
   cmd->add_option("--run-batch", o->run_batch, "worker: run one shard of a batch written by --dispatch; outcomes go to "
                                                "BATCH's name with .K.json (or --out)")
       ->check(CLI::ExistingFile);

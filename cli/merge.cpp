@@ -79,7 +79,7 @@ const command_registration merge_command{"merge", [](CLI::App& app, int& result)
   auto o = std::make_shared<merge_options>();
   cmd->add_option("PART", o->parts, "JSON files written by sbs experiment --shard K/N --json")
       ->required();
-  cmd->add_option("--json", o->json, "write the merged results as JSON");
+  add_output_option(cmd, "--json", o->json, "write the merged results as JSON");
   cmd->callback([&result, o] { result = run_merge(*o); });
 }};
 

@@ -175,9 +175,9 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
       ->type_name("N");
   add_positive_option(cmd, "--time", o->time_s,
                       "run length, s, greater than 0 (default: the scenario's limit; on a robot until Ctrl-C)");
-  cmd->add_option("--trace", o->trace, "write a CSV trace, one row per robot per cycle");
-  cmd->add_option("--svg", o->svg, "write a trajectory plot")->needs(scen);
-  cmd->add_option("--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
+  add_output_option(cmd, "--trace", o->trace, "write a CSV trace, one row per robot per cycle");
+  add_output_option(cmd, "--svg", o->svg, "write a trajectory plot")->needs(scen);
+  add_output_option(cmd, "--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
   cmd->add_option("--baud", o->baud, "serial speed")->check(CLI::IsMember({9600, 19200, 38400}))->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024,

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "batch_stop.hpp"
 #include "sim/rng.hpp"
 
 namespace sbs::sim {
@@ -97,7 +98,7 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   std::exception_ptr error;
   auto worker = [&] {
     for (;;) {
-      if (failed.load()) return;
+      if (failed.load() || batch_stop_flag().load()) return;
       std::size_t i = next.fetch_add(1);
       if (i >= count) return;
       try {
@@ -120,6 +121,8 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
     for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+  // A stopped batch's last runs were cut short: none of its results may be used.
+  throw_if_stopped();
   if (error) std::rethrow_exception(error);
 }
 
@@ -173,6 +176,7 @@ trial_result run_trial(const compiled_rules& rules, const scenario& scen,
                        double time_limit_s, const run_options& extra, bool coverage) {
   const std::uint64_t seed = derive_seed(base_seed, situation, index);
   run_options o = extra;
+  if (!o.stop) o.stop = &batch_stop_flag();
   o.time_limit_s = time_limit_s;
   o.stop_at_success = true;
   std::uint64_t fingerprint = 0;
@@ -212,6 +216,7 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
   std::vector<char> was_already;
   double last_cycle_s = -1;
   run_options o;
+  o.stop = &batch_stop_flag();
   o.stop_at_success = false;
   o.on_cycle = [&](const cycle_view& v) {
     // Events at change_s fire in the step that follows the cycles read at change_s: a robot

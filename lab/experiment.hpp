@@ -131,7 +131,8 @@ std::vector<experiment_task> shard_tasks(const experiment_config& c);
 
 /// Runs `count` jobs on `threads` workers (0 = hardware concurrency). job(i) must write only
 /// its own result slot. `progress(done, count)` is called (serialized) after each job. The
-/// first exception thrown by a job is rethrown after every worker stopped.
+/// first exception thrown by a job is rethrown after every worker stopped. A raised stop flag
+/// (lab/batch_stop.hpp) starts no further job and throws batch_interrupted.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& job,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 

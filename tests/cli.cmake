@@ -8,3 +8,5 @@ add_dependencies(cli_doc_test sbs)
 sbs_add_test(cli_input_errors_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_input_errors_test.cpp
              LIBS sbs_lab nlohmann_json::nlohmann_json TIMEOUT 60)
 sbs_add_test(cli_output_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_output_file_test.cpp LIBS sbs_lang TIMEOUT 60)
+sbs_add_test(cli_outputs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_outputs_test.cpp TIMEOUT 300)
+add_dependencies(cli_outputs_test sbs)
