@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -120,6 +122,16 @@ const std::vector<row>& output_rows() {
   return rows;
 }
 
+// The folder flags: only the empty name is checked (their files are the rows' kind).
+const std::vector<row>& folder_rows() {
+  static const std::vector<row> rows{
+      {"experiment PAPER --situation S1 --trials 1 --svg-dir OUT", "--svg-dir", 0},
+      {"improve PAPER --budget 14 --dispatch true --shards 1 --work-dir OUT", "--work-dir", 0},
+      {"generate-docs --man-dir OUT", "--man-dir", 0},
+  };
+  return rows;
+}
+
 std::string with_out(const std::string& args, const std::string& out) {
   std::string s = args;
   s.replace(s.find("OUT"), 3, out);
@@ -128,11 +140,42 @@ std::string with_out(const std::string& args, const std::string& out) {
 
 }  // namespace
 
+TEST_CASE("the rows cover every output flag of every command, and nothing writes around the writer") {
+  // Each output flag is declared with add_output_option (cli/files.hpp); each must have a row.
+  std::set<std::pair<std::string, std::string>> covered;
+  for (auto* rows : {&output_rows(), &folder_rows()})
+    for (auto& r : *rows) covered.insert({r.args.substr(0, r.args.find(' ')), r.flag});
+  const std::regex command_re(R"re(command_registration \w+\{"([a-z-]+)")re");
+  const std::regex output_re(R"re(add_output_option\(cmd, "(--[a-z-]+)")re");
+  const std::regex plain_write_re(R"re(add_option\("--[a-z-]+", [^,]+, "write)re");
+  int flags = 0;
+  for (auto& e : fs::directory_iterator(fs::path(SBS_SOURCE_DIR) / "cli")) {
+    if (e.path().extension() != ".cpp") continue;
+    const std::string text = slurp(e.path());
+    CAPTURE(e.path().string());
+    CHECK_FALSE(std::regex_search(text, plain_write_re));  // an output flag without the empty-name check
+    std::smatch cmd;
+    if (!std::regex_search(text, cmd, command_re)) continue;
+    for (std::sregex_iterator it(text.begin(), text.end(), output_re), end; it != end; ++it, ++flags) {
+      CAPTURE((*it)[1].str());
+      CHECK(covered.count({cmd[1].str(), (*it)[1].str()}) == 1);
+    }
+  }
+  CHECK(flags == static_cast<int>(covered.size()));
+  // One writer: no stream or FILE* opened for writing anywhere else.
+  for (const char* dir : {"cli", "lab", "view", "studio", "runtime", "sim", "robot", "lsp", "lang"})
+    for (auto& e : fs::recursive_directory_iterator(fs::path(SBS_SOURCE_DIR) / dir)) {
+      if (e.path().extension() != ".cpp" && e.path().extension() != ".hpp") continue;
+      const std::string text = slurp(e.path());
+      CAPTURE(e.path().string());
+      CHECK(text.find("ofstream") == std::string::npos);
+      CHECK(text.find("fopen(") == std::string::npos);
+    }
+}
+
 TEST_CASE("every output flag: an empty name is a usage error that names the flag") {
   std::vector<row> rows = output_rows();
-  rows.push_back({"experiment PAPER --situation S1 --trials 1 --svg-dir OUT", "--svg-dir", 0});
-  rows.push_back({"improve PAPER --budget 14 --dispatch true --shards 1 --work-dir OUT", "--work-dir", 0});
-  rows.push_back({"generate-docs --man-dir OUT", "--man-dir", 0});
+  rows.insert(rows.end(), folder_rows().begin(), folder_rows().end());
   for (auto& r : rows) {
     auto got = sbs(with_out(r.args, "''"));
     CAPTURE(r.args);
