@@ -72,6 +72,7 @@ std::optional<sim::experiment_data> batch(const std::string& file, const std::st
     }
   sim::experiment_config c = base;
   c.rules_file = file;
+  c.rules_hash = sim::rules_hash(text);
   c.coverage = false;  // not reported here; the paired outcomes are
   const bool tty = isatty(STDERR_FILENO);
   try {

@@ -11,10 +11,11 @@ void report(const diagnostics& ds, const std::string& text) {
   std::fwrite(s.data(), 1, s.size(), stderr);
 }
 
-std::optional<compiled_rules> compile_and_report(const std::string& path, int* code) {
+std::optional<compiled_rules> compile_and_report(const std::string& path, int* code, std::string* source) {
   std::string text;
   auto out = compile_file(path, text);
   report(out.diagnostics, text);
+  if (source) *source = text;
   if (code) {
     bool unreadable = false;
     for (auto& d : out.diagnostics) unreadable |= d.code == "file" && d.severity == severity::error;

@@ -77,8 +77,10 @@ int run_experiment_command(const experiment_options& o) {
   c.shard_index = o.shard_index;
   c.shard_count = o.shard_count;
   int compile_code = exit_failure;
-  auto compiled = compile_and_report(o.rules_file, &compile_code);
+  std::string source;
+  auto compiled = compile_and_report(o.rules_file, &compile_code, &source);
   if (!compiled) return compile_code;
+  c.rules_hash = sim::rules_hash(source);
   auto rules = std::make_shared<const compiled_rules>(std::move(*compiled));
   for (const auto& s : c.situations)
     if (rules->model.find_situation(s) < 0) {

@@ -42,6 +42,8 @@ comparison compare_batches(const experiment_data& a, const experiment_data& b) {
   c.physics = a.physics;
   c.a_file = ca.rules_file;
   c.b_file = cb.rules_file;
+  c.a_rules_hash = ca.rules_hash;
+  c.b_rules_hash = cb.rules_hash;
   c.seed = ca.seed;
   c.trials = ca.trials;
   c.shards = a.shards;
@@ -180,6 +182,8 @@ std::string comparison_json(const comparison& c) {
             {"changes_recognized", {{"a", k.a_successes()}, {"b", k.b_successes()}, {"of", k.n()},
                                     {"both", k.both}, {"a_only", k.a_only}, {"b_only", k.b_only},
                                     {"neither", k.neither}}}};
+  if (!c.a_rules_hash.empty()) j["a_rules_hash"] = c.a_rules_hash;
+  if (!c.b_rules_hash.empty()) j["b_rules_hash"] = c.b_rules_hash;
   if (!c.physics.empty()) j["physics"] = json::parse(c.physics);
   if (!c.shards.empty()) j["shard"] = {{"count", c.shard_count}, {"held", c.shards}};
   return j.dump(2) + "\n";

@@ -33,6 +33,7 @@ struct compared_change {
 /// A whole comparison.
 struct comparison {
   std::string a_file, b_file;
+  std::string a_rules_hash, b_rules_hash;  ///< the sides' rules_hash ("" when not recorded)
   std::uint64_t seed = 0;
   int trials = 0;
   std::vector<int> shards;  ///< as experiment_data::shards: empty when complete

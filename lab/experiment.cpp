@@ -28,6 +28,8 @@ std::string join_dir(const std::string& dir, const std::string& file) {
 
 }  // namespace
 
+std::string rules_hash(std::string_view text) { return fmt::format("{:016x}", fnv1a(text)); }
+
 std::vector<std::pair<std::string, std::string>> all_transitions() {
   std::vector<std::pair<std::string, std::string>> out;
   const char* s[] = {"S1", "S2", "S3", "S4"};

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lang/compile.hpp"
@@ -65,7 +66,10 @@ struct behavior_ref {
 
 /// What a batch is. Same config => same tasks and seeds.
 struct experiment_config {
-  std::string rules_file;                 ///< the .sbs file, as given
+  std::string rules_file;                 ///< the .sbs file, as given (for names in reports)
+  /// rules_hash() of the text that ran: parts of one batch are matched by it, not by the
+  /// path ("" in results written before it was recorded).
+  std::string rules_hash;
   std::uint64_t seed = 1;                 ///< base seed (--seed)
   int trials = 30;                        ///< trials per situation (paper: 30)
   std::vector<std::string> situations{"S1", "S2", "S3", "S4"};  ///< static situations to run
@@ -106,6 +110,10 @@ scenario load_task_scenario(const experiment_config& c, const std::string& situa
 
 /// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
 std::vector<std::pair<std::string, std::string>> all_transitions();
+
+/// The rules' provenance: FNV-1a 64 of the file's bytes as 16 hex digits, so an edit to the
+/// same path gives another hash and the same text at another path the same one.
+std::string rules_hash(std::string_view text);
 
 /// Trial seed from (base, name, index) only: SplitMix64 of the base, mixed with an FNV-1a
 /// hash of the name, mixed again after adding the index. Independent of thread count and

@@ -1,5 +1,7 @@
 #include "experiment_report.hpp"
 
+#include "part_records.hpp"
+
 #include <algorithm>
 #include <set>
 
@@ -182,6 +184,7 @@ std::string to_json_text(const experiment_data& d) {
   json j;
   const auto& c = d.config;
   j["rules"] = c.rules_file;
+  if (!c.rules_hash.empty()) j["rules_hash"] = c.rules_hash;
   if (!d.physics.empty()) j["physics"] = json::parse(d.physics);
   j["seed"] = c.seed;
   j["trials_per_situation"] = c.trials;
@@ -253,6 +256,7 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
   experiment_data d;
   auto& c = d.config;
   c.rules_file = get<std::string>(j, "rules", file);
+  if (j.contains("rules_hash")) c.rules_hash = get<std::string>(j, "rules_hash", file);
   c.seed = get<std::uint64_t>(j, "seed", file);
   c.trials = get<int>(j, "trials_per_situation", file);
   c.time_limit_s = get<double>(j, "time_limit_s", file);
@@ -335,7 +339,14 @@ experiment_data merge(const std::vector<experiment_data>& parts,
                                          "rules, seed, trials, situations and shard count",
                                          name(i), what, name(0)));
     };
-    if (a.rules_file != b.rules_file) differs("the rules file");
+    // The rules' contents decide, not their path; results without a hash fall back to the path.
+    if (!a.rules_hash.empty() && !b.rules_hash.empty()) {
+      if (a.rules_hash != b.rules_hash) differs("the rules' contents (rules_hash)");
+    } else if (a.rules_hash != b.rules_hash) {
+      differs("the rules' record (one part has a rules_hash, the other none)");
+    } else if (a.rules_file != b.rules_file) {
+      differs("the rules file");
+    }
     if (a.seed != b.seed) differs("the seed");
     if (a.trials != b.trials) differs("the trial count");
     if (a.time_limit_s != b.time_limit_s) differs("the time limit");
@@ -363,6 +374,9 @@ experiment_data merge(const std::vector<experiment_data>& parts,
   if (complete_part && parts.size() > 1)
     throw experiment_error(fmt::format("{}: a complete (unsharded) result cannot be merged with other parts",
                                        name(static_cast<std::size_t>(complete_part_index))));
+  // Each part's records against its header: the runs of its shards, each once, with times a
+  // run can give (lab/part_records.hpp).
+  for (std::size_t i = 0; i < parts.size(); ++i) check_part_records(parts[i], name(i));
   const auto& c = out.config;
   std::stable_sort(out.trials.begin(), out.trials.end(), [&](auto& x, auto& y) {
     int rx = situation_rank(c, x.situation), ry = situation_rank(c, y.situation);

@@ -422,12 +422,15 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
   hc.coverage = false;
   hc.rules_file = c.rules_file;
   auto original = make_candidate(c, {});
+  hc.rules_hash = rules_hash(original->text);
   auto a = run_experiment(original->rules, hc, held_out_jobs);
   experiment_data b;
   hc.rules_file = c.rules_file + " (improved)";
+  hc.rules_hash = rules_hash(incumbent.text);
   if (incumbent.edits.empty()) {
     b = a;
     b.config.rules_file = hc.rules_file;
+    b.config.rules_hash = hc.rules_hash;
   } else {
     b = run_experiment(incumbent.rules, hc, held_out_jobs);
   }

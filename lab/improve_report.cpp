@@ -109,6 +109,7 @@ std::string improve_json(const improve_result& r) {
             {"held_out", json::parse(comparison_json(r.held_out))},
             {"kept", r.kept},
             {"best_text", r.best_text}};
+  j["rules_hash"] = rules_hash(c.text);  // FILE's provenance (experiment JSON's key)
   if (!r.held_out.physics.empty()) j["physics"] = json::parse(r.held_out.physics);  // the physics in effect
   return j.dump(2) + "\n";
 }

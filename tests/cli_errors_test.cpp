@@ -391,6 +391,19 @@ TEST_CASE("good input as processes: lint, fmt, diff, experiment in two shards, m
   CAPTURE(m.err);
   CHECK(m.code == 0);
   CHECK(m.out == whole.out);
+  // Parts are matched by the rules' contents: a copy at another path merges, an edit does not.
+  CHECK(j["rules_hash"].get<std::string>().size() == 16);
+  std::ofstream(scratch() / "copy.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  std::ofstream(scratch() / "edited.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs") << "\n";
+  REQUIRE(sbs("experiment TMP/copy.sbs --situation S1 --trials 2 --time 1 --shard 1/2 --json TMP/b-copy.json").code == 0);
+  REQUIRE(sbs("experiment TMP/edited.sbs --situation S1 --trials 2 --time 1 --shard 1/2 --json TMP/b-edited.json").code == 0);
+  auto copied = sbs("merge TMP/a.json TMP/b-copy.json");
+  CAPTURE(copied.err);
+  CHECK(copied.code == 0);
+  CHECK(copied.out.substr(copied.out.find('\n')) == whole.out.substr(whole.out.find('\n')));  // all but the path line
+  auto edited = sbs("merge TMP/a.json TMP/b-edited.json");
+  CHECK(edited.code == 1);
+  CHECK(edited.err.find(expand("TMP/b-edited.json: the rules' contents (rules_hash) differs")) != std::string::npos);
   auto one = sbs("merge TMP/a.json");
   CHECK(one.code == 1);
   CHECK(one.err.find("missing shard 1/2 of the batch") != std::string::npos);

@@ -2,6 +2,8 @@
 // message naming the place (file:line:col and the TOML key, or the part's file name).
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -162,4 +164,69 @@ TEST_CASE("every error of the part reader and the merger names the part") {
   auto m = merge_error({part(0, 2), whole}, {"a.json", "whole.json"});
   CAPTURE(m);
   CHECK(m.find("whole.json") != std::string::npos);
+}
+
+namespace {
+// A part of a 2-trial S1 batch that holds every trial of its shards, with plausible times.
+experiment_data full_part(int index, int count, const std::string& hash = "00000000000000aa") {
+  auto d = part(index, count);
+  d.config.rules_hash = hash;
+  for (int i = 0; i < d.config.trials; ++i) {
+    if (count > 1 && i % count != index) continue;
+    trial_result t;
+    t.situation = "S1";
+    t.index = i;
+    t.end_s = 10;
+    t.robot_s = 10;
+    t.true_s = 4;
+    d.trials.push_back(t);
+  }
+  return d;
+}
+}  // namespace
+
+TEST_CASE("merge matches parts by the rules' contents (rules_hash), not their path") {
+  CHECK(rules_hash("default go-ahead\n").size() == 16);
+  CHECK(rules_hash("default go-ahead\n") != rules_hash("default go-ahead \n"));
+  auto moved = full_part(1, 2);
+  moved.config.rules_file = "elsewhere/copy.sbs";  // the same text at another path
+  CHECK(merge_error({full_part(0, 2), moved}, {"a.json", "b.json"}) == "(no error)");
+  auto edited = full_part(1, 2, "00000000000000bb");  // the same path after an edit
+  CHECK(merge_error({full_part(0, 2), edited}, {"a.json", "b.json"}).find("b.json: the rules' contents (rules_hash) differs from a.json's") == 0);
+  auto unrecorded = full_part(1, 2, "");
+  CHECK(merge_error({full_part(0, 2), unrecorded}, {"a.json", "b.json"}).find("b.json: the rules' record") == 0);
+  // The hash goes through the JSON.
+  CHECK(parse_json_text(to_json_text(full_part(0, 1)), "p.json").config.rules_hash == "00000000000000aa");
+}
+
+TEST_CASE("merge checks every per-trial record and names the part and the trial") {
+  CHECK(merge_error({full_part(0, 1)}, {"w.json"}) == "(no error)");
+  struct row {
+    std::function<void(experiment_data&)> edit;
+    std::string message;
+  };
+  const std::vector<row> rows{
+      {[](auto& d) { d.trials.clear(); }, "w.json: S1 trial 0: missing"},
+      {[](auto& d) { d.trials[1] = d.trials[0]; }, "w.json: S1 trial 0: given twice"},
+      {[](auto& d) { d.trials[0].situation = "S9"; }, "w.json: S9 trial 0: not a run of this batch"},
+      {[](auto& d) { d.trials[1].index = 7; }, "w.json: S1 trial 7: not a run of this batch"},
+      {[](auto& d) { d.trials[0].success = true; d.trials[0].success_s = -1; }, "w.json: S1 trial 0: success_s -1 is not a time"},
+      {[](auto& d) { d.trials[0].success = true; d.trials[0].success_s = 1e308; }, "w.json: S1 trial 0: success_s 1e+308"},
+      {[](auto& d) { d.trials[0].end_s = 1e308; }, "w.json: S1 trial 0: end_s 1e+308 is not a time"},
+      {[](auto& d) { d.trials[0].end_s = -3; }, "w.json: S1 trial 0: end_s -3"},
+      {[](auto& d) { d.trials[0].success_s = 5; }, "w.json: S1 trial 0: success_s 5 without success"},
+      {[](auto& d) { d.trials[1].true_s = 1e9; }, "w.json: S1 trial 1: true_s 1000000000 is not between 0 and robot_s (10)"},
+      {[](auto& d) { d.trials[1].robot_s = std::nan(""); }, "w.json: S1 trial 1: robot_s nan"},
+  };
+  for (auto& r : rows) {
+    auto d = full_part(0, 1);
+    r.edit(d);
+    auto got = merge_error({d}, {"w.json"});
+    CAPTURE(r.message);
+    CHECK(got.find(r.message) == 0);
+  }
+  // A trial of another shard in a part: shard 0 of 2 holds trial 0 only.
+  auto foreign = full_part(0, 2);
+  foreign.trials[0].index = 1;
+  CHECK(merge_error({foreign, full_part(1, 2)}, {"a.json", "b.json"}).find("a.json: S1 trial 1: belongs to shard 1 of 2, which this part does not hold") == 0);
 }

@@ -1,0 +1,67 @@
+#include "part_records.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "lab/experiment_report.hpp"
+
+namespace sbs::sim {
+namespace {
+
+// The largest time limit a scenario may set (sim/scenario.cpp), for a header that says "the
+// scenario's" (0); a control cycle of slack for the run's last step.
+constexpr double max_limit_s = 1e9;
+constexpr double last_step_slack_s = 1.0;
+
+bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+}  // namespace
+
+void check_part_records(const experiment_data& d, const std::string& name) {
+  const auto& c = d.config;
+  const std::set<int> held(d.shards.begin(), d.shards.end());
+  const std::size_t count = static_cast<std::size_t>(std::max(1, c.shard_count));
+  auto mine = [&](std::size_t global) { return held.empty() || held.count(static_cast<int>(global % count)) > 0; };
+  // Every task of the batch by its key, with its place in the whole list (the shard key).
+  std::map<std::string, std::size_t> tasks;
+  for (const auto& t : batch_tasks(c)) tasks[t.is_transition ? t.situation : fmt::format("{} trial {}", t.situation, t.index)] = t.global;
+  std::set<std::string> seen;
+  auto place = [&](const std::string& key) {
+    auto it = tasks.find(key);
+    if (it == tasks.end())
+      throw experiment_error(fmt::format("{}: {}: not a run of this batch (situations {}, {} trials each)", name, key,
+                                         fmt::format("{}", fmt::join(c.situations, ", ")), c.trials));
+    if (!mine(it->second))
+      throw experiment_error(fmt::format("{}: {}: belongs to shard {} of {}, which this part does not hold", name, key,
+                                         it->second % count, count));
+    if (!seen.insert(key).second) throw experiment_error(fmt::format("{}: {}: given twice", name, key));
+  };
+  const double limit = (c.time_limit_s > 0 ? c.time_limit_s : max_limit_s) + last_step_slack_s;
+  for (const auto& t : d.trials) {
+    const std::string key = fmt::format("{} trial {}", t.situation, t.index);
+    place(key);
+    auto bad = [&](const std::string& why) { return experiment_error(fmt::format("{}: {}: {}", name, key, why)); };
+    if (!finite_in(t.end_s, 0, limit)) throw bad(fmt::format("end_s {} is not a time between 0 and the limit", t.end_s));
+    if (t.success && !finite_in(t.success_s, 0, t.end_s))
+      throw bad(fmt::format("success_s {} is not a time between 0 and end_s ({})", t.success_s, t.end_s));
+    if (!t.success && t.success_s != -1) throw bad(fmt::format("success_s {} without success (want -1)", t.success_s));
+    if (!finite_in(t.robot_s, 0, max_limit_s)) throw bad(fmt::format("robot_s {} is not a time", t.robot_s));
+    if (!finite_in(t.true_s, 0, t.robot_s)) throw bad(fmt::format("true_s {} is not between 0 and robot_s ({})", t.true_s, t.robot_s));
+  }
+  for (const auto& t : d.transitions) {
+    const std::string key = t.from + "-to-" + t.to;
+    place(key);
+    if (t.recognized && !finite_in(t.seconds, 0, limit))
+      throw experiment_error(fmt::format("{}: change {}: seconds {} is not a time", name, key, t.seconds));
+  }
+  for (const auto& [key, global] : tasks)
+    if (mine(global) && !seen.count(key))
+      throw experiment_error(fmt::format("{}: {}: missing (the part holds its shard; was it cut short or edited?)", name, key));
+}
+
+}  // namespace sbs::sim
