@@ -19,6 +19,7 @@
 #include "lab/compare.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
+#include "lab/part_records.hpp"
 
 namespace sbs::cli {
 namespace {
@@ -49,7 +50,9 @@ std::optional<sim::experiment_data> batch(const std::string& file, const std::st
   auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
     try {
-      return sim::parse_json_text(text, file);
+      auto d = sim::parse_json_text(text, file);
+      sim::check_part_records(d, file);  // as sbs merge checks its parts
+      return d;
     } catch (const sim::experiment_error& e) {
       fmt::print(stderr, "sbs compare: {}\n", e.what());
       exit = exit_failure;

@@ -16,6 +16,7 @@
 #include "lang/compile.hpp"
 #include "lang/file_reader.hpp"
 #include "lang/sarif.hpp"
+#include "lab/experiment.hpp"
 #include "sbs_version.hpp"
 
 namespace {
@@ -31,7 +32,7 @@ struct lint_args {
 
 /// --runs: the robot-cycles of every results file, with winners from `rules` for traces.
 /// False (message printed) when a file cannot be read or has no coverage.
-bool load_runs(const std::vector<std::string>& files, const sbs::compiled_rules& rules,
+bool load_runs(const std::vector<std::string>& files, const sbs::compiled_rules& rules, const std::string& source,
                sbs::run_coverage& out) {
   for (const auto& f : files) {
     std::string why;
@@ -50,7 +51,20 @@ bool load_runs(const std::vector<std::string>& files, const sbs::compiled_rules&
                              "--no-coverage, or not by sbs experiment)\n", f);
           return false;
         }
-        out.add(sbs::coverage_from_json(j["coverage"], f));
+        // Results of another file (or of this one before an edit) would rank gaps they never met.
+        if (j.contains("rules_hash") && j["rules_hash"] != sbs::sim::rules_hash(source)) {
+          fmt::print(stderr, "sbs lint: error: --runs: '{}' is a run of other rules (its rules_hash {} is not {}'s, {})\n",
+                     f, j["rules_hash"].dump(), rules.model.file, sbs::sim::rules_hash(source));
+          return false;
+        }
+        auto c = sbs::coverage_from_json(j["coverage"], f);
+        long cycles = 0;
+        for (const auto& [set, states] : c.sets) cycles += c.set_cycles(set);
+        if (cycles == 0) {
+          fmt::print(stderr, "sbs lint: error: --runs: '{}': an empty run: no robot-cycle to count\n", f);
+          return false;
+        }
+        out.add(c);
       } else {
         out.add(sbs::coverage_from_trace(text, rules, f));
       }
@@ -94,7 +108,7 @@ int run_lint(const lint_args& a) {
     if (!a.runs.empty()) {
       if (auto compiled = sbs::compile_source(text, file); compiled.rules) {
         sbs::run_coverage runs;
-        if (!load_runs(a.runs, *compiled.rules, runs)) return sbs::cli::exit_usage;
+        if (!load_runs(a.runs, *compiled.rules, text, runs)) return sbs::cli::exit_usage;
         times = sbs::rank_by_runs(r, *compiled.rules, runs);
       }
     }

@@ -144,6 +144,7 @@ run_coverage coverage_from_trace(std::string_view csv, const compiled_rules& rul
   int col_situation = -1;
   std::vector<std::pair<int, int>> state_cols;  // column -> state index
   std::size_t columns = 0;
+  long rows = 0;
   while (pos < csv.size()) {
     auto end = csv.find('\n', pos);
     std::string_view line = csv.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
@@ -161,6 +162,12 @@ run_coverage coverage_from_trace(std::string_view csv, const compiled_rules& rul
       }
       if (col_situation < 0)
         throw coverage_error(fmt::format("{}:1: not a trace: no 'situation' column", file));
+      // A trace of the file has a column per state it declares: one missing (another file's
+      // trace, a renamed or dropped column) would count cycles in the wrong states.
+      for (std::size_t i = 0; i < m.states.size(); ++i)
+        if (std::none_of(state_cols.begin(), state_cols.end(), [&](auto& c) { return c.second == static_cast<int>(i); }))
+          throw coverage_error(fmt::format("{}:1: no column for state '{}' of {}: not a trace of these rules", file,
+                                           m.states[i].name, m.file));
       continue;
     }
     if (cells.size() != columns)
@@ -177,7 +184,9 @@ run_coverage coverage_from_trace(std::string_view csv, const compiled_rules& rul
                                          line_no, m.states[static_cast<std::size_t>(i)].name, v));
     }
     counter.count(sit, s);
+    ++rows;
   }
+  if (rows == 0) throw coverage_error(fmt::format("{}: an empty run: no robot-cycle to count", file));
   return counter.named(rules);
 }
 

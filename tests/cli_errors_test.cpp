@@ -446,3 +446,24 @@ TEST_CASE("standard output on a full disk is an error too (exit 1), for every pr
     CHECK(err.find("No space left on device") != std::string::npos);
   }
 }
+
+TEST_CASE("lint --runs: only runs of FILE itself, and never an empty one") {
+  REQUIRE(sbs("run PAPER --scenario S1 --time 3 --trace TMP/runs.csv").code == 1);  // time up
+  REQUIRE(sbs("experiment PAPER --situation S1 --trials 1 --time 1 --json TMP/runs.json").code == 0);
+  CHECK(sbs("lint PAPER --runs TMP/runs.csv").code == 0);
+  CHECK(sbs("lint PAPER --runs TMP/runs.json").code == 0);
+  const std::string trace = slurp(scratch() / "runs.csv");
+  const std::string header = trace.substr(0, trace.find('\n') + 1);
+  std::string renamed = trace;
+  renamed.replace(renamed.find("forward-object"), 14, "fwd-object");
+  std::ofstream(scratch() / "renamed.csv") << renamed;
+  std::ofstream(scratch() / "header-only.csv") << header;
+  std::ofstream(scratch() / "empty.csv") << "";
+  std::ofstream(scratch() / "edited.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs") << "\n";
+  check_rows({
+      {"lint PAPER --runs TMP/renamed.csv", 2, "TMP/renamed.csv:1: no column for state 'forward-object'"},
+      {"lint PAPER --runs TMP/header-only.csv", 2, "TMP/header-only.csv: an empty run: no robot-cycle to count"},
+      {"lint PAPER --runs TMP/empty.csv", 2, "TMP/empty.csv: an empty run"},
+      {"lint TMP/edited.sbs --runs TMP/runs.json", 2, "'TMP/runs.json' is a run of other rules (its rules_hash"},
+  });
+}
