@@ -299,8 +299,14 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
   // Bad --runs files: a clear message and exit 2.
   const std::string bad = std::string(SBS_BINARY_DIR) + "/evidence_bad_trace.csv";
   {
+    // A column for every state of the file (a trace of other rules is refused at line 1),
+    // and a value that is not 0 or 1 on line 2.
+    auto compiled = sbs::compile_file(file);
+    REQUIRE(compiled.rules);
+    std::string header = "time,robot,situation", row = "1,r1,S1";
+    for (const auto& st : compiled.rules->model.states) header += "," + st.name, row += st.name == "forward-object" ? ",7" : ",0";
     std::ofstream o(bad, std::ios::binary);
-    o << "time,robot,situation,forward-object\n1,r1,S1,7\n";
+    o << header << "\n" << row << "\n";
   }
   CHECK(WEXITSTATUS(sbs_cli("lint " + file + " --runs " + bad, out + ".bad")) == 2);
   CHECK(sbs_test::read_file(out + ".bad.err").find("evidence_bad_trace.csv:2:") != std::string::npos);
