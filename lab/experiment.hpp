@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lang/compile.hpp"
@@ -65,7 +66,10 @@ struct behavior_ref {
 
 /// What a batch is. Same config => same tasks and seeds.
 struct experiment_config {
-  std::string rules_file;                 ///< the .sbs file, as given
+  std::string rules_file;                 ///< the .sbs file, as given (for names in reports)
+  /// rules_hash() of the text that ran: parts of one batch are matched by it, not by the
+  /// path ("" in results written before it was recorded).
+  std::string rules_hash;
   std::uint64_t seed = 1;                 ///< base seed (--seed)
   int trials = 30;                        ///< trials per situation (paper: 30)
   std::vector<std::string> situations{"S1", "S2", "S3", "S4"};  ///< static situations to run
@@ -107,6 +111,10 @@ scenario load_task_scenario(const experiment_config& c, const std::string& situa
 /// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
 std::vector<std::pair<std::string, std::string>> all_transitions();
 
+/// The rules' provenance: FNV-1a 64 of the file's bytes as 16 hex digits, so an edit to the
+/// same path gives another hash and the same text at another path the same one.
+std::string rules_hash(std::string_view text);
+
 /// Trial seed from (base, name, index) only: SplitMix64 of the base, mixed with an FNV-1a
 /// hash of the name, mixed again after adding the index. Independent of thread count and
 /// shard; distinct bases give distinct trial worlds (no base/index symmetry).
@@ -131,7 +139,8 @@ std::vector<experiment_task> shard_tasks(const experiment_config& c);
 
 /// Runs `count` jobs on `threads` workers (0 = hardware concurrency). job(i) must write only
 /// its own result slot. `progress(done, count)` is called (serialized) after each job. The
-/// first exception thrown by a job is rethrown after every worker stopped.
+/// first exception thrown by a job is rethrown after every worker stopped. A raised stop flag
+/// (lab/batch_stop.hpp) starts no further job and throws batch_interrupted.
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& job,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 

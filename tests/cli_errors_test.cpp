@@ -391,6 +391,19 @@ TEST_CASE("good input as processes: lint, fmt, diff, experiment in two shards, m
   CAPTURE(m.err);
   CHECK(m.code == 0);
   CHECK(m.out == whole.out);
+  // Parts are matched by the rules' contents: a copy at another path merges, an edit does not.
+  CHECK(j["rules_hash"].get<std::string>().size() == 16);
+  std::ofstream(scratch() / "copy.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  std::ofstream(scratch() / "edited.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs") << "\n";
+  REQUIRE(sbs("experiment TMP/copy.sbs --situation S1 --trials 2 --time 1 --shard 1/2 --json TMP/b-copy.json").code == 0);
+  REQUIRE(sbs("experiment TMP/edited.sbs --situation S1 --trials 2 --time 1 --shard 1/2 --json TMP/b-edited.json").code == 0);
+  auto copied = sbs("merge TMP/a.json TMP/b-copy.json");
+  CAPTURE(copied.err);
+  CHECK(copied.code == 0);
+  CHECK(copied.out.substr(copied.out.find('\n')) == whole.out.substr(whole.out.find('\n')));  // all but the path line
+  auto edited = sbs("merge TMP/a.json TMP/b-edited.json");
+  CHECK(edited.code == 1);
+  CHECK(edited.err.find(expand("TMP/b-edited.json: the rules' contents (rules_hash) differs")) != std::string::npos);
   auto one = sbs("merge TMP/a.json");
   CHECK(one.code == 1);
   CHECK(one.err.find("missing shard 1/2 of the batch") != std::string::npos);
@@ -432,4 +445,25 @@ TEST_CASE("standard output on a full disk is an error too (exit 1), for every pr
     CHECK(err.find("sbs: error: cannot write") == 0);
     CHECK(err.find("No space left on device") != std::string::npos);
   }
+}
+
+TEST_CASE("lint --runs: only runs of FILE itself, and never an empty one") {
+  REQUIRE(sbs("run PAPER --scenario S1 --time 3 --trace TMP/runs.csv").code == 1);  // time up
+  REQUIRE(sbs("experiment PAPER --situation S1 --trials 1 --time 1 --json TMP/runs.json").code == 0);
+  CHECK(sbs("lint PAPER --runs TMP/runs.csv").code == 0);
+  CHECK(sbs("lint PAPER --runs TMP/runs.json").code == 0);
+  const std::string trace = slurp(scratch() / "runs.csv");
+  const std::string header = trace.substr(0, trace.find('\n') + 1);
+  std::string renamed = trace;
+  renamed.replace(renamed.find("forward-object"), 14, "fwd-object");
+  std::ofstream(scratch() / "renamed.csv") << renamed;
+  std::ofstream(scratch() / "header-only.csv") << header;
+  std::ofstream(scratch() / "empty.csv") << "";
+  std::ofstream(scratch() / "edited.sbs") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs") << "\n";
+  check_rows({
+      {"lint PAPER --runs TMP/renamed.csv", 2, "TMP/renamed.csv:1: no column for state 'forward-object'"},
+      {"lint PAPER --runs TMP/header-only.csv", 2, "TMP/header-only.csv: an empty run: no robot-cycle to count"},
+      {"lint PAPER --runs TMP/empty.csv", 2, "TMP/empty.csv: an empty run"},
+      {"lint TMP/edited.sbs --runs TMP/runs.json", 2, "'TMP/runs.json' is a run of other rules (its rules_hash"},
+  });
 }
