@@ -334,7 +334,7 @@ int main(int argc, char** argv) {
       const double esecs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 30.0 : 600.0);
       std::vector<figures> fs;
       for (int r = 0; r < repeats; ++r) fs.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r),
-                                                     static_cast<unsigned>(std::lround(s.physics.robot.control_cycle_s / s.physics.step_s))));
+                                                     static_cast<unsigned>(s.physics.steps_per_cycle())));
       const auto st = stats(fs);
       print_line("Enki wander", s.name, s.robots.size(), esecs, st);
       fmt::print("{:<22} {:<12} sbs wander / Enki wander = {:.2f} (per CPU s)\n", "", s.name, wander_med[k] / st.cpu_med);

@@ -4,6 +4,8 @@
 // is the one documented place for them (docs/simulator.md repeats the table with reasons).
 // Lengths are mm, angles degrees, times s, masses g, forces N in the file and in these structs;
 // the world converts to its own scale (1 Box2D unit = 1 cm) in one place (sim/units.hpp).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -44,6 +46,11 @@ struct physics_params {
   /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
   /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
   double step_s = 0.01;
+  /// Box2D steps per control cycle: control_cycle_s / step_s, rounded (the loader refuses a
+  /// cycle that is not a whole number of steps), at least 1.
+  int steps_per_cycle() const {
+    return std::max(1, static_cast<int>(std::lround(robot.control_cycle_s / step_s)));
+  }
   /// Box2D solver iterations per step (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;

@@ -280,7 +280,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
                         ? std::exp(-m.p.robot.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
   m.wheel_drift_k = std::sqrt(1 - m.wheel_drift_a * m.wheel_drift_a) * m.p.wheel_speed_noise_relative;
-  m.steps_per_cycle = std::max(1, static_cast<int>(std::lround(m.p.robot.control_cycle_s / m.p.step_s)));
+  m.steps_per_cycle = m.p.steps_per_cycle();
   m.step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
   const double tau = m.p.wheel_response_time_s;
   m.lag_end = tau > 0 ? std::exp(-m.step_s / tau) : 0.0;

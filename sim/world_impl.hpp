@@ -130,7 +130,7 @@ struct world::impl {
   double light_scale = 1;
   /// Wheel speed drift, AR(1) per control cycle: e = a * e + k * N(0, 1) (simulated_khepera::drift_wheels).
   double wheel_drift_a = 0, wheel_drift_k = 0;
-  /// Box2D steps per control cycle (control_cycle_s / step_s, a whole number: the loader checks).
+  /// Box2D steps per control cycle (physics_params::steps_per_cycle).
   int steps_per_cycle = 1;
   double step_s = 0.1;  ///< one Box2D step, s
   /// The speed PID's lag over one step (simulated_khepera::drive): a wheel's speed error keeps

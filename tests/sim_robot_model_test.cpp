@@ -143,7 +143,7 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   CHECK(after.move_proxy > before.move_proxy);
   CHECK(after.muted_timer > before.muted_timer);
   CHECK(after.find_new_contacts > before.find_new_contacts);
-  const long steps = 10 * std::lround(scen.physics.robot.control_cycle_s / scen.physics.step_s);
+  const long steps = 10 * scen.physics.steps_per_cycle();
   CHECK(after.wheel_solve - before.wheel_solve == 2 * steps * scen.physics.velocity_iterations);
 }
 
@@ -188,7 +188,7 @@ count = 5
   const auto c3 = sim::box2d_override_calls();
   CHECK(c1.grid_pair_search == c0.grid_pair_search);  // the tree only
   // Box2D searches new pairs at least once every step: 60 cycles of whole steps.
-  const long steps = 60 * std::lround(scen.physics.robot.control_cycle_s / scen.physics.step_s);
+  const long steps = 60 * scen.physics.steps_per_cycle();
   CHECK(c1.find_new_contacts - c0.find_new_contacts >= steps);
   CHECK(c2.grid_pair_search - c1.grid_pair_search == c2.find_new_contacts - c1.find_new_contacts);  // the grid only
   // The automatic run took both ways (else its comparison below would repeat one of the others).
