@@ -323,9 +323,8 @@ void b2ContactManager::FindNewContacts() {
 // One sequential-impulse pass of a friction joint (Catto's method, as Box2D solves it): the
 // relative angular and linear velocities driven to zero, each accumulated impulse capped at
 // step x the joint's torque and force. A wheel (user data: a sbs::sim::wheel_grip) caps its
-// linear impulse per axis of body B's heading instead, traction along it and grip across it:
-// a Khepera's wheels push with their motors' force but hold sideways with the tyres' friction
-// (no sideways slip, AS-2), and Box2D 2.4.1 has no joint with two caps.
+// linear impulse per axis of body B's heading instead, the motor's push along it and the
+// tyre's hold across it (Box2D 2.4.1 has no joint with two caps).
 void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
   b2Vec2 vA = data.velocities[m_indexA].v, vB = data.velocities[m_indexB].v;
   float wA = data.velocities[m_indexA].w, wB = data.velocities[m_indexB].w;

@@ -19,8 +19,8 @@ class box2d_clock_mute {
 };
 
 /// A friction joint whose user data points to one of these is a wheel: its linear impulse is
-/// capped along body B's heading at step x maxForce (the wheel's traction) and sideways at
-/// step x lateral_max_force (the tyre's grip), instead of Box2D's one cap on its length.
+/// capped along body B's heading at step x maxForce (the motor's push) and across it at
+/// step x lateral_max_force (the tyre's hold), instead of Box2D's one cap on its length.
 struct wheel_grip {
   float lateral_max_force = 0;  ///< Box2D force units (kg cm / s^2)
 };

@@ -61,12 +61,15 @@ struct physics_params {
   double robot_mass_g = 70;        ///< whole robot (khepera.md: about 70 g)
   /// Traction limit of ONE wheel, N: the most the motor and tyre push with when the wheel is
   /// held (the robot pushes at most twice this). 0.15: one robot pushes a light box (0.08 N of
-  /// table friction) but stalls against the heavy one (0.35 N), two move it (khepera.md: a
+  /// table friction) but stalls against the heavy one (0.39 N), two move it (khepera.md: a
   /// Khepera stalls against what it cannot move; AS-2).
   double wheel_force_max_n = 0.15;
-  /// Sideways friction coefficient of the tyres: the wheels hold sideways up to this times the
-  /// robot's weight (0.69 N at 1.0, rubber on a table), so no sideways slip below it (AS-2).
-  double wheel_lateral_friction = 1.0;
+  /// Tyre-table friction coefficient: each wheel's force, along and across together, stays
+  /// within this times half the robot's weight (0.17 N a wheel at 0.5). Above the motor's push
+  /// (0.15 N), so a stalled robot does not skid (AS-2); and it is all a robot can push with,
+  /// even as a wedge at a slant (its tyres hold sideways while its motors push), so the
+  /// heavy box must take more than 2 x this to slide. 0.5: rubber O-rings on a melamine table.
+  double tyre_friction = 0.5;
   /// Response time of the on-board speed PID, s: each wheel's speed follows its command as a
   /// first-order lag with this time constant (exact for any step), within the traction limit.
   /// 0.02: the PID samples every 10 ms (a speed unit is a pulse per 10 ms) and settles within a
@@ -100,22 +103,14 @@ struct physics_params {
   /// 170 mm wide: two robots fit side by side. Kept: S3 (paper rules with a 20 s recognizer
   /// pause, 90 g, seeds 1-6 x 30, 1200 s): 130 mm 29.4%, 170 mm 43.8%, 210 mm 35.5%.
   double heavy_box_size_x_mm = 90, heavy_box_size_y_mm = 170;
-  /// 90 g (table friction 0.4 x 90 g x g = 0.35 N): above one robot (0.30 N), well below two
-  /// (0.60 N): a margin for two robots that push at an angle or not quite in step.
-  /// Was 115 g (0.45 N), where two robots had to push nearly square. Paper rules, S3, 1200 s,
-  /// seeds 1-6 x 30: 115 g 20.0%, 100 g 27.7%, 90 g 34.4%, 80 g 29.4% (not explained);
-  /// S4 stays 0/180 at 80, 90 and 100 g.
-  double heavy_box_mass_g = 90;
+  /// 100 g (table friction 0.4 x 100 g x g = 0.39 N): above all a lone robot can push with,
+  /// even as a wedge at a slant (its tyres' 0.34 N, tyre_friction), well below two robots'
+  /// 0.60 N. At 90 g a lone robot could wedge it along (docs/results.md, S4).
+  double heavy_box_mass_g = 100;
   /// Box-on-table sliding friction coefficient: max friction force = mu * m * g.
-  /// Light: 0.4*0.02*9.81 = 0.08 N < one robot (0.30 N). Heavy: 0.35 N, between one and two.
+  /// Light: 0.4*0.02*9.81 = 0.08 N < one robot (0.30 N). Heavy: 0.39 N, between one and two.
+  /// Its torque is that force on the box's rim (sim/world.cpp): a box of boards rests on it.
   double box_table_friction = 0.4;
-  /// Rotational friction of a box on the table: max torque = mu * m * g * this radius, mm.
-  /// 40: a box of boards rests on its rim, where the mean distance of the contact from the
-  /// centre is 0.57 * side (40 mm for 70 mm; uniform pressure would give 0.38 * side, 27).
-  /// Box2D's friction joint limits force and torque independently, so a push whose line
-  /// passes within this of the centre slides the box without turning it. S1: 25 -> 40
-  /// raised 19% to 33% (frictions 0.3), 41% to 43% (0.6).
-  double box_torque_radius_mm = 40;
   /// Box contact friction (box vs robot/wall/box): 0.6, acrylic on acrylic (kinetic ~0.5,
   /// static ~0.8). With robot_friction and wall_friction see there for the pairs.
   double box_friction = 0.6;

@@ -19,9 +19,10 @@ simulated_khepera::~simulated_khepera() = default;  // the world destroys every 
 // The drive (ARGoS's control body, in Box2D's terms): a kinematic body with no fixtures that
 // moves as the wheels command, put on the robot at each step's start, and a friction joint at
 // each wheel's contact point that drives that point toward the drive body's velocity there.
-// Along the heading the joint pushes with at most the wheel's traction (so a robot that pushes
-// with both wheels cannot also turn with full torque); across it, it holds with the tyre's
-// grip (no sideways slip below it, AS-2; sim/box2d_overrides.cpp caps the two axes apart).
+// Along the heading the joint pushes with at most the motor's force (so a robot that pushes
+// with both wheels cannot also turn with full torque); across it, it holds with what the
+// tyre's friction leaves (no sideways slip below it, AS-2; sim/box2d_overrides.cpp caps the
+// two axes apart).
 // The impulses are capped at step x force, so a stalled push, a slide and the free response do
 // not depend on the step: the solver meets the drive and the contacts in one solve.
 void simulated_khepera::make_drive() {
@@ -30,15 +31,20 @@ void simulated_khepera::make_drive() {
   bd.position = body_->GetPosition();
   bd.angle = body_->GetAngle();
   drive_body_ = w_.w.CreateBody(&bd);
-  grip_.lateral_max_force =
-      static_cast<float>(units::force(w_.p.wheel_lateral_friction * units::kg(w_.p.robot_mass_g) * w_.p.gravity_m_s2 / 2));
+  // The tyre's friction circle (tyre_friction x the wheel's share of the weight) holds the
+  // motor's push along the heading and what is left of it across: the most a wheel can push
+  // with in any direction is the circle's radius, whatever the two caps share (the corners of
+  // the caps' rectangle lie on it).
+  const double grip_n = w_.p.tyre_friction * units::kg(w_.p.robot_mass_g) * w_.p.gravity_m_s2 / 2;
+  const double push_n = std::min(w_.p.wheel_force_max_n, grip_n);
+  grip_.lateral_max_force = static_cast<float>(units::force(std::sqrt(grip_n * grip_n - push_n * push_n)));
   for (float side : {1.0f, -1.0f}) {
     b2FrictionJointDef jd;
     jd.bodyA = drive_body_;
     jd.bodyB = body_;
     jd.localAnchorA.Set(0, side * static_cast<float>(w_.half_base_u));  // the wheel's contact point
     jd.localAnchorB = jd.localAnchorA;
-    jd.maxForce = static_cast<float>(units::force(w_.p.wheel_force_max_n));
+    jd.maxForce = static_cast<float>(units::force(push_n));
     jd.maxTorque = 0;
     jd.userData.pointer = reinterpret_cast<std::uintptr_t>(&grip_);
     w_.w.CreateJoint(&jd);

@@ -152,6 +152,17 @@ void world::impl::note_placed(b2Body* b, double half_mm) {
       .push_back({x, y, half_mm});
 }
 
+namespace {
+/// Mean distance from a box's centre of the points of its rim, mm: a box of boards rests on its
+/// rim, so its table friction's torque is mu * m * g times this (40.2 mm for 70 x 70 mm, 73.0
+/// for 90 x 170). Each side at distance c, half-length l: the integral of sqrt(x^2 + c^2).
+double rim_mean_distance_mm(double size_x_mm, double size_y_mm) {
+  const auto side = [](double l, double c) { return l * std::hypot(l, c) + c * c * std::asinh(l / c); };
+  const double a = size_x_mm / 2, b = size_y_mm / 2;
+  return (2 * side(a, b) + 2 * side(b, a)) / (4 * (a + b));
+}
+}  // namespace
+
 b2Body* world::impl::make_box_body(const sim_box& b, double x_mm, double y_mm, double angle_deg) {
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
@@ -168,7 +179,7 @@ b2Body* world::impl::make_box_body(const sim_box& b, double x_mm, double y_mm, d
   fd.friction = static_cast<float>(p.box_friction);
   fd.userData.pointer = static_cast<std::uintptr_t>(tag::box);
   body->CreateFixture(&fd);
-  // Table friction: Coulomb-like, max force mu*m*g and a matching torque.
+  // Table friction: Coulomb-like, max force mu*m*g and the torque of that force on the rim.
   b2FrictionJointDef jd;
   jd.bodyA = ground;
   jd.bodyB = body;
@@ -176,7 +187,7 @@ b2Body* world::impl::make_box_body(const sim_box& b, double x_mm, double y_mm, d
   jd.localAnchorB.SetZero();
   const double fmax = units::force(p.box_table_friction * mass * p.gravity_m_s2);
   jd.maxForce = static_cast<float>(fmax);
-  jd.maxTorque = static_cast<float>(fmax * units::len(p.box_torque_radius_mm));
+  jd.maxTorque = static_cast<float>(fmax * units::len(rim_mean_distance_mm(b.size_x_mm, b.size_y_mm)));
   w.CreateJoint(&jd);
   return body;
 }

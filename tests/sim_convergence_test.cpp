@@ -53,7 +53,7 @@ std::string box(const char* kind, double x, double y) {
   return fmt::format("[[boxes]]\nkind = \"{}\"\nx_mm = {}\ny_mm = {}\n", kind, x, y);
 }
 
-/// The seven scenes of simulation.md's convergence test.
+/// The scenes of simulation.md's convergence test.
 std::vector<scene> scenes() {
   const double r = 27.5;  // the Khepera's radius, mm
   return {
@@ -75,6 +75,12 @@ std::vector<scene> scenes() {
       // Starts touching it: an impact would move the box a few mm, which is not the question.
       {"one robot against the heavy box: box mm in 3 s", robot(500 - 45 - r, 450, 0) + box("heavy", 500, 450), 3.0,
        {{300, 300}}, unit::mm, [](world& w) { return w.box_pose(0).x_mm - 500; }},
+      // A wedge: its tyres hold sideways while its motors push, which must not add up to more
+      // than the box's table friction.
+      {"one robot at 30 deg against the heavy box: box mm in 5 s", robot(500, 450 - 85 - r - 0.5, 30) + box("heavy", 500, 450),
+       5.0, {{60, 60}}, unit::mm, [](world& w) { return w.box_pose(0).y_mm - 450; }},
+      {"one robot at 30 deg against the heavy box: its heading after 5 s", robot(500, 450 - 85 - r - 0.5, 30) + box("heavy", 500, 450),
+       5.0, {{60, 60}}, unit::deg, [](world& w) { return w.robot_pose(0).heading_deg; }},
       {"head-on, 10 mm off centre: where r1 stops, mm", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
        {{200, 200}, {200, 200}}, unit::mm, [](world& w) { return w.robot_pose(0).x_mm; }},
       {"head-on, 10 mm off centre: r1 heading after 2 s", robot(400, 445, 0) + robot(600, 455, 180), 2.0,
@@ -123,6 +129,7 @@ TEST_CASE("the physical facts the scenes stand for") {
     CAPTURE(sc.name);
     const double v = run(sc, 0.0005);
     if (sc.name.rfind("one robot against the heavy box", 0) == 0) CHECK(std::abs(v) < 1);
+    if (sc.name.rfind("one robot at 30 deg against the heavy box: box", 0) == 0) CHECK(std::abs(v) < 1);
     if (sc.name.rfind("two robots push the heavy box", 0) == 0) CHECK(v > 200);
     if (sc.name.rfind("one robot pushes a light box: box mm", 0) == 0) CHECK(v > 400);
     if (sc.name.rfind("acceleration from rest", 0) == 0) CHECK(v > 250);

@@ -123,8 +123,8 @@ TEST_CASE("a robot driving into a wall stops, its encoders too") {
 TEST_CASE("a robot pressed into a wall at a slant stalls: it does not skid along it (AS-2)") {
   // 45 deg into the bottom wall, 60 mm/s on both wheels: without the wheels' grip the contact
   // slid it along the wall at ~80 mm/s with its wheels turning, and the recognizer took the
-  // wall for a pushable box.
-  for (double heading : {-45.0, -135.0, -20.0}) {
+  // wall for a pushable box. Nearer the square it stalls all the more.
+  for (double heading : {-45.0, -135.0, -60.0, -90.0}) {
     CAPTURE(heading);
     world w(parse_scenario("[[robots]]\nx_mm = 550\ny_mm = 80\nheading_deg = " + std::to_string(heading) + "\n",
                            "t.toml"),
@@ -141,6 +141,18 @@ TEST_CASE("a robot pressed into a wall at a slant stalls: it does not skid along
     // counting opposite ways): under 30 pulses (2.4 mm) of common travel in 2 s.
     CHECK(std::abs((after[0] - a[0]) + (after[1] - a[1])) / 2 < 30);
   }
+}
+
+TEST_CASE("a robot driven into a wall at a shallow slant slides along it") {
+  // 20 deg into the bottom wall: the motors' push along the wall (0.28 N) is more than the
+  // tyres' sideways hold (0.17 N) and the wall's friction give back, so it slides, its wheels
+  // turning, as a real robot scrapes along a wall (the tyres' friction circle, tyre_friction).
+  world w(parse_scenario("[[robots]]\nx_mm = 550\ny_mm = 80\nheading_deg = -20\n", "t.toml"), 1);
+  drive(w, 3, 60);
+  const auto before = w.robot_pose(0);
+  drive(w, 2, 60);
+  CHECK(w.robot_pose(0).x_mm - before.x_mm > 50);
+  CHECK(w.robot_pose(0).y_mm == doctest::Approx(27.5).epsilon(0.05));
 }
 
 TEST_CASE("no body leaves the table in an hour of random driving") {
