@@ -45,7 +45,7 @@ struct physics_params {
   /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
   /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
   /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
-  double step_s = 0.01;
+  double step_s = 0.0125;
   /// Box2D steps per control cycle: control_cycle_s / step_s, rounded (the loader refuses a
   /// cycle that is not a whole number of steps), at least 1.
   int steps_per_cycle() const {

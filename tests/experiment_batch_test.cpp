@@ -2,6 +2,8 @@
 // depend on the number of threads, and shards merged equal the unsharded batch.
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -91,7 +93,7 @@ TEST_CASE("a batch records the physics in effect; --physics sets it; parts of ot
     cmp_why = e.what();
   }
   CHECK(cmp_why.find("the physics (key 'box_friction': 0.6 vs 0.5) differ") != std::string::npos);
-  CHECK(nlohmann::json::parse(comparison_json(compare_batches(shipped, shipped)))["physics"]["step_s"] == 0.01);
+  CHECK(nlohmann::json::parse(comparison_json(compare_batches(shipped, shipped)))["physics"]["step_s"] == physics_params{}.step_s);
   // The JSON round-trips the record.
   CHECK(parse_json_text(to_json_text(f), "f").physics == parse_json_text(to_json_text(f), "g").physics);
 
@@ -108,7 +110,8 @@ TEST_CASE("a batch records the physics in effect; --physics sets it; parts of ot
   } catch (const experiment_error& e) {
     why = e.what();
   }
-  CHECK(why.find("b.json: its physics differ from a.json's (key 'step_s': 0.01 vs 0.005)") == 0);
+  CHECK(why.find(fmt::format("b.json: its physics differ from a.json's (key 'step_s': {} vs 0.005)",
+                             physics_params{}.step_s)) == 0);
   // The same physics merges.
   b.physics_overrides.clear();
   parts[1] = parse_json_text(to_json_text(run_experiment(rules, b, 1)), "b.json");

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lang/compile.hpp"
+#include "sim/scenario.hpp"
 #include "lang/disassembly.hpp"
 #include "lang/format.hpp"
 #include "lang/rule_edit.hpp"
@@ -229,7 +230,7 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   CHECK(j["rounds"].size() == 2);
   CHECK(j["runs"].get<long>() > 0);
   CHECK(j["held_out_seeds_used_by_search"] == 0);
-  CHECK(j["physics"]["step_s"] == 0.01);  // the physics in effect, recorded
+  CHECK(j["physics"]["step_s"] == sbs::sim::physics_params{}.step_s);  // the physics in effect, recorded
   CHECK(j["held_out"]["situations"][0]["trials"] == 3);
   CHECK(j["held_out_runs"].get<long>() == (j["edits"].empty() ? 3 : 6));
   const std::uint64_t search = std::stoull(j["search_seed"].get<std::string>());

@@ -98,7 +98,7 @@ bool agree(double a, double reference, unit u) {
 
 TEST_CASE("every observable converges as the step shrinks, and the shipped step is within tolerance") {
   const double shipped = physics_params{}.step_s;
-  const std::vector<double> steps{0.05, 0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
+  const std::vector<double> steps{0.05, 0.02, 0.0125, 0.01, 0.005, 0.002, 0.001, 0.0005};
   std::string table = "| scene | shipped |";
   for (double h : steps) table += fmt::format(" {:g} ms |", h * 1000);
   table += "\n|---|---|";
