@@ -115,11 +115,9 @@ struct physics_params {
   /// static ~0.8). With robot_friction and wall_friction see there for the pairs.
   double box_friction = 0.6;
   /// Wall contact friction (the walls' low boards; Box2D mixes a pair as sqrt(a * b)). 0.09:
-  /// robot-wall 0.3, a Khepera's plastic rim on painted board. At 0.77 (the walls' friction was
-  /// box_friction's) a robot spinning on the spot with its front against a wall at a slant
-  /// wedges itself: the rim's friction pushes it along its heading into the wall, which its
-  /// wheels' grip will not let it leave sideways (docs/results.md: the paper's file in S1, 40%
-  /// against 77% at 0.09, 100 trials, seed 8800).
+  /// robot-wall 0.3, a Khepera's plastic rim on painted board. With a stronger sideways hold
+  /// than the tyres' circle leaves, a robot spinning with its front against a wall at a slant
+  /// wedged itself there at 0.77 (docs/simulator.md, the wall_friction sweep).
   double wall_friction = 0.09;
   /// A box is at the goal when its nearest point is within this of the goal (right) wall.
   double goal_tolerance_mm = 1.0;

@@ -91,8 +91,7 @@ TEST_CASE("two robots side by side move the heavy box; one alone does not") {
       "[[robots]]\nx_mm = 300\ny_mm = 410\nheading_deg = 0\n"
       "[[robots]]\nx_mm = 300\ny_mm = 490\nheading_deg = 0\n";
   // With the wheels' speed noise, over six seeds: the box moves. (Driving open-loop, the
-  // robots' drift can turn the box: since the heavy box is 90 g, 0.35 N of friction, seed 1
-  // turns it 18 deg and the robots slide off it at x ~780 mm; seeds 2-6 reach the goal.)
+  // robots' drift can turn the box until they slide off it; each seed gets it 300 mm on.)
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     CAPTURE(seed);
     world w(parse_scenario(pusher("heavy", 400, two), "t.toml"), seed);
