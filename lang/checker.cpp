@@ -315,8 +315,10 @@ struct checker {
               p);
       else if (d.value < 0)
         error(d.pos, "unit", "`for` takes a duration that is not negative", p);
+      else if (const double s = d.unit == "ms" ? d.value / 1000 : d.value; !(s <= max_duration_s))
+        error(d.pos, "unit", fmt::format("`for` takes at most {:g} s (a day), not {} {}", max_duration_s, d.value, d.unit), p);
       else
-        ms.duration_s = d.unit == "ms" ? d.value / 1000 : d.value;
+        ms.duration_s = s;
     }
   }
 

@@ -40,6 +40,10 @@ struct never_decl {
 /// Motor primitives (language.md, "actions").
 enum class primitive { drive, turn, turn_toward_robot, stop };
 
+/// The longest duration a file may give (`for D`, a recognizer time), s: a day. Robots run in
+/// control cycles, and a day is 864,000 of the paper's; longer ones are mistakes, not plans.
+inline constexpr double max_duration_s = 86400;
+
 /// One step of an action.
 struct motor_step {
   primitive kind = primitive::stop;

@@ -117,8 +117,12 @@ std::optional<std::string> assign_parameter(const parameter_info& info, recogniz
   }
   if (!(base >= 0) || !std::isfinite(base))
     return fmt::format("`{}` must not be negative", info.name);
-  if (whole(info.units) && (base != std::floor(base) || base > 1e9))
+  if (whole(info.units) && base != std::floor(base))
     return fmt::format("`{}` takes a whole number, not {:g}", info.name, value);
+  if (whole(info.units) && base > 1e9)
+    return fmt::format("`{}` takes at most 1000000000, not {:g}", info.name, value);
+  if ((info.units == unit_class::duration || info.units == unit_class::seconds) && base > max_duration_s)
+    return fmt::format("`{}` takes at most {:g} s (a day), not {} {}", info.name, max_duration_s, value, unit);
   if (info.positive && base <= 0)
     return fmt::format("`{}` must be longer than 0", info.name);
   std::visit(

@@ -24,7 +24,8 @@ void action_runner::begin_step(const sensor_frame& f, const robot_model& g, doub
   switch (s.kind) {
     case primitive::drive:
     case primitive::stop:
-      cycles_left_ = std::max(1, static_cast<int>(std::lround(s.duration_s / cycle_s)));
+      // Bounded before the cast: a day of 1 ms cycles still fits an int (lang: max_duration_s).
+      cycles_left_ = static_cast<int>(std::clamp(std::round(s.duration_s / cycle_s), 1.0, 2e9));
       break;
     case primitive::turn:
     case primitive::turn_toward_robot: {

@@ -83,6 +83,23 @@ TEST_CASE("a mistyped unit is named, with the units and the nearest one, at the 
   for (auto& d : ok.diagnostics) CHECK(d.message.find("unknown unit") == std::string::npos);
 }
 
+TEST_CASE("a duration or a count beyond its limit is refused at its place, not wrapped") {
+  // 214748365 s is 2^31 cycles of 100 ms: it once wrapped to one cycle.
+  CHECK(printed(with_actions("  go = stop() for 214748365 s\n")) ==
+        "u.sbs:4:19: error: `for` takes at most 86400 s (a day), not 214748365 s [unit]\n"
+        "  go = stop() for 214748365 s\n"
+        "                  ^\n");
+  CHECK(printed(with_actions("  go = stop() for 86400 s\n")).empty());
+  auto t = compile_source("recognizer { t_M = 100000 s }\n", "r.sbs");
+  bool said = false;
+  for (auto& d : t.diagnostics) said |= d.message == "`t_M` takes at most 86400 s (a day), not 100000 s";
+  CHECK(said);
+  auto n = compile_source("recognizer { t_T = 99999999999999999999 }\n", "r.sbs");
+  said = false;
+  for (auto& d : n.diagnostics) said |= d.message == "`t_T` takes at most 1000000000, not 1e+20";
+  CHECK(said);
+}
+
 TEST_CASE("a file missing its `default`: the caret at the end of the last line, what to add") {
   std::string text = "sensors { forward = 1 2 3 4 }\nstates { a = object(forward) }\n"
                      "actions { go = stop() }\nsituations { S1 = M or not M -> A-1 }\n"
