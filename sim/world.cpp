@@ -246,6 +246,60 @@ void world::impl::add_robot(const robot_spec& spec) {
   robot_index[spec.name] = i;
 }
 
+// Two bodies given fixed poses must not overlap: Box2D would push them apart at the first step
+// (a robot thrown 38 mm in one cycle). Touching is allowed: each shape is shrunk by 0.5 mm, so
+// only an overlap deeper than 1 mm is refused. Sweep over x, so 10,000 fixed poses stay cheap.
+void world::impl::refuse_overlapping_fixed_poses() const {
+  struct fixed {
+    b2PolygonShape box;
+    b2CircleShape disc;
+    bool is_box;
+    b2Transform at;
+    double lo, hi;  // x extent, mm
+    std::string what;
+    int line;
+    const b2Shape& shape() const { return is_box ? static_cast<const b2Shape&>(box) : disc; }
+  };
+  const float shrink = static_cast<float>(units::len(0.5));
+  std::vector<fixed> all;
+  for (std::size_t i = 0; i < sc.boxes.size() && i < boxes.size(); ++i) {
+    if (!(sc.boxes[i].x_mm && sc.boxes[i].y_mm)) continue;
+    const auto& b = boxes[i];
+    fixed f;
+    f.is_box = true;
+    f.box.SetAsBox(static_cast<float>(units::len(b.size_x_mm / 2)) - shrink, static_cast<float>(units::len(b.size_y_mm / 2)) - shrink);
+    f.at = b.body->GetTransform();
+    const double half = 0.5 * std::hypot(b.size_x_mm, b.size_y_mm);
+    f.lo = *sc.boxes[i].x_mm - half;
+    f.hi = *sc.boxes[i].x_mm + half;
+    f.what = "box '" + b.name + "'";
+    f.line = sc.boxes[i].line;
+    all.push_back(std::move(f));
+  }
+  for (std::size_t i = 0; i < sc.robots.size() && i < robots.size(); ++i) {
+    if (!(sc.robots[i].x_mm && sc.robots[i].y_mm)) continue;
+    fixed f;
+    f.is_box = false;
+    f.disc.m_radius = static_cast<float>(radius_u) - shrink;
+    f.at = robots[i]->body()->GetTransform();
+    f.lo = *sc.robots[i].x_mm - p.robot.body_radius_mm();
+    f.hi = *sc.robots[i].x_mm + p.robot.body_radius_mm();
+    f.what = "robot '" + sc.robots[i].name + "'";
+    f.line = sc.robots[i].line;
+    all.push_back(std::move(f));
+  }
+  std::sort(all.begin(), all.end(), [](const fixed& a, const fixed& b) { return a.lo < b.lo || (a.lo == b.lo && a.line < b.line); });
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = i + 1; j < all.size() && all[j].lo <= all[i].hi; ++j)
+      if (b2TestOverlap(&all[i].shape(), 0, &all[j].shape(), 0, all[i].at, all[j].at)) {
+        const fixed& first = all[i].line <= all[j].line ? all[i] : all[j];
+        const fixed& second = &first == &all[i] ? all[j] : all[i];
+        throw scenario_error(fmt::format("{}:{}: {} overlaps {} (line {}) at their fixed poses: move one of them",
+                                         sc.path.empty() ? sc.name : sc.path, second.line, second.what, first.what,
+                                         first.line));
+      }
+}
+
 void world::impl::fire(const event_spec& e) {
   fired_event f{e.time_s, e.action, e.target, 0};
   switch (e.action) {
@@ -331,6 +385,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.placed_cell_mm = 2 * m.placed_half_max + m.sc.placement.clearance_mm;
   for (auto& b : m.sc.boxes) m.add_box(b);
   for (auto& r : m.sc.robots) m.add_robot(r);
+  m.refuse_overlapping_fixed_poses();
   m.reserved.clear();
   m.placing_grid = false;
   m.placed_cells.clear();

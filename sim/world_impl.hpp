@@ -211,6 +211,8 @@ struct world::impl {
   /// placement.replace_boxes_at_goal: boxes at the goal go back to random poses.
   void replace_boxes_at_goal();
   void add_robot(const robot_spec& spec);
+  /// Throws scenario_error naming both tables' lines when two bodies of fixed pose overlap.
+  void refuse_overlapping_fixed_poses() const;
   void fire(const event_spec& e);
   void place(double half_extent_mm, bool is_box, std::optional<double>& x, std::optional<double>& y,
              const std::string& what, int line);

@@ -44,6 +44,8 @@ const fs::path& scratch() {
     std::ofstream(d / "no-robots.toml") << "name = \"no robots\"\n[[boxes]]\nkind = \"light\"\n";
     std::ofstream(d / "no-boxes.toml") << "time_limit_s = 1\n[[robots]]\ncount = 1\n";
     std::ofstream(d / "not-json.json") << "this is not JSON\n";
+    std::ofstream(d / "overlap.toml") << "[[robots]]\nx_mm = 500\ny_mm = 450\n[[robots]]\nx_mm = 520\ny_mm = 450\n"
+                                         "[[boxes]]\nkind = \"light\"\nx_mm = 800\ny_mm = 450\n";
     std::atexit([] { fs::remove_all(fs::temp_directory_path() / ("sbs_cli_errors_" + std::to_string(::getpid()))); });
     return d;
   }();
@@ -257,6 +259,7 @@ TEST_CASE("run: numbers, inputs, scenarios, outputs checked before the run, a fu
   check_rows({
       {"run PAPER", 2, "give --scenario SCEN or --robot DEVICE"},
       {"run PAPER --scenario S1 --frobnicate", 2, "--frobnicate"},
+      {"run PAPER --scenario TMP/overlap.toml --time 1", 1, "overlap.toml:4: robot 'r2' overlaps robot 'r1' (line 1) at their fixed poses"},
       {"run MISSING --scenario S1", 2, "cannot read `MISSING`: No such file or directory [file]"},
       {"run PAPER --scenario TMP/nope.toml", 2, "cannot read `TMP/nope.toml`: No such file or directory [file]"},
       {"run PAPER --scenario nope", 2, "cannot read `nope`"},
