@@ -132,10 +132,8 @@ int run_compare(const compare_options& o) {
 const command_registration compare_command{"compare", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("compare", "two rule files on the same worlds: paired difference, interval, p-value");
   auto o = std::make_shared<compare_options>();
-  cmd->add_option("A", o->a, "the first .sbs file (or its sbs experiment --json results)")
-      ->required()->check(CLI::ExistingFile);
-  cmd->add_option("B", o->b, "the second .sbs file (or its results); differences are B - A")
-      ->required()->check(CLI::ExistingFile);
+  cmd->add_option("A", o->a, "the first .sbs file (or its sbs experiment --json results)")->required();
+  cmd->add_option("B", o->b, "the second .sbs file (or its results); differences are B - A")->required();
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   cmd->add_option("--trials", o->trials, "random initial positions per situation (default 30)")

@@ -99,8 +99,13 @@ sim::batch_runner dispatcher(const improve_options& o) {
     // is the user's Ctrl-C, as is a SIGTERM that reached this process meanwhile.
     if (rc != -1 && WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGTERM)) throw sim::batch_interrupted();
     sim::throw_if_stopped();
-    if (rc != 0)
-      throw sim::experiment_error(fmt::format("--dispatch: the command exited with status {}: {}", rc, cmd));
+    if (rc != 0) {
+      const std::string how = rc == -1             ? "could not be started"
+                              : WIFEXITED(rc)      ? fmt::format("exited with status {}", WEXITSTATUS(rc))
+                              : WIFSIGNALED(rc)    ? fmt::format("was killed by signal {}", WTERMSIG(rc))
+                                                   : fmt::format("ended with wait status {}", rc);
+      throw sim::experiment_error(fmt::format("--dispatch: the command {}: {}", how, cmd));
+    }
     std::vector<std::optional<sim::batch_outcome>> slots(b.tasks.size());
     for (int k = 0; k < o.shards; ++k) {
       const std::string file = outcome_path(path, k);

@@ -45,6 +45,7 @@ struct studio_args {
 };
 
 int run(const studio_args& a) {
+  if (!check_input_file(a.file)) return exit_usage;
   if (!studio::stat_signature(a.file).regular) {  // a FIFO cannot be watched, and would block
     fmt::print(stderr, "{}: error: cannot read `{}`: not a regular file [file]\n", a.file, a.file);
     return exit_usage;
@@ -106,14 +107,15 @@ int run(const studio_args& a) {
 const command_registration studio_command{"studio", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("studio", "the live page: the run as it happens, hot reload, explain per robot");
   auto a = std::make_shared<studio_args>();
-  cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required();
   cmd->add_option("--scenario", a->scenario, "scenario TOML file or shipped name (default s3)");
   cmd->add_option_function<std::string>(
          "--seed", [a](const std::string& s) { a->seed = parse_seed("--seed", s); },
          "random seed, 0 to 2^64-1 (default: the scenario's)")
       ->type_name("N");
   add_physics_option(cmd, a->physics);
-  cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)");
+  cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)")
+      ->check([](const std::string& h) { return h.empty() ? std::string("must name an address, e.g. 127.0.0.1") : std::string(); });
   cmd->add_option("--port", a->port, "port (default 8765; 0 = any free port)")->check(CLI::Range(0, 65535));
   cmd->add_option_function<std::string>(
          "--speed", [a](const std::string& s) { a->speed = parse_speed(s); },

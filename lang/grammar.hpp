@@ -224,7 +224,9 @@ struct skip_line : sor<eol, seq<plus<sor<comment, seq<not_at<eol>, any>>>, opt<e
 /// After a broken section: skip to the next line that starts with a section keyword.
 struct recover_section
     : seq<skip_line, star<not_at<star<blank>, section_keyword>, not_at<eof>, skip_line>> {};
-struct file : seq<sep, star<not_at<eof>, sor<try_catch<must<section>>, recover_section>, sep>,
-                  eof> {};
+/// A UTF-8 byte order mark, which some editors write at a file's start: skipped.
+struct byte_order_mark : TAO_PEGTL_STRING("\xEF\xBB\xBF") {};
+struct file : seq<opt<byte_order_mark>, sep,
+                  star<not_at<eof>, sor<try_catch<must<section>>, recover_section>, sep>, eof> {};
 
 }  // namespace sbs::grammar

@@ -100,6 +100,12 @@ TEST_CASE("a duration or a count beyond its limit is refused at its place, not w
   CHECK(said);
 }
 
+TEST_CASE("a UTF-8 byte order mark at the start is skipped, as merge skips it in JSON") {
+  const std::string frame = with_actions("  go = stop()\n");
+  CHECK(printed(frame).empty());
+  CHECK(printed("\xEF\xBB\xBF" + frame).empty());  // was: found byte 0xef [syntax]
+}
+
 TEST_CASE("a file missing its `default`: the caret at the end of the last line, what to add") {
   std::string text = "sensors { forward = 1 2 3 4 }\nstates { a = object(forward) }\n"
                      "actions { go = stop() }\nsituations { S1 = M or not M -> A-1 }\n"
