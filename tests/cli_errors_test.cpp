@@ -207,6 +207,10 @@ TEST_CASE("every reader stops at its limit, whatever the file: /dev/zero, a FIFO
       {"experiment FIFO --trials 1", 2, "file too large"},
       {"improve FIFO --budget 10", 2, "file too large"},
       {"studio FIFO --port 0", 2, "not a regular file [file]"},
+      {"studio MISSING --port 0", 2, "MISSING: error: cannot read `MISSING`: No such file or directory [file]"},
+      {"studio PAPER --port 0 --host ''", 2, "--host: must name an address"},
+      {"compare MISSING PAPER --trials 1", 2, "MISSING: error: cannot read `MISSING`: No such file or directory [file]"},
+      {"compare PAPER MISSING --trials 1", 2, "cannot read `MISSING`: No such file or directory [file]"},
       {"studio /dev/zero --port 0", 2, "not a regular file [file]"},
   });
 }

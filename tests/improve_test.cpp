@@ -331,9 +331,12 @@ TEST_CASE("bad input: messages and exit codes") {
       {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch true --shards 2 --work-dir " + d +
            "/w2",
        1, "shard 0/2 wrote no outcomes"},
-      {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch false --shards 1 --work-dir " + d +
+      {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch 'exit 3' --shards 1 --work-dir " + d +
            "/w3",
-       1, "--dispatch: the command exited with status"},
+       1, "--dispatch: the command exited with status 3: exit 3"},  // the status, not wait()'s 768
+      {"improve " + paper_path() + " --situation S1 --budget 20 --time 30 --dispatch 'kill -9 $$' --shards 1 --work-dir " + d +
+           "/w4",
+       1, "--dispatch: the command was killed by signal 9"},
   };
   for (const auto& r : rows) {
     auto got = run_sbs(r.args);
