@@ -33,16 +33,17 @@ std::string format_improve(const improve_result& r) {
       c.keep_conditions ? "numbers only (--keep-conditions)"
       : c.own_set     ? "behaviors of the situations' own sets only (--own-set)"
                       : "numbers, actions, behaviors for gaps");
-  o += fmt::format("search: {} rounds, {} runs (blocks of {} trials per situation, up to {} candidates a round, "
+  o += fmt::format("search: {} round{}, {} runs (blocks of {} trials per situation, up to {} candidates a round, "
                    "up to {} blocks a round)\n",
-                   r.rounds.size(), r.runs, r.plan.block, r.plan.candidates, c.max_blocks);
+                   r.rounds.size(), r.rounds.size() == 1 ? "" : "s", r.runs, r.plan.block, r.plan.candidates,
+                   c.max_blocks);
   if (!r.rounds.empty()) {
     o += fmt::format("\n{:>5} {:>10} {:>6} {:>6} {:>5} {:<16} {:<16} {}\n", "round", "candidates", "blocks",
                      "runs", "left", "best", "incumbent", "result");
     for (const auto& rd : r.rounds)
       o += fmt::format("{:>5} {:>10} {:>6} {:>6} {:>5} {:<16} {:<16} {}\n", rd.index, rd.candidates, rd.blocks,
                        rd.runs, rd.left, frac(rd.best_successes, rd.trials),
-                       frac(rd.incumbent_successes, rd.incumbent_trials), rd.improved ? "improved" : "kept");
+                       frac(rd.incumbent_successes, rd.incumbent_trials), rd.improved ? "improved" : "no winner");
   }
   o += fmt::format("\nedits of the best file found ({}):\n", r.edits.size());
   if (r.edit_text.empty()) o += "  (none: no mutant won a round)\n";

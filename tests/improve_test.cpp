@@ -228,6 +228,7 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   CHECK(j["runs"].get<long>() <= 80);
   CHECK(!j["edits"].empty());  // not a vacuous comparison: the search changed something
   CHECK(j["rounds"].size() == 2);
+  CHECK(one.out.find("search: 2 rounds, ") != std::string::npos);
   CHECK(j["runs"].get<long>() > 0);
   CHECK(j["held_out_seeds_used_by_search"] == 0);
   CHECK(j["physics"]["step_s"] == sbs::sim::physics_params{}.step_s);  // the physics in effect, recorded
@@ -254,6 +255,17 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   auto other = run_sbs(tiny(paper_path(), "seed4", "--jobs 2", 5));
   REQUIRE(other.code == 0);
   CHECK(sbs_test::read_file(d + "/seed4.json") != j1);
+}
+
+TEST_CASE("the report: one round is a round, and a round no mutant won says so") {
+  sbs::sim::improve_result r;
+  r.rounds.resize(1);
+  r.rounds[0].index = 1;
+  r.rounds[0].improved = false;
+  const std::string text = sbs::sim::format_improve(r);
+  CHECK(text.find("search: 1 round, ") != std::string::npos);
+  CHECK(text.find("no winner") != std::string::npos);
+  CHECK(text.find(" kept\n") == std::string::npos);  // "kept" is the result's word for the edits
 }
 
 TEST_CASE("--keep-conditions changes numbers only; --own-set only the searched situation's set") {
