@@ -10,6 +10,8 @@
 #include <streambuf>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace sbs {
 
 output_error::output_error(const std::string& path, const std::string& reason)
@@ -104,7 +106,9 @@ output_file::output_file(std::string path) : path_(std::move(path)) {
     std::vector<char> name(tmpl.begin(), tmpl.end());
     name.push_back('\0');
     fd = ::mkostemp(name.data(), O_CLOEXEC);
-    if (fd < 0) throw output_error(path_, std::strerror(errno));
+    // The file is written beside its name and renamed into place: say so, or ENOENT for a
+    // file that exists (/proc/version) would read as nonsense.
+    if (fd < 0) throw output_error(path_, fmt::format("cannot create a file in `{}`: {}", dir, std::strerror(errno)));
     temp = name.data();
     // A replaced file keeps its permissions; a new one gets the usual 0666 & ~umask.
     struct stat old {};

@@ -293,7 +293,10 @@ TEST_CASE("run: numbers, inputs, scenarios, outputs checked before the run, a fu
       {"run PAPER --scenario S1 --time -10", 2, "--time: must be greater than 0, got '-10'"},
       {"run PAPER --scenario S1 --time inf", 2, "--time: must be at most"},
       {"run PAPER --scenario S1 --trace TMP/no/such/dir/t.csv", 2,
-       "sbs run: error: cannot write `TMP/no/such/dir/t.csv`: No such file or directory"},
+       "sbs run: error: cannot write `TMP/no/such/dir/t.csv`: cannot create a file in `TMP/no/such/dir`: No such file or directory"},
+      // A file that exists where no file can be created: the reason is about the folder.
+      {"run PAPER --scenario S1 --time 1 --trace /proc/version", 2,
+       "cannot write `/proc/version`: cannot create a file in `/proc`: No such file or directory"},
       {"run PAPER --scenario S1 --trace DIR", 2, "cannot write `DIR`: is a directory"},
       {"run PAPER --scenario S1 --svg /proc/x.svg", 2, "cannot write `/proc/x.svg`"},
       {"run PAPER --scenario S1 --html /proc/x.html", 2, "cannot write `/proc/x.html`"},

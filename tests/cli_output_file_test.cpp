@@ -83,7 +83,8 @@ TEST_CASE("a full disk is seen on write or flush, naming the file and the reason
 
 TEST_CASE("a path that cannot be created is refused at construction") {
   CHECK(error_of([] { output_file f((dir() / "no/such/c.txt").string()); }) ==
-        "cannot write `" + (dir() / "no/such/c.txt").string() + "`: No such file or directory");
+        "cannot write `" + (dir() / "no/such/c.txt").string() + "`: cannot create a file in `" +
+            (dir() / "no/such").string() + "`: No such file or directory");
   CHECK(error_of([] { output_file f(dir().string()); }) == "cannot write `" + dir().string() + "`: is a directory");
   CHECK(error_of([] { output_file f(""); }).find("empty file name") != std::string::npos);
 }
