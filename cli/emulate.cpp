@@ -43,7 +43,10 @@ int emulate(const emulate_args& a) {
   std::unique_ptr<sbs::sim::world> world;
   try {
     std::string path = sbs::cli::resolve_scenario(a.scenario);
-    if (!sbs::cli::check_input_file(path)) return sbs::cli::exit_usage;
+    if (!sbs::cli::check_input_file(path)) {
+      fmt::print(stderr, "{}", sbs::cli::scenario_search_note(a.scenario));
+      return sbs::cli::exit_usage;
+    }
     auto scen = sbs::sim::load_scenario(path);
     // A real robot's encoders and sensors change continuously; a world stepped once per
     // 100 ms control cycle would show a driver, unsynchronised with it, frozen frames (zero

@@ -67,6 +67,17 @@ std::string resolve_scenario(const std::string& scen) {
   return scen;
 }
 
+std::string scenario_search_note(const std::string& scen) {
+  std::error_code ec;
+  if (scen.find('/') != std::string::npos || fs::exists(scen, ec)) return "";
+  std::string lower, dirs;
+  for (char c : scen) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  for (auto& d : scenario_dirs()) dirs += (dirs.empty() ? "" : ", ") + fmt::format("`{}`", d.string());
+  return fmt::format("note: `{}` is not a file, nor a shipped scenario; looked for `{}.toml` in {} "
+                     "($SBS_SCENARIOS names a folder of scenarios; $SBS_DATA_DIR one with scenarios/ and rules/)\n",
+                     scen, lower, dirs);
+}
+
 std::string find_scenario_dir(const std::string& given) {
   if (!given.empty()) return given;
   std::error_code ec;

@@ -22,6 +22,10 @@ bool check_input_file(const std::string& path);
 /// back unchanged.
 std::string resolve_scenario(const std::string& scenario);
 
+/// For a scenario name that is neither a file nor a shipped scenario: a note line saying where
+/// it was looked for ("note: ... looked in: DIR, DIR, DIR ..."), or "" for a path.
+std::string scenario_search_note(const std::string& scenario);
+
 /// The folder of the shipped scenarios: `given`, else $SBS_SCENARIOS, else ./sim/scenarios,
 /// else the shipped folder (data_dir.hpp: a clone's sim/scenarios, or share/sbs/scenarios).
 std::string find_scenario_dir(const std::string& given);

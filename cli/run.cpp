@@ -45,7 +45,10 @@ int run_on_simulator(const run_options& o) {
   auto rules = std::make_shared<const compiled_rules>(std::move(*compiled));
 
   std::string scenario_path = resolve_scenario(o.scenario);
-  if (!check_input_file(scenario_path)) return exit_usage;
+  if (!check_input_file(scenario_path)) {
+    fmt::print(stderr, "{}", scenario_search_note(o.scenario));
+    return exit_usage;
+  }
   sim::scenario scen;
   try {
     scen = sim::load_scenario(scenario_path);

@@ -58,7 +58,8 @@ int run(const studio_args& a) {
     for (auto& e : so.scenarios)
       if (e.name == a.scenario) so.scenario = e.path;
   if (!fs::is_regular_file(so.scenario)) {
-    fmt::print(stderr, "sbs studio: --scenario: no scenario file or shipped scenario '{}'\n", a.scenario);
+    fmt::print(stderr, "sbs studio: --scenario: no scenario file or shipped scenario '{}'\n{}", a.scenario,
+               scenario_search_note(a.scenario));
     return exit_usage;
   }
   so.seed = a.seed;
