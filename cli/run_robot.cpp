@@ -93,7 +93,7 @@ int run_on_robot(const run_options& o) {
     k->handshake();
   } catch (const robot_error& e) {
     fmt::print(stderr, "sbs run: {}\n", e.what());
-    if (k) fmt::print(stderr, "sbs run: no motor command was sent\n");
+    fmt::print(stderr, "sbs run: no motor command was sent\n");  // none before the handshake's end
     return exit_failure;
   }
   fmt::print(stderr,

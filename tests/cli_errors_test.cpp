@@ -308,7 +308,8 @@ TEST_CASE("run: numbers, inputs, scenarios, outputs checked before the run, a fu
       {"run PAPER --robot /dev/does-not-exist --baud 1234", 2, "--baud"},
       {"run PAPER --robot /dev/does-not-exist --trace TMP/no/such/dir/t.csv", 2, "cannot write `TMP/no/such/dir/t.csv`"},
       {"run PAPER --robot /dev/does-not-exist --time-scale 0", 2, "--time-scale: must be greater than 0"},
-      {"run PAPER --robot /dev/does-not-exist", 1, "cannot open"},
+      {"run PAPER --robot /dev/does-not-exist", 1, "cannot open: No such file or directory\nsbs run: no motor command was sent\n"},
+      {"run PAPER --robot /dev/null", 1, "no motor command was sent"},
   });
 }
 
