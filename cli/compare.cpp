@@ -25,7 +25,7 @@ namespace sbs::cli {
 namespace {
 
 struct compare_options {
-  std::string a, b, situation = "all", json, scenarios;
+  std::string a, b, situation = "all", json, csv, scenarios;
   int shard_index = 0, shard_count = 1;
   int trials = 30;
   std::uint64_t seed = 1;
@@ -106,8 +106,9 @@ int run_compare(const compare_options& o) {
   // Opened before the runs (a bad path is refused before them), committed after: a full
   // disk or a signal never leaves a partial file under the name (lang/output_file.hpp).
   batch_signal_guard signals;  // before the output: Ctrl-C drops its temporary (batch_signals.hpp)
-  std::unique_ptr<output_file> json_out;
+  std::unique_ptr<output_file> json_out, csv_out;
   if (!o.json.empty() && !(json_out = open_output("compare", o.json))) return exit_usage;
+  if (!o.csv.empty() && !(csv_out = open_output("compare", o.csv))) return exit_usage;
   int exit = exit_ok;
   auto text_a = read_side(o.a), text_b = read_side(o.b);  // both judged before any run
   if (!text_a || !text_b) return exit_usage;
@@ -121,6 +122,10 @@ int run_compare(const compare_options& o) {
     if (json_out) {
       json_out->stream() << sim::comparison_json(cmp);
       if (!commit_output("compare", *json_out)) return exit_failure;
+    }
+    if (csv_out) {  // A's trials, then B's: the same worlds, paired by situation and index
+      csv_out->stream() << sim::trials_csv(*a, "A") << sim::trials_csv(*b, "B", false);
+      if (!commit_output("compare", *csv_out)) return exit_failure;
     }
   } catch (const sim::experiment_error& e) {
     fmt::print(stderr, "sbs compare: {}\n", e.what());
@@ -142,6 +147,7 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   cmd->add_option("--jobs", o->jobs, "parallel runs (default: all cores)")->check(CLI::Range(0u, 1024u));
   add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
   add_output_option(cmd, "--json", o->json, "write the comparison as JSON");
+  add_output_option(cmd, "--csv", o->csv, "write one row per trial of A and of B as CSV (docs/experiments.md)");
   cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   add_physics_option(cmd, o->physics);

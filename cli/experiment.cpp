@@ -1,5 +1,5 @@
 // `sbs experiment FILE [--situation S1|S2|S3|S4|all] [--trials N] [--seed N] [--jobs N]
-// [--shard K/N] [--json OUT] [--time S] [--scenarios DIR] [--svg-dir DIR]`: the paper's
+// [--shard K/N] [--json OUT] [--csv OUT] [--time S] [--scenarios DIR] [--svg-dir DIR]`: the paper's
 // experiments (section IV) as one batch; the table on stdout, progress on stderr (a terminal
 // only), the JSON (cli.md) to OUT.
 #include <unistd.h>
@@ -31,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct experiment_options {
-  std::string rules_file, situation = "all", json, scenarios, svg_dir;
+  std::string rules_file, situation = "all", json, csv, scenarios, svg_dir;
   int shard_index = 0, shard_count = 1;
   int trials = 30;
   std::uint64_t seed = 1;
@@ -92,8 +92,9 @@ int run_experiment_command(const experiment_options& o) {
   // before hours of runs; a failed write after them is exit 1. Ctrl-C and SIGTERM stop the
   // batch and drop the temporaries (batch_signals.hpp): the guard comes first.
   batch_signal_guard signals;
-  std::unique_ptr<output_file> json_out;
+  std::unique_ptr<output_file> json_out, csv_out;
   if (!o.json.empty() && !(json_out = open_output("experiment", o.json))) return exit_usage;
+  if (!o.csv.empty() && !(csv_out = open_output("experiment", o.csv))) return exit_usage;
   std::map<std::string, std::pair<std::unique_ptr<output_file>, std::unique_ptr<output_file>>> plots;
   if (!o.svg_dir.empty()) {
     std::error_code ec;
@@ -125,6 +126,10 @@ int run_experiment_command(const experiment_options& o) {
   if (json_out) {
     json_out->stream() << sim::to_json_text(d);
     if (!commit_output("experiment", *json_out)) return exit_failure;
+  }
+  if (csv_out) {
+    csv_out->stream() << sim::trials_csv(d);
+    if (!commit_output("experiment", *csv_out)) return exit_failure;
   }
 
   // One plot per situation: its first trial in this shard, run again with paths kept
@@ -181,6 +186,7 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N: run only every N-th run starting at K (0 <= K < N)");
   add_output_option(cmd, "--json", o->json, "write the results as JSON (mergeable with sbs merge)");
+  add_output_option(cmd, "--csv", o->csv, "write one row per trial as CSV (for pandas, R: docs/experiments.md)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")

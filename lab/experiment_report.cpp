@@ -245,6 +245,38 @@ std::string to_json_text(const experiment_data& d) {
   return j.dump(2) + "\n";
 }
 
+std::string trials_csv(const experiment_data& d, const std::string& label, bool header) {
+  // The physics' scalar keys, in the JSON's order (curves are lists: not a column).
+  std::vector<std::pair<std::string, std::string>> physics;
+  const json in_effect = d.physics.empty() ? json::object() : json::parse(d.physics);
+  for (const auto& [k, v] : in_effect.items())
+    if (v.is_number() || v.is_boolean()) physics.emplace_back(k, v.dump());
+  // A field with a comma, a quote or a line break is quoted, its quotes doubled (RFC 4180).
+  const auto field = [](const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  std::string o;
+  if (header) {
+    if (!label.empty()) o += "file,";
+    o += "rules_hash,situation,index,seed,world,success,success_s,end_s,robot_s,true_s,true_share";
+    for (const auto& [k, v] : physics) o += ",physics." + k;
+    o += "\n";
+  }
+  for (const auto& t : d.trials) {
+    if (!label.empty()) o += field(label) + ",";
+    o += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", field(d.config.rules_hash), field(t.situation), t.index,
+                     t.seed, t.world, t.success ? "true" : "false",
+                     t.success ? fmt::format("{}", t.success_s) : std::string(), t.end_s, t.robot_s, t.true_s,
+                     t.robot_s > 0 ? fmt::format("{}", t.true_s / t.robot_s) : std::string());
+    for (const auto& [k, v] : physics) o += "," + v;
+    o += "\n";
+  }
+  return o;
+}
+
 experiment_data parse_json_text(const std::string& text, const std::string& file) {
   json j;
   try {

@@ -44,6 +44,12 @@ std::string format_table(const experiment_data& d);
 /// The JSON document (cli.md: {"situations": [...], "transitions": [...], ...}), pretty-printed.
 std::string to_json_text(const experiment_data& d);
 
+/// One CSV row per static trial (RFC 4180, a header line; docs/experiments.md "--csv"):
+/// `label` (a column of its own when not empty: compare's A or B), the rules' hash, situation,
+/// index, seed, world fingerprint, success, times, true-situation share, then every scalar
+/// physics key in effect as `physics.KEY`. pandas and R read it as it is.
+std::string trials_csv(const experiment_data& d, const std::string& label = "", bool header = true);
+
 /// Reads a document written by to_json_text; `file` names it in errors.
 experiment_data parse_json_text(const std::string& text, const std::string& file);
 

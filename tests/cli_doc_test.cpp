@@ -4,7 +4,9 @@
 // source tree's rules/, sim/, tests/; stdout and stderr together) and the lines up to the
 // next `$` line or the block's end are its expected output, exactly, except: a line `...`
 // stands for any number of lines, and a line ending in `...` for any line that starts with
-// the text before it. Blank lines between commands are not compared.
+// the text before it. Blank lines between commands are not compared. In such a block a
+// `$ python3 ARGS` line is run too, in the same folder (the analysis examples read what the
+// `sbs` lines before them wrote).
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
@@ -38,6 +40,7 @@ std::string slurp(const fs::path& p) {
 
 struct example {
   std::string where;  // file:line
+  std::string program;  // "sbs" or "python3"
   std::string args;
   std::vector<std::string> expected;
 };
@@ -45,14 +48,15 @@ struct example {
 std::vector<example> examples_in(const fs::path& file) {
   std::vector<example> out;
   auto lines = lines_of(slurp(file));
-  const std::string prompt = "$ build/sbs ";
+  const std::string prompt = "$ build/sbs ", python = "$ python3 ";
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].rfind("```", 0) != 0 || i + 1 >= lines.size() || lines[i + 1].rfind(prompt, 0) != 0) continue;
     std::size_t j = i + 1;
     for (; j < lines.size() && lines[j].rfind("```", 0) != 0; ++j) {
-      if (lines[j].rfind(prompt, 0) == 0) {
+      const bool is_sbs = lines[j].rfind(prompt, 0) == 0, is_python = lines[j].rfind(python, 0) == 0;
+      if (is_sbs || is_python) {
         out.push_back({fs::relative(file, SBS_SOURCE_DIR).string() + ":" + std::to_string(j + 1),
-                       lines[j].substr(prompt.size()), {}});
+                       is_sbs ? "sbs" : "python3", lines[j].substr((is_sbs ? prompt : python).size()), {}});
       } else if (!out.empty()) {
         out.back().expected.push_back(lines[j]);
       }
@@ -104,8 +108,11 @@ TEST_CASE("every `$ build/sbs` example in README.md and docs/*.md prints what th
     for (auto& ex : examples_in(f)) {
       ++count;
       auto out = scratch() / "out.txt";
-      std::string cmd = "cd " + scratch().string() + " && " + std::string(SBS_BINARY_DIR) + "/sbs " + ex.args +
-                        " </dev/null >" + out.string() + " 2>&1";
+      // Debian's python3, where python3-pandas is (script/bootstrap --test), before any other on PATH.
+      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string program = ex.program == "sbs" ? std::string(SBS_BINARY_DIR) + "/sbs" : python;
+      std::string cmd = "cd " + scratch().string() + " && " + program + " " + ex.args + " </dev/null >" + out.string() +
+                        " 2>&1";
       std::system(cmd.c_str());
       auto got = lines_of(slurp(out));
       CAPTURE(ex.where);

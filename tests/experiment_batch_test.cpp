@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -65,6 +66,27 @@ TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the who
   auto merged = merge(parts, {});
   CHECK(to_json_text(merged) == text);
   CHECK(format_table(merged) == format_table(one));
+}
+
+TEST_CASE("the CSV: a header, one row per trial with as many fields, the physics as columns") {
+  auto c = quick();
+  c.situations = {"S1"};
+  c.time_limit_s = 2;
+  auto d = run_experiment(paper_rules(), c, 1);
+  REQUIRE(!d.trials.empty());
+  const std::string csv = trials_csv(d);
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, nl; (nl = csv.find('\n', at)) != std::string::npos; at = nl + 1) lines.push_back(csv.substr(at, nl - at));
+  REQUIRE(lines.size() == d.trials.size() + 1);
+  CHECK(lines[0].rfind("rules_hash,situation,index,seed,world,success,success_s,end_s,robot_s,true_s,true_share,", 0) == 0);
+  CHECK(lines[0].find(",physics.step_s") != std::string::npos);
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+  for (const auto& l : lines) CHECK(fields(l) == fields(lines[0]));
+  CHECK(lines[1].rfind(d.config.rules_hash + ",S1,0," + std::to_string(d.trials[0].seed) + ",", 0) == 0);
+  // compare's form: a first column, and one header for both files.
+  const std::string ab = trials_csv(d, "A") + trials_csv(d, "B", false);
+  CHECK(ab.rfind("file,rules_hash,", 0) == 0);
+  CHECK(std::count(ab.begin(), ab.end(), '\n') == static_cast<long>(2 * d.trials.size() + 1));
 }
 
 TEST_CASE("a batch records the physics in effect; --physics sets it; parts of other physics do not merge") {
