@@ -68,7 +68,7 @@ std::optional<sim::experiment_data> batch(const std::string& file, const std::st
   }
   auto rules = std::make_shared<const compiled_rules>(std::move(*compiled));
   for (const auto& s : base.situations)
-    if (rules->model.find_situation(s) < 0) {
+    if (rules->model.find_situation(sim::rule_situation(rules->model, s)) < 0) {  // by its (M, T) condition
       fmt::print(stderr, "sbs compare: {} declares no situation {}\n", file, s);
       exit = exit_failure;
       return std::nullopt;

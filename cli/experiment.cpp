@@ -83,7 +83,7 @@ int run_experiment_command(const experiment_options& o) {
   c.rules_hash = sim::rules_hash(source);
   auto rules = std::make_shared<const compiled_rules>(std::move(*compiled));
   for (const auto& s : c.situations)
-    if (rules->model.find_situation(s) < 0) {
+    if (rules->model.find_situation(sim::rule_situation(rules->model, s)) < 0) {  // by its (M, T) condition
       fmt::print(stderr, "sbs experiment: {} declares no situation {}\n", o.rules_file, s);
       return exit_failure;
     }

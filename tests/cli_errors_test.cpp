@@ -326,6 +326,28 @@ TEST_CASE("run: shipped scenario names, a scenario without boxes said once") {
   CHECK(nb.err.find("has no boxes") == nb.err.rfind("has no boxes"));
 }
 
+TEST_CASE("experiment and compare find a file's situations by their (M, T) condition, not their names") {
+  // The paper's file with its situations renamed: the same S1 trials, the same results.
+  std::string text = slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  for (auto [from, to] : {std::pair<std::string, std::string>{"  S1 = ", "  alone-easy = "}, {"  S2 = ", "  crowd-easy = "},
+                          {"  S3 = ", "  crowd-hard = "}, {"  S4 = ", "  alone-hard = "}, {"initial S4", "initial alone-hard"}}) {
+    auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  std::ofstream(scratch() / "renamed.sbs") << text;
+  auto renamed = sbs("experiment TMP/renamed.sbs --situation S1 --trials 2 --time 60 --jobs 1 --no-coverage");
+  auto paper = sbs("experiment PAPER --situation S1 --trials 2 --time 60 --jobs 1 --no-coverage");
+  CAPTURE(renamed.err);
+  REQUIRE(renamed.code == 0);  // was: "declares no situation S1", exit 1
+  REQUIRE(paper.code == 0);
+  const auto row = [](const std::string& out) { return out.substr(out.find("\nS1 "), out.find('\n', out.find("\nS1 ") + 1) - out.find("\nS1 ")); };
+  CHECK(row(renamed.out) == row(paper.out));
+  auto cmp = sbs("compare PAPER TMP/renamed.sbs --situation S1 --trials 2 --time 60 --jobs 1");
+  CAPTURE(cmp.err);
+  CHECK(cmp.code == 0);
+}
+
 TEST_CASE("experiment: shard, numbers, inputs, outputs, a full disk") {
   check_rows({
       {"experiment PAPER --shard 99999999999/2", 2, "--shard: must be at most"},
