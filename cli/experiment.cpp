@@ -144,7 +144,7 @@ int run_experiment_command(const experiment_options& o) {
         }
       if (!first) continue;
       try {
-        auto scen = sim::load_task_scenario(c, s);
+        auto scen = sim::load_task_scenario(c.scenario_dir, c.physics_overrides, s);
         sim::run_options ro;
         ro.keep_paths = true;
         ro.time_limit_s = c.time_limit_s;

@@ -296,11 +296,10 @@ std::map<std::string, std::vector<behavior_ref>> behaviors_by_situation(const co
   return out;
 }
 
-scenario load_task_scenario(const experiment_config& c, const std::string& situation, const std::string& from,
-                            const std::string& to) {
-  scenario s = load_scenario(from.empty() ? situation_scenario_path(c.scenario_dir, situation)
-                                          : transition_scenario_path(c.scenario_dir, from, to));
-  apply_physics_overrides(s, c.physics_overrides);
+scenario load_task_scenario(const std::string& dir, const std::vector<physics_override>& physics,
+                            const std::string& situation, const std::string& from, const std::string& to) {
+  scenario s = load_scenario(from.empty() ? situation_scenario_path(dir, situation) : transition_scenario_path(dir, from, to));
+  apply_physics_overrides(s, physics);
   return s;
 }
 
@@ -317,15 +316,15 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
   std::map<std::string, scenario> scenarios;
   for (const auto& t : tasks) {
     if (scenarios.count(t.situation)) continue;
-    scenarios[t.situation] = t.is_transition ? load_task_scenario(c, t.situation, t.from, t.to)
-                                             : load_task_scenario(c, t.situation);
+    scenarios[t.situation] = load_task_scenario(c.scenario_dir, c.physics_overrides, t.situation, t.from, t.to);
     const std::string physics = physics_json(scenarios[t.situation].physics);
     if (d.physics.empty()) d.physics = physics;
     if (physics != d.physics)
       throw scenario_error(fmt::format("{}: its physics differ from the batch's other scenarios' ({})",
                                          scenarios[t.situation].path, first_physics_difference(d.physics, physics)));
   }
-  if (d.physics.empty()) d.physics = physics_json(load_task_scenario(c, c.situations.empty() ? "S1" : c.situations.front()).physics);
+  if (d.physics.empty()) d.physics = physics_json(
+        load_task_scenario(c.scenario_dir, c.physics_overrides, c.situations.empty() ? "S1" : c.situations.front()).physics);
 
   std::vector<trial_result> trials(tasks.size());
   std::vector<transition_result> changes(tasks.size());

@@ -104,9 +104,10 @@ struct experiment_data {
 /// "key 'step_s': 0.01 vs 0.002"; "" when they agree. A missing record counts as a difference.
 std::string first_physics_difference(const std::string& a, const std::string& b);
 
-/// The batch's scenario for a task's situation or change, with the config's --physics set.
-scenario load_task_scenario(const experiment_config& c, const std::string& situation, const std::string& from = "",
-                            const std::string& to = "");
+/// A batch's scenario for a situation (or the change `from` -> `to`) in `dir`, with the
+/// batch's --physics set: experiment, improve and improve's shards all load them here.
+scenario load_task_scenario(const std::string& dir, const std::vector<physics_override>& physics,
+                            const std::string& situation, const std::string& from = "", const std::string& to = "");
 
 /// The 12 ordered changes, in the order reported: S1->S2, S1->S3, S1->S4, S2->S1, ...
 std::vector<std::pair<std::string, std::string>> all_transitions();

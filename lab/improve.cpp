@@ -270,8 +270,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     if (base->rules->model.find_situation(rule_situation(base->rules->model, s)) < 0)
       throw improve_error(fmt::format("{} declares no situation {}", c.rules_file, s));
   // The one robot model: the scenario's (runtime/robot_model.hpp, built from its physics keys).
-  scenario first = load_scenario(situation_scenario_path(c.scenario_dir, c.situations.front()));
-  apply_physics_overrides(first, c.physics_overrides);
+  scenario first = load_task_scenario(c.scenario_dir, c.physics_overrides, c.situations.front());
   const robot_model robot = first.physics.robot;
 
   res.search_seed = derive_seed(c.seed, "improve-search", 0);

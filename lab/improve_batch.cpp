@@ -38,10 +38,8 @@ std::vector<std::optional<batch_outcome>> run_batch_shard(const improve_batch& b
   // Scenarios are loaded before any thread starts (a bad file fails the batch at once).
   std::map<std::string, scenario> scenarios;
   for (std::size_t j : mine)
-    if (!scenarios.count(b.tasks[j].situation)) {
-      auto& s = scenarios[b.tasks[j].situation] = load_scenario(situation_scenario_path(b.scenario_dir, b.tasks[j].situation));
-      apply_physics_overrides(s, b.physics_overrides);
-    }
+    if (!scenarios.count(b.tasks[j].situation))
+      scenarios[b.tasks[j].situation] = load_task_scenario(b.scenario_dir, b.physics_overrides, b.tasks[j].situation);
   std::vector<std::optional<batch_outcome>> out(b.tasks.size());
   parallel_for(mine.size(), jobs, [&](std::size_t i) {
     const auto& t = b.tasks[mine[i]];

@@ -13,9 +13,9 @@
 namespace sbs::sim {
 namespace {
 
-// The largest time limit a scenario may set (sim/scenario.cpp), for a header that says "the
-// scenario's" (0); a control cycle of slack for the run's last step.
-constexpr double max_limit_s = 1e9;
+// A header that says "the scenario's" limit (0) is bounded by the largest a scenario may set;
+// a second of slack for the run's last step.
+constexpr double max_limit_s = max_time_limit_s;
 constexpr double last_step_slack_s = 1.0;
 
 bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
