@@ -84,6 +84,13 @@ void check_step(const physics_params& p, const std::string& where) {
                                      "multiple of step_s ({} s)", where, p.robot.control_cycle_s, p.step_s));
 }
 
+/// Keys of an earlier model, whose step was cut by travel: refused with what replaced them.
+constexpr const char* retired_physics_keys[] = {"substeps", "max_substep_travel_mm"};
+/// Why: `key` is step_s as the place names it (physics.step_s in a file, step_s in a flag).
+std::string retired_key_reason(std::string_view key) {
+  return fmt::format("no longer a key: the Box2D step is {}, in seconds (a whole fraction of the control cycle)", key);
+}
+
 /// Every [physics] key.
 const std::set<std::string>& physics_key_names() {
   static const std::set<std::string> names = [] {
@@ -95,6 +102,15 @@ const std::set<std::string>& physics_key_names() {
     return n;
   }();
   return names;
+}
+
+/// An override's key is a [physics] key: a retired one says what replaced it.
+void check_override_key(const physics_override& o) {
+  const std::string flag = fmt::format("--physics {}={}", o.key, o.value);
+  for (const char* old : retired_physics_keys)
+    if (o.key == old) throw scenario_error(fmt::format("{}: '{}' is {}", flag, o.key, retired_key_reason("step_s")));
+  if (!physics_key_names().count(o.key))
+    throw scenario_error(fmt::format("{}: unknown key '{}' (the [physics] keys are in docs/simulator.md)", flag, o.key));
 }
 
 /// Reads one file's tables into a scenario, throwing with place and key.
@@ -323,11 +339,8 @@ class reader {
   void physics(const toml::table& t) {
     auto& p = s_.physics;
     const std::string pre = "physics";
-    // The step-based keys of an earlier model: the step is now one fixed length.
-    for (const char* old : {"substeps", "max_substep_travel_mm"})
-      if (auto* n = t.get(old))
-        fail(n, fmt::format("physics.{}", old),
-             "no longer a key: the Box2D step is physics.step_s, in seconds (a whole fraction of the control cycle)");
+    for (const char* old : retired_physics_keys)
+      if (auto* n = t.get(old)) fail(n, fmt::format("physics.{}", old), retired_key_reason("physics.step_s"));
     only(t, pre, physics_key_names());
     for (auto& k : physics_keys) num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
     for (auto& k : robot_keys) num(t, pre, k.name, p.robot.*(k.m), k.lo, k.hi);
@@ -387,7 +400,7 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   }
   str(root, "", "name", s_.name);
   str(root, "", "description", s_.description);
-  num(root, "", "time_limit_s", s_.time_limit_s, 0.001, 1e9);
+  num(root, "", "time_limit_s", s_.time_limit_s, 0.001, max_time_limit_s);
   if (auto* n = root.get("seed")) {
     auto i = n->as_integer();
     if (!i || i->get() < 0) fail(n, "seed", "expected a non-negative integer");
@@ -533,20 +546,14 @@ physics_override parse_physics_override(const std::string& text) {
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw scenario_error(fmt::format("--physics: expected KEY=VALUE, got '{}'", text));
   physics_override o{text.substr(0, eq), text.substr(eq + 1)};
-  if (o.key == "substeps" || o.key == "max_substep_travel_mm")
-    throw scenario_error(fmt::format("--physics {}: '{}' is no longer a key: the Box2D step is step_s, in seconds "
-                                     "(a whole fraction of the control cycle)", text, o.key));
-  if (!physics_key_names().count(o.key))
-    throw scenario_error(fmt::format("--physics {}: unknown key '{}' (the [physics] keys are in docs/simulator.md)",
-                                     text, o.key));
+  check_override_key(o);
   return o;
 }
 
 void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides) {
   for (const auto& o : overrides) {
     const std::string flag = fmt::format("--physics {}={}", o.key, o.value);
-    if (!physics_key_names().count(o.key))
-      throw scenario_error(fmt::format("{}: unknown key '{}' (the [physics] keys are in docs/simulator.md)", flag, o.key));
+    check_override_key(o);
     toml::table t;
     try {
       const std::string line = fmt::format("{} = {}\n", o.key, o.value);

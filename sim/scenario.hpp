@@ -201,6 +201,10 @@ struct placement_spec {
   bool replace_boxes_at_goal = false;
 };
 
+/// The longest `time_limit_s` a scenario may set, simulated s (the loader's range; lab's checks
+/// of result files bound times by it).
+inline constexpr double max_time_limit_s = 1e9;
+
 /// A whole scenario file.
 struct scenario {
   std::string name;         ///< "name" key, default the file's stem
