@@ -37,8 +37,7 @@ std::string slurp(const fs::path& p) {
 // A scratch folder per test process (removed at exit), holding the fixtures.
 const fs::path& scratch() {
   static const fs::path dir = [] {
-    auto d = fs::temp_directory_path() / ("sbs_cli_errors_" + std::to_string(::getpid()));
-    fs::remove_all(d);
+    auto d = sbs_test::make_scratch_dir("sbs_cli_errors");
     fs::create_directories(d / "dir");
     std::ofstream(d / "empty.toml") << "";
     std::ofstream(d / "no-robots.toml") << "name = \"no robots\"\n[[boxes]]\nkind = \"light\"\n";
@@ -46,7 +45,6 @@ const fs::path& scratch() {
     std::ofstream(d / "not-json.json") << "this is not JSON\n";
     std::ofstream(d / "overlap.toml") << "[[robots]]\nx_mm = 500\ny_mm = 450\n[[robots]]\nx_mm = 520\ny_mm = 450\n"
                                          "[[boxes]]\nkind = \"light\"\nx_mm = 800\ny_mm = 450\n";
-    std::atexit([] { fs::remove_all(fs::temp_directory_path() / ("sbs_cli_errors_" + std::to_string(::getpid()))); });
     return d;
   }();
   return dir;

@@ -32,13 +32,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path& scratch() {
-  static const fs::path dir = [] {
-    auto d = fs::temp_directory_path() / ("sbs_improve_test_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    std::atexit([] { fs::remove_all(fs::temp_directory_path() / ("sbs_improve_test_" + std::to_string(::getpid()))); });
-    return d;
-  }();
+  static const fs::path dir = sbs_test::make_scratch_dir("sbs_improve_test");
   return dir;
 }
 

@@ -1,6 +1,11 @@
 #include "test_paths.hpp"
 
+#include <unistd.h>
+
+#include <cstdlib>
 #include <fstream>
+#include <mutex>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,5 +24,17 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+std::filesystem::path make_scratch_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  static std::mutex m;
+  static std::vector<fs::path> made;  // removed at exit, in one handler
+  const fs::path d = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::lock_guard<std::mutex> lock(m);
+  if (made.empty()) std::atexit([] { for (auto& p : made) fs::remove_all(p); });
+  made.push_back(d);
+  return d;
 }
 }  // namespace sbs_test

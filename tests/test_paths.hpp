@@ -2,6 +2,7 @@
 // small file (test_paths.cpp) instead of every suite, so a second checkout's build reuses the
 // compiler cache for the suites themselves.
 #pragma once
+#include <filesystem>
 #include <string>
 
 namespace sbs_test {
@@ -12,6 +13,9 @@ const std::string& binary_dir();
 /// The whole file at `path`, bytes as they are; throws std::runtime_error naming the path when
 /// it cannot be read (so two missing outputs never compare equal).
 std::string read_file(const std::string& path);
+/// A scratch folder of this test process, TMP/NAME_PID (two runs of a suite may share /tmp):
+/// emptied now and removed when the process exits.
+std::filesystem::path make_scratch_dir(const std::string& name);
 }  // namespace sbs_test
 
 #define SBS_SOURCE_DIR (::sbs_test::source_dir())
