@@ -1,6 +1,7 @@
 // `sbs explain FILE --set NAME --state LIST [--format text|json]`: one state vector through
 // the paper's conflict rule: the applicable behaviors ranked, the winner, why each other one
 // lost, and whether the state can occur at all.
+#include <algorithm>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -10,7 +11,9 @@
 
 #include "command.hpp"
 #include "diagnostics_output.hpp"
+#include "runs_input.hpp"
 #include "lang/disassembly.hpp"
+#include "lang/behavior_runs.hpp"
 #include "lang/explain.hpp"
 #include "lang/suggest.hpp"
 
@@ -19,7 +22,54 @@ using namespace sbs;
 
 struct explain_options {
   std::string file, set, state, format = "text";
+  std::vector<std::string> runs;  ///< --runs: experiment results or run traces
+  bool state_given = false;       ///< --state was given ("" is a state: all false)
 };
+
+std::string percent(long n, long of) { return of > 0 ? fmt::format("{:.1f}%", 100.0 * double(n) / double(of)) : "-"; }
+
+/// --runs: how each member of the set fared in the runs.
+int run_in_runs(const explain_options& o, const compiled_rules& rules, const std::string& source, int set) {
+  run_coverage runs;
+  if (!sbs::cli::load_runs("explain", o.runs, rules, source, runs)) return sbs::cli::exit_usage;
+  set_in_runs r;
+  try {
+    r = behaviors_in_runs(rules, set, runs);
+  } catch (const coverage_error& e) {
+    fmt::print(stderr, "sbs explain: error: --runs: {}\n", e.what());
+    return sbs::cli::exit_usage;
+  }
+  auto& m = rules.model;
+  if (o.format == "json") {
+    fmt::print("{}\n", behaviors_in_runs_json(rules, r).dump(2));
+    return sbs::cli::exit_ok;
+  }
+  auto names = state_names(m);
+  fmt::print("set {} in the runs: {} robot-cycles active, {} of all {}; the default ran in {} of them\n",
+             m.sets[static_cast<size_t>(set)].name, r.set_cycles, percent(r.set_cycles, r.all_cycles),
+             r.all_cycles, r.default_cycles);
+  fmt::print("{:<8} {:>12} {:>12} {:>8} {:>14}  beaten by (robot-cycles)\n", "behavior", "IF held", "won",
+             "won/held", "held, any set");
+  for (const auto& row : r.members) {
+    auto& bd = m.behaviors[static_cast<size_t>(row.behavior)];
+    std::vector<std::pair<std::string, long>> by(row.beaten_by.begin(), row.beaten_by.end());
+    std::stable_sort(by.begin(), by.end(), [](auto& x, auto& y) { return x.second > y.second; });
+    std::string beaten;
+    for (size_t k = 0; k < by.size() && k < 4; ++k)
+      beaten += fmt::format("{}{} {}", k ? ", " : "", by[k].first, by[k].second);
+    if (by.size() > 4) beaten += fmt::format(", {} more", by.size() - 4);
+    fmt::print("{:<8} {:>12} {:>12} {:>8} {:>14}  {}\n", bd.id, row.held, row.won, percent(row.won, row.held),
+               row.held_any_set, beaten.empty() ? "-" : beaten);
+  }
+  fmt::print("IF held: robot-cycles in which the set was active and the IF part true; won: those it was "
+             "the winner of; held, any set: robot-cycles of every set in which the IF part was true\n");
+  for (const auto& row : r.members)
+    if (row.held_any_set == 0) {
+      auto& bd = m.behaviors[static_cast<size_t>(row.behavior)];
+      fmt::print("note: {}'s IF part ({}) never held in the runs\n", bd.id, expr_text(bd.condition, names));
+    }
+  return sbs::cli::exit_ok;
+}
 
 std::string trim(std::string s) {
   auto b = s.find_first_not_of(" \t");
@@ -29,7 +79,8 @@ std::string trim(std::string s) {
 
 int run(const explain_options& o) {
   int code = sbs::cli::exit_failure;
-  auto rules = sbs::cli::compile_and_report(o.file, &code);
+  std::string source;
+  auto rules = sbs::cli::compile_and_report(o.file, &code, &source);
   if (!rules) return code;
   auto& m = rules->model;
   auto names = state_names(m);
@@ -41,6 +92,12 @@ int run(const explain_options& o) {
                did_you_mean(o.set, known));
     return sbs::cli::exit_usage;
   }
+  if (o.runs.empty() != o.state_given) {
+    fmt::print(stderr, "sbs explain: error: give --state (one decision) or --runs (how the set's behaviors fared in runs), not {}\n",
+               o.state_given ? "both" : "neither");
+    return sbs::cli::exit_usage;
+  }
+  if (!o.runs.empty()) return run_in_runs(o, *rules, source, set);
   state_vector s = 0;
   std::stringstream list(o.state);
   for (std::string item; std::getline(list, item, ',');) {
@@ -93,14 +150,19 @@ int run(const explain_options& o) {
 
 const sbs::cli::command_registration explain_command{"explain", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand(
-      "explain", "rank the applicable behaviors of a set in one state and say why the winner wins");
+      "explain", "rank the applicable behaviors of a set in one state and say why the winner wins; or, with --runs, how each fared in runs");
   auto o = std::make_shared<explain_options>();
   cmd->add_option("FILE", o->file, ".sbs file")->required();
   cmd->add_option("--set", o->set, "the behavior set, e.g. SBS-3")->required();
   cmd->add_option("--state", o->state,
-                  "comma-separated true states (the rest false), e.g. forward-object,left-light")
-      ->required();
+                  "comma-separated true states (the rest false), e.g. forward-object,left-light");
+  cmd->add_option("--runs", o->runs,
+                  "instead of --state: per behavior of the set, the robot-cycles of these runs (sbs experiment --json "
+                  "results or sbs run --trace CSVs) its IF part held, how many it won and what beat it");
   cmd->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
-  cmd->callback([&result, o] { result = run(*o); });
+  cmd->callback([&result, o, cmd] {
+    o->state_given = cmd->count("--state") > 0;
+    result = run(*o);
+  });
 }};
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "number_options.hpp"
+#include "runs_input.hpp"
 #include "lang/compile.hpp"
 #include "lang/file_reader.hpp"
 #include "lang/lint.hpp"
@@ -29,55 +30,6 @@ struct lint_args {
   std::vector<std::string> runs;  ///< --runs: experiment results (JSON) or run traces (CSV)
   double budget = sbs::lint_options{}.budget_seconds;
 };
-
-/// --runs: the robot-cycles of every results file, with winners from `rules` for traces.
-/// False (message printed) when a file cannot be read or has no coverage.
-bool load_runs(const std::vector<std::string>& files, const sbs::compiled_rules& rules, const std::string& source,
-               sbs::run_coverage& out) {
-  for (const auto& f : files) {
-    std::string why;
-    auto read = sbs::read_whole_file(f, why, sbs::max_results_bytes);
-    if (!read) {
-      fmt::print(stderr, "sbs lint: error: --runs: cannot read '{}': {}\n", f, why);
-      return false;
-    }
-    const std::string text = std::move(*read);
-    try {
-      auto first = text.find_first_not_of(" \t\r\n");
-      if (first != std::string::npos && text[first] == '{') {
-        auto j = nlohmann::json::parse(text);
-        if (!j.contains("coverage")) {
-          fmt::print(stderr, "sbs lint: error: --runs: '{}' has no 'coverage' (written with "
-                             "--no-coverage, or not by sbs experiment)\n", f);
-          return false;
-        }
-        // Results of another file (or of this one before an edit) would rank gaps they never met.
-        if (j.contains("rules_hash") && j["rules_hash"] != sbs::sim::rules_hash(source)) {
-          fmt::print(stderr, "sbs lint: error: --runs: '{}' is a run of other rules (its rules_hash {} is not {}'s, {})\n",
-                     f, j["rules_hash"].dump(), rules.model.file, sbs::sim::rules_hash(source));
-          return false;
-        }
-        auto c = sbs::coverage_from_json(j["coverage"], f);
-        long cycles = 0;
-        for (const auto& [set, states] : c.sets) cycles += c.set_cycles(set);
-        if (cycles == 0) {
-          fmt::print(stderr, "sbs lint: error: --runs: '{}': an empty run: no robot-cycle to count\n", f);
-          return false;
-        }
-        out.add(c);
-      } else {
-        out.add(sbs::coverage_from_trace(text, rules, f));
-      }
-    } catch (const nlohmann::json::exception& e) {
-      fmt::print(stderr, "sbs lint: error: --runs: '{}' is not JSON: {}\n", f, e.what());
-      return false;
-    } catch (const sbs::coverage_error& e) {
-      fmt::print(stderr, "sbs lint: error: --runs: {}\n", e.what());
-      return false;
-    }
-  }
-  return true;
-}
 
 int run_lint(const lint_args& a) {
   nlohmann::json diagnostics = nlohmann::json::array(), coverage = nlohmann::json::array();
@@ -108,7 +60,7 @@ int run_lint(const lint_args& a) {
     if (!a.runs.empty()) {
       if (auto compiled = sbs::compile_source(text, file); compiled.rules) {
         sbs::run_coverage runs;
-        if (!load_runs(a.runs, *compiled.rules, text, runs)) return sbs::cli::exit_usage;
+        if (!sbs::cli::load_runs("lint", a.runs, *compiled.rules, text, runs)) return sbs::cli::exit_usage;
         times = sbs::rank_by_runs(r, *compiled.rules, runs);
       }
     }

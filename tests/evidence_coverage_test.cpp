@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lang/behavior_runs.hpp"
 #include "lang/compile.hpp"
 #include "lang/lint.hpp"
 #include "lang/lint_runs.hpp"
@@ -310,6 +311,85 @@ TEST_CASE("sbs lint --runs ranks the gaps by robot-cycles and notes behaviors th
   }
   CHECK(WEXITSTATUS(sbs_cli("lint " + file + " --runs " + bad, out + ".bad")) == 2);
   CHECK(sbs_test::read_file(out + ".bad.err").find("evidence_bad_trace.csv:2:") != std::string::npos);
+}
+
+TEST_CASE("sbs explain --runs: per behavior, the robot-cycles its IF part held, won and lost, and to whom") {
+  auto rules = paper();
+  const auto& m = rules->model;
+  auto vec = [&](std::vector<std::string> names) {
+    state_vector s = 0;
+    for (const auto& n : names) s |= state_vector{1} << m.find_state(n);
+    return s;
+  };
+  auto id = [&](int b) { return b < 0 ? std::string() : m.behaviors[static_cast<std::size_t>(b)].id; };
+  const int sbs3 = m.find_set("SBS-3"), sbs1 = m.find_set("SBS-1");
+  // A robot behind another at the lit face: B-4, B-14 and B-19 all hold; the conflict rule
+  // gives B-4 (2 propositions like B-19, a smaller number). No behavior holds in the second.
+  const std::vector<std::string> behind = {"forward-object", "forward-light", "forward-robot"};
+  const std::vector<std::string> none = {"forward-object", "left-object"};
+  run_coverage c;
+  c.sets["SBS-3"][behind] = {40, id(rules->tables[static_cast<std::size_t>(sbs3)].decide(vec(behind)))};
+  c.sets["SBS-3"][none] = {5, id(rules->tables[static_cast<std::size_t>(sbs3)].decide(vec(none)))};
+  c.sets["SBS-1"][behind] = {7, id(rules->tables[static_cast<std::size_t>(sbs1)].decide(vec(behind)))};
+  REQUIRE(c.sets["SBS-3"][behind].winner == "B-4");
+  auto r = behaviors_in_runs(*rules, sbs3, c);
+  CHECK(r.set_cycles == 45);
+  CHECK(r.all_cycles == 52);
+  CHECK(r.default_cycles == 5);
+  REQUIRE(r.members.size() == m.sets[static_cast<std::size_t>(sbs3)].members.size());
+  std::map<std::string, behavior_in_runs> by_id;
+  for (const auto& row : r.members) by_id[id(row.behavior)] = row;
+  CHECK(by_id["B-4"].held == 40);
+  CHECK(by_id["B-4"].won == 40);
+  CHECK(by_id["B-4"].held_any_set == 47);
+  CHECK(by_id["B-19"].held == 40);
+  CHECK(by_id["B-19"].won == 0);
+  CHECK(by_id["B-19"].held_any_set == 47);  // SBS-1 lacks B-19, yet its IF part held there
+  CHECK(by_id["B-19"].beaten_by == std::map<std::string, long>{{"B-4", 40}});
+  CHECK(by_id["B-14"].beaten_by == std::map<std::string, long>{{"B-4", 40}});
+  CHECK(by_id["B-10"].held_any_set == 0);
+  // Every cycle a member held is won by it or counted against its winner.
+  for (const auto& row : r.members) {
+    long lost = 0;
+    for (const auto& [w, n] : row.beaten_by) lost += n;
+    CHECK(row.won + lost == row.held);
+  }
+  // The command on an experiment's results: the same counts as the library's, in JSON and text.
+  auto config = one_trial("S3");
+  config.rules_hash = sbs::sim::rules_hash(sbs_test::read_file(src("rules/yamada-saito.sbs")));
+  auto d = run_experiment(rules, config, 1);
+  const std::string results = std::string(SBS_BINARY_DIR) + "/evidence_explain_runs.json";
+  {
+    std::ofstream out(results, std::ios::binary);
+    out << to_json_text(d);
+  }
+  const std::string out = std::string(SBS_BINARY_DIR) + "/evidence_explain";
+  const std::string file = src("rules/yamada-saito.sbs");
+  REQUIRE(sbs_cli("explain " + file + " --set SBS-3 --runs " + results + " --format json", out + ".json") == 0);
+  auto j = nlohmann::json::parse(sbs_test::read_file(out + ".json"));
+  auto lib = behaviors_in_runs(*rules, sbs3, d.coverage);
+  CHECK(j["set_cycles"] == lib.set_cycles);
+  CHECK(lib.set_cycles > 0);
+  REQUIRE(j["behaviors"].size() == lib.members.size());
+  for (std::size_t k = 0; k < lib.members.size(); ++k) {
+    CHECK(j["behaviors"][k]["id"] == id(lib.members[k].behavior));
+    CHECK(j["behaviors"][k]["held"] == lib.members[k].held);
+    CHECK(j["behaviors"][k]["won"] == lib.members[k].won);
+  }
+  REQUIRE(sbs_cli("explain " + file + " --set SBS-3 --runs " + results, out + ".txt") == 0);
+  CHECK(sbs_test::read_file(out + ".txt").find("B-19") != std::string::npos);
+  // Runs of another file are refused, as lint --runs refuses them.
+  const std::string other = src("rules/steady-push.sbs");
+  CHECK(WEXITSTATUS(sbs_cli("explain " + other + " --set SBS-1 --runs " + results, out + ".other")) == 2);
+  CHECK(sbs_test::read_file(out + ".other.err").find("is a run of other rules") != std::string::npos);
+  // Without a hash (an old results file), a state the file lacks is named.
+  d.config.rules_hash.clear();
+  {
+    std::ofstream o(results, std::ios::binary);
+    o << to_json_text(d);
+  }
+  CHECK(WEXITSTATUS(sbs_cli("explain " + other + " --set SBS-1 --runs " + results, out + ".other")) == 2);
+  CHECK(sbs_test::read_file(out + ".other.err").find("a state `forward-robot` that") != std::string::npos);
 }
 
 TEST_CASE("sbs compare of a file with itself: the same worlds, no difference, p = 1") {

@@ -1,0 +1,59 @@
+#include "runs_input.hpp"
+
+#include <fmt/core.h>
+
+#include <nlohmann/json.hpp>
+
+#include "lab/experiment.hpp"
+#include "lang/file_reader.hpp"
+
+namespace sbs::cli {
+
+bool load_runs(const std::string& cmd, const std::vector<std::string>& files, const compiled_rules& rules,
+               const std::string& source, run_coverage& out) {
+  for (const auto& f : files) {
+    std::string why;
+    auto read = read_whole_file(f, why, max_results_bytes);
+    if (!read) {
+      fmt::print(stderr, "sbs {}: error: --runs: cannot read '{}': {}\n", cmd, f, why);
+      return false;
+    }
+    const std::string text = std::move(*read);
+    try {
+      auto first = text.find_first_not_of(" \t\r\n");
+      if (first != std::string::npos && text[first] == '{') {
+        auto j = nlohmann::json::parse(text);
+        if (!j.contains("coverage")) {
+          fmt::print(stderr, "sbs {}: error: --runs: '{}' has no 'coverage' (written with "
+                             "--no-coverage, or not by sbs experiment)\n", cmd, f);
+          return false;
+        }
+        // Results of another file (or of this one before an edit) would count states it never met.
+        if (j.contains("rules_hash") && j["rules_hash"] != sim::rules_hash(source)) {
+          fmt::print(stderr, "sbs {}: error: --runs: '{}' is a run of other rules (its rules_hash {} is not {}'s, {})\n",
+                     cmd, f, j["rules_hash"].dump(), rules.model.file, sim::rules_hash(source));
+          return false;
+        }
+        auto c = coverage_from_json(j["coverage"], f);
+        long cycles = 0;
+        for (const auto& [set, states] : c.sets) cycles += c.set_cycles(set);
+        if (cycles == 0) {
+          fmt::print(stderr, "sbs {}: error: --runs: '{}': an empty run: no robot-cycle to count\n", cmd, f);
+          return false;
+        }
+        out.add(c);
+      } else {
+        out.add(coverage_from_trace(text, rules, f));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      fmt::print(stderr, "sbs {}: error: --runs: '{}' is not JSON: {}\n", cmd, f, e.what());
+      return false;
+    } catch (const coverage_error& e) {
+      fmt::print(stderr, "sbs {}: error: --runs: {}\n", cmd, e.what());
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace sbs::cli
