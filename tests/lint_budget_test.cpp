@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "lang/compile.hpp"
 #include "lang/lint.hpp"
@@ -135,6 +136,47 @@ void check_exact(const model& m, const lint_result& r) {
   }
   CHECK(unsat_lint == unsat_true);
   CHECK(ties_lint == ties_true);
+}
+
+// A tie finding's pairs (winner, loser, set): one from a single pair's message ("A and B (N
+// propositions each) can both apply in SET; ..."), or one per note of a behavior's grouped
+// ties ("A and B can both apply in SET; ...").
+std::vector<std::tuple<std::string, std::string, std::string>> tie_pairs(const nlohmann::json& d) {
+  auto parse = [](const std::string& m) {
+    auto a = m.substr(0, m.find(' '));
+    auto rest = m.substr(a.size() + 5);  // after " and "
+    auto b = rest.substr(0, rest.find(' '));
+    auto at = m.find(" can both apply in ") + 19;
+    return std::make_tuple(a, b, m.substr(at, m.find(';', at) - at));
+  };
+  std::vector<std::tuple<std::string, std::string, std::string>> out;
+  const std::string m = d["message"];
+  if (m.find(" ties with ") == std::string::npos) out.push_back(parse(m));
+  else
+    for (const auto& n : d["notes"]) out.push_back(parse(n["message"].get<std::string>()));
+  return out;
+}
+
+// The findings of `got` against the snapshot `expected`: equal, but for ties, which lint_source
+// now groups per behavior (every pair a note): the snapshot's one pair must be the group's first.
+void check_against_snapshot(const nlohmann::json& got, const nlohmann::json& expected, bool cubes_too) {
+  REQUIRE(got["diagnostics"].size() == expected["diagnostics"].size());
+  for (std::size_t i = 0; i < got["diagnostics"].size(); ++i) {
+    auto& g = got["diagnostics"][i];
+    auto& e = expected["diagnostics"][i];
+    CHECK(g["code"] == e["code"]);
+    CHECK(g["subject"] == e["subject"]);
+    if (g["code"] == "tie") {
+      auto pairs = tie_pairs(g);
+      REQUIRE(!pairs.empty());
+      CHECK(pairs.front() == tie_pairs(e).front());
+      for (const auto& [a, b, set] : pairs) CHECK(b == g["subject"].get<std::string>());
+      CHECK(g["line"] == e["line"]);
+    } else if (cubes_too || g["code"] != "coverage-gap") {
+      CHECK(g == e);
+    }
+  }
+  if (cubes_too) CHECK(got["coverage"] == expected["coverage"]);
 }
 
 nlohmann::json as_cli_json(const lint_result& r, const std::string& file) {
@@ -294,7 +336,7 @@ TEST_CASE("files exact within the budget give what they gave before the budget")
     auto base = path.substr(path.rfind('/') + 1);
     auto r = lint_source(sbs_test::read_file(path), base);
     auto expected = nlohmann::json::parse(sbs_test::read_file(dir + "/tests/lint_expected/" + name + ".json"));
-    CHECK(as_cli_json(r, base) == expected);
+    check_against_snapshot(as_cli_json(r, base), expected, true);
   }
   // Generated 20-state files (200 behaviors, windows of 12), declared in window order and
   // shuffled: as exact as before, the same counts, dead rules and ties, and cubes that cover
@@ -310,20 +352,43 @@ TEST_CASE("files exact within the budget give what they gave before the budget")
     auto got = as_cli_json(r, name + ".sbs");
     auto expected = nlohmann::json::parse(sbs_test::read_file(dir + "/tests/lint_expected/" + name + ".json"));
     INFO(name);
-    CHECK(got["diagnostics"].size() == expected["diagnostics"].size());
-    for (std::size_t i = 0; i < got["diagnostics"].size() && i < expected["diagnostics"].size(); ++i) {
-      auto& g = got["diagnostics"][i];
-      auto& e = expected["diagnostics"][i];
-      CHECK(g["code"] == e["code"]);
-      CHECK(g["subject"] == e["subject"]);
-      if (g["code"] != "coverage-gap") CHECK(g == e);
-    }
+    check_against_snapshot(got, expected, false);
     REQUIRE(got["coverage"].size() == expected["coverage"].size());
     for (std::size_t i = 0; i < got["coverage"].size(); ++i) {
       CHECK(got["coverage"][i]["feasible"] == expected["coverage"][i]["feasible"]);
       CHECK(got["coverage"][i]["uncovered"] == expected["coverage"][i]["uncovered"]);
       CHECK_FALSE(got["coverage"][i].contains("exact"));
     }
+  }
+}
+
+TEST_CASE("lint_source keeps every tie pair of lint_model: one finding per behavior, a note per pair") {
+  auto dir = std::string(SBS_SOURCE_DIR);
+  text_shape sh;
+  sh.states = 20;
+  sh.behaviors = 200;
+  for (const auto& [text, name] : std::vector<std::pair<std::string, std::string>>{
+           {sbs_test::read_file(dir + "/rules/yamada-saito.sbs"), "yamada-saito.sbs"},
+           {generated_sbs(1, sh), "window20.sbs"}}) {
+    INFO(name);
+    auto compiled = compile_source(text, name);
+    REQUIRE(compiled.rules);
+    lint_options every;
+    every.every_tie = true;
+    auto all = lint_model(compiled.rules->model, every);
+    std::set<std::tuple<std::string, std::string, std::string>> want, got;
+    const auto all_json = as_cli_json(all, name), source_json = as_cli_json(lint_source(text, name), name);
+    for (const auto& d : all_json["diagnostics"])
+      if (d["code"] == "tie")
+        for (auto& p : tie_pairs(d)) want.insert(p);
+    std::set<std::pair<int, int>> places;
+    for (const auto& d : source_json["diagnostics"])
+      if (d["code"] == "tie") {
+        CHECK(places.insert({d["line"].get<int>(), d["column"].get<int>()}).second);  // one per place
+        for (auto& p : tie_pairs(d)) CHECK(got.insert(p).second);
+      }
+    CHECK(got == want);
+    CHECK(want.size() > places.size());  // some behavior ties with more than one
   }
 }
 
