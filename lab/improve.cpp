@@ -406,7 +406,9 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     res.rounds.push_back(std::move(rd));
   }
 
-  res.edits = incumbent.edits;
+  // The file's edits: a chain may change a number twice, or set it back.
+  res.edits_found = static_cast<int>(incumbent.edits.size());
+  res.edits = net_edits(incumbent.edits, *sites);
   for (const auto& e : res.edits) res.edit_text.push_back(describe_edit(e, *sites));
 
   // Held-out: FILE (A) and the winner (B) on seeds of another family, paired.

@@ -84,7 +84,8 @@ struct improve_round {
 struct improve_result {
   improve_config config;
   improve_plan plan;
-  std::vector<rule_edit> edits;  ///< the winner's edits of FILE, in the order they were found
+  std::vector<rule_edit> edits;  ///< the winner's edits of FILE that its text has (net_edits), in the order found
+  int edits_found = 0;           ///< the edits the winner was made of, in turn (a number may change twice)
   std::vector<std::string> edit_text;  ///< each in words (describe_edit)
   /// NEW.sbs: FILE with the winner's edits marked, formatted like `sbs fmt`, when it is kept;
   /// else FILE formatted, unedited.

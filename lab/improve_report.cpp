@@ -45,7 +45,10 @@ std::string format_improve(const improve_result& r) {
                        rd.runs, rd.left, frac(rd.best_successes, rd.trials),
                        frac(rd.incumbent_successes, rd.incumbent_trials), rd.improved ? "improved" : "no winner");
   }
-  o += fmt::format("\nedits of the best file found ({}):\n", r.edits.size());
+  o += fmt::format("\nedits of the best file found ({}{}):\n", r.edits.size(),
+                   r.edits_found > static_cast<int>(r.edits.size())
+                       ? fmt::format("; the search made {} in turn, later ones replacing earlier ones", r.edits_found)
+                       : "");
   if (r.edit_text.empty()) o += "  (none: no mutant won a round)\n";
   for (std::size_t i = 0; i < r.edit_text.size(); ++i) o += fmt::format("  {}. {}\n", i + 1, r.edit_text[i]);
   o += fmt::format("\nheld-out comparison: A = {}, B = the best file found; {} trials per situation on seeds the "
@@ -94,6 +97,7 @@ std::string improve_json(const improve_result& r) {
   json j = {{"rules", c.rules_file},
             {"situations", c.situations},
             {"budget", c.budget},
+            {"edits_found", r.edits_found},
             {"seed", c.seed},
             {"keep_conditions", c.keep_conditions},
             {"own_set", c.own_set},

@@ -171,6 +171,37 @@ std::string describe_edit(const rule_edit& e, const edit_sites& sites) {
   return "";
 }
 
+std::vector<rule_edit> net_edits(const std::vector<rule_edit>& edits, const edit_sites& sites) {
+  std::vector<rule_edit> kept;
+  std::map<std::pair<int, std::string>, std::size_t> slot;
+  for (const auto& e : edits) {
+    if (e.k == rule_edit::kind::add_behavior) {
+      kept.push_back(e);
+      continue;
+    }
+    auto key = std::make_pair(static_cast<int>(e.k), e.target);
+    auto it = slot.find(key);
+    if (it == slot.end()) {
+      slot[key] = kept.size();
+      kept.push_back(e);
+    } else {
+      kept[it->second] = e;
+    }
+  }
+  std::vector<rule_edit> out;
+  for (auto& e : kept) {
+    if (e.k == rule_edit::kind::number) {
+      const auto* n = sites.find_number(e.target);
+      if (n && number_text(n->value) == number_text(e.value)) continue;  // set back to the original
+    } else if (e.k == rule_edit::kind::action) {
+      const auto* b = sites.find_behavior(e.target);
+      if (b && b->action == e.action) continue;
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 std::optional<std::string> apply_edits(std::string_view text, const std::string& file_name,
                                        const std::vector<rule_edit>& edits,
                                        const std::vector<std::string>& header, std::string& error) {
@@ -179,23 +210,9 @@ std::optional<std::string> apply_edits(std::string_view text, const std::string&
     error = file_name + " does not parse";
     return std::nullopt;
   }
-  // The last edit of a number or of a behavior's action wins; additions all stay.
+  std::vector<rule_edit> net = net_edits(edits, *sites);
   std::vector<const rule_edit*> kept;
-  std::map<std::pair<int, std::string>, std::size_t> slot;
-  for (const auto& e : edits) {
-    if (e.k == rule_edit::kind::add_behavior) {
-      kept.push_back(&e);
-      continue;
-    }
-    auto key = std::make_pair(static_cast<int>(e.k), e.target);
-    auto it = slot.find(key);
-    if (it == slot.end()) {
-      slot[key] = kept.size();
-      kept.push_back(&e);
-    } else {
-      kept[it->second] = &e;
-    }
-  }
+  for (const auto& e : net) kept.push_back(&e);
   struct splice {
     std::size_t begin, end;
     std::string text;

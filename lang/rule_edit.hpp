@@ -88,7 +88,12 @@ std::string number_text(double v);
 /// B-22: if forward-object and back-light then direction-change". `sites` are the original's.
 std::string describe_edit(const rule_edit& e, const edit_sites& sites);
 
-/// `text` with `edits` applied (one edit per number site and per behavior: the last wins),
+/// What a chain of edits (in the order a search found them) changes in the end: the last edit
+/// of each number and of each behavior's action, at the place of its first, without those that
+/// set a number or an action back to what the original (`sites`) has; additions all stay.
+std::vector<rule_edit> net_edits(const std::vector<rule_edit>& edits, const edit_sites& sites);
+
+/// `text` with `edits` applied (net_edits: one edit per number site and per behavior),
 /// each marked by a comment line "# sbs improve: <describe_edit>" above its item, optional
 /// `header` comment lines (each without '#') at the top, then formatted like `sbs fmt`.
 /// nullopt and the reason in `error` when an edit names no site or the result does not parse.

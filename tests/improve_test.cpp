@@ -161,6 +161,17 @@ TEST_CASE("apply_edits: each edit marked, every comment kept, formatted like sbs
   CHECK(last->find("drive(20 mm/s, 40 mm/s) for 300 ms") != std::string::npos);
   CHECK(last->find("70 mm/s -> 144") == std::string::npos);
 
+  // A chain that sets a number back to the original's changes nothing: no edit, no mark.
+  std::vector<sbs::rule_edit> back{edits[0], edits[0]};
+  back[1].value = 70;
+  auto sites = sbs::find_edit_sites(text, "yamada-saito.sbs");
+  REQUIRE(sites);
+  CHECK(sbs::net_edits(back, *sites).empty());
+  auto undone = sbs::apply_edits(text, "yamada-saito.sbs", back, {}, error);
+  REQUIRE(undone);
+  CHECK(*undone == text);
+  CHECK(sbs::net_edits(twice, *sites) == std::vector<sbs::rule_edit>{twice[1]});
+
   // An edit of nothing is an error, not a silent no-op.
   sbs::rule_edit bad;
   bad.target = "no-such-action.1.left";
