@@ -247,6 +247,13 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   };
   grow();
   if (o.on_start) o.on_start(w);
+  // Lines: observed after each step, in this thread, from the poses and the cycle's records.
+  std::optional<line_finder> finder;
+  std::optional<line_watch> lines;
+  if (o.watch_lines) finder.emplace(scen.line, scen.physics.robot.body_diameter_mm), lines.emplace(scen.line);
+  std::vector<std::size_t> side_pushers;
+  const compiled_rules* side_push_rules = nullptr;  // the rules side_push_action was looked up in
+  int side_push_action = -1;
 
   while (w.time_s() < limit - 1e-9) {
     if (o.stop && o.stop->load()) {
@@ -318,6 +325,21 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
     w.step();
     ++res.cycles;
     grow();
+    if (lines) {
+      side_pushers.clear();
+      for (size_t i = 0; i < ran.size(); ++i) {
+        if (!ran[i] || !recs[i].selected) continue;
+        const compiled_rules& r = slots[i].ctl->rules();
+        if (&r != side_push_rules) {
+          side_push_rules = &r;
+          side_push_action = r.model.find_action(scen.line.side_push_action);
+        }
+        if (recs[i].action >= 0 && recs[i].action == side_push_action) side_pushers.push_back(i);
+      }
+      lines->update(w.time_s(), finder->find(w), side_pushers);
+      if (o.keep_paths && !lines->counted_now().empty()) res.line_frames.push_back({w.time_s(), lines->counted_now()});
+      if (o.on_lines) o.on_lines(lines->counted_now());
+    }
     if (o.on_step) o.on_step(w);
     if (o.stop_at_success && w.all_boxes_at_goal()) {
       res.success = true;
@@ -335,6 +357,11 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
     res.robots[i].on_table_at_end = w.state(i) != robot_state::removed;
   }
   res.end_s = w.time_s();
+  if (lines) {
+    lines->finish();
+    res.lines_watched = true;
+    res.line_events = lines->events();
+  }
   for (size_t j = 0; j < w.box_count(); ++j) {
     if (!w.box_present(j)) continue;
     ++res.boxes_present;

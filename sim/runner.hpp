@@ -15,6 +15,7 @@
 
 #include "lang/compile.hpp"
 #include "runtime/controller.hpp"
+#include "sim/line_watch.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 
@@ -54,6 +55,13 @@ struct run_options {
   /// Called once with the world set up, before the first cycle (`sbs compare` fingerprints
   /// the start poses with it).
   std::function<void(const world&)> on_start;
+  /// Watch for lines of robots after every step (sim/line_watch.hpp, the scenario's [line]
+  /// keys) into run_result::line_events, and with keep_paths every cycle's (line_frames). Off
+  /// by default: it grids the robots once a cycle, which a swarm run needs not pay for.
+  bool watch_lines = false;
+  /// With watch_lines: called after each step, before on_step, with the lines that hold now
+  /// and have been counted (held line.min_hold_s): what a live view marks.
+  std::function<void(const std::vector<line_chain>&)> on_lines;
   /// Threads that compute the robots' sensor frames and run their controllers each cycle
   /// (1 = the calling thread alone). Every outcome is the same for any count: each robot's
   /// frame and decision depend only on the world at the cycle's start and its own state.
@@ -111,6 +119,11 @@ struct run_result {
   /// keep_paths only: per robot / per box, one point per cycle.
   std::vector<std::vector<path_point>> robot_paths, box_paths;
   std::vector<std::array<double, 2>> box_sizes_mm;  ///< per box, its size (for plots)
+  /// watch_lines only: the line events (counted lines, in order of onset), and with keep_paths
+  /// the boundaries at which a counted line held, in time order.
+  bool lines_watched = false;
+  std::vector<line_event> line_events;
+  std::vector<line_frame> line_frames;
 };
 
 /// The rules' `cycle` and the world's physics.control_cycle_s differ (sbs run, sbs experiment:

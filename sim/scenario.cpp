@@ -351,6 +351,24 @@ class reader {
            "wider than the robot");
   }
 
+  void line(const toml::table& t) {
+    auto& l = s_.line;
+    const std::string pre = "line";
+    only(t, pre, {"contact_mm", "box_ahead_deg", "gap_mm", "heading_deg", "behind_deg", "min_queued", "min_hold_s",
+                  "break_s", "side_push_within_s", "side_push_action"});
+    num(t, pre, "contact_mm", l.contact_mm, 0, 1000);
+    num(t, pre, "box_ahead_deg", l.box_ahead_deg, 0, 180);
+    num(t, pre, "gap_mm", l.gap_mm, 0, 1000);
+    num(t, pre, "heading_deg", l.heading_deg, 0, 180);
+    num(t, pre, "behind_deg", l.behind_deg, 0, 180);
+    integer(t, pre, "min_queued", l.min_queued, 1, 100000);
+    num(t, pre, "min_hold_s", l.min_hold_s, 0, max_time_limit_s);
+    num(t, pre, "break_s", l.break_s, 0, max_time_limit_s);
+    num(t, pre, "side_push_within_s", l.side_push_within_s, 0, max_time_limit_s);
+    if (str(t, pre, "side_push_action", l.side_push_action) && l.side_push_action.empty())
+      fail(t.get("side_push_action"), "line.side_push_action", "must name an action");
+  }
+
   void curve(const toml::table& t, std::string_view xk, std::string_view yk, std::vector<double>& xs,
              std::vector<double>& ys) const {
     bool hx = numbers(t, "physics", xk, xs), hy = numbers(t, "physics", yk, ys);
@@ -385,7 +403,7 @@ void apply(const std::string& text, const std::string& file, const fs::path& dir
 
 void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   only(root, "", {"include", "name", "description", "time_limit_s", "seed", "arena", "lamp",
-                  "physics", "placement", "robots", "boxes", "events"});
+                  "physics", "placement", "line", "robots", "boxes", "events"});
   std::string inc;
   if (str(root, "", "include", inc)) {
     if (depth >= 8) fail(root.get("include"), "include", "includes nested too deep (a cycle?)");
@@ -431,6 +449,7 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
     num(t, "placement", "start_spread_s", s_.placement.start_spread_s, 0, 1e6);
     flag(t, "placement", "replace_boxes_at_goal", s_.placement.replace_boxes_at_goal);
   }
+  if (auto* n = root.get("line")) line(table(*n, "line"));
   if (auto* n = root.get("robots")) robots(*n);
   if (auto* n = root.get("boxes")) boxes(*n);
   if (auto* n = root.get("events")) events(*n);

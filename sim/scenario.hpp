@@ -201,6 +201,32 @@ struct placement_spec {
   bool replace_boxes_at_goal = false;
 };
 
+/// When robots count as a line (paper Sec. III-D, Fig. 8: robots queued behind one pushing a
+/// box): the [line] keys. Nothing here acts on the world; sim/line_watch.hpp only observes.
+/// Distances are edge to edge between bodies, mm; angles deg; times simulated s.
+struct line_spec {
+  /// Head: a robot whose body is within this of a box's face, mm (a pushing robot touches it).
+  double contact_mm = 5;
+  /// Head: the box's nearest point lies within this of the robot's heading, deg (it pushes forward).
+  double box_ahead_deg = 45;
+  /// Queued: within this of the robot ahead of it, mm (the IR sees a robot from about 50 mm).
+  double gap_mm = 50;
+  /// Queued: its heading within this of the robot ahead's, deg.
+  double heading_deg = 30;
+  /// Queued: its centre within this of straight behind the robot ahead, deg.
+  double behind_deg = 30;
+  /// A line: a head and at least this many robots queued behind it.
+  int min_queued = 3;
+  /// A line counts as an event once it has held this long, s.
+  double min_hold_s = 1;
+  /// A line gone for up to this long and back is the same line, s (a queue that jiggles).
+  double break_s = 0.5;
+  /// A side-push follows a line when a robot that was in it selects the action named
+  /// side_push_action while the line holds or up to this long after it ended, s.
+  double side_push_within_s = 10;
+  std::string side_push_action = "side-push";  ///< the action's name in the rules
+};
+
 /// The longest `time_limit_s` a scenario may set, simulated s (the loader's range; lab's checks
 /// of result files bound times by it).
 inline constexpr double max_time_limit_s = 1e9;
@@ -216,6 +242,7 @@ struct scenario {
   lamp_spec lamp;
   physics_params physics;
   placement_spec placement;
+  line_spec line;                  ///< what counts as a line of robots ([line])
   std::vector<robot_spec> robots;
   std::vector<box_spec> boxes;
   std::vector<event_spec> events;  ///< sorted by time (stable: file order within a time)

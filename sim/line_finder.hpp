@@ -1,0 +1,51 @@
+#pragma once
+// Lines of robots on the table at one moment (paper Sec. III-D, Fig. 8): a head robot pushing a
+// box, and the robots queued behind it one after another. Geometry only, from the world's poses
+// and the scenario's [line] keys (sim/scenario.hpp line_spec); it never changes the world.
+// Heads are looked for around each box, then the queue behind each head, with a grid of the
+// robots: the cost is linear in the robots, not quadratic (swarms of 10,000).
+#include <cstddef>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace sbs::sim {
+
+/// One line seen at one moment.
+struct line_chain {
+  std::size_t box = 0;               ///< the box its head pushes (world box index)
+  std::vector<std::size_t> robots;   ///< robot indices: the head first, then each one behind
+  bool operator==(const line_chain&) const = default;
+};
+
+/// Finds the lines of a world; keeps its buffers from one call to the next.
+class line_finder {
+ public:
+  /// `robot_d_mm`: the robots' body diameter, mm (physics.robot_diameter_mm).
+  line_finder(const line_spec& spec, double robot_d_mm);
+
+  /// Every line now: per present box (in index order) each active robot that pushes it (in
+  /// index order) with the chain behind it, kept when at least spec.min_queued robots queue.
+  /// A robot belongs to one line at most. Same world, same answer.
+  const std::vector<line_chain>& find(const world& w);
+
+ private:
+  /// The active robots within `reach_mm` of (x, y), centre to centre, by index.
+  void near(double x_mm, double y_mm, double reach_mm, std::vector<std::size_t>& out) const;
+  void build(const world& w);
+
+  line_spec spec_;
+  double r_mm_;  ///< body radius, mm
+  std::vector<pose> poses_;
+  std::vector<char> active_, used_;
+  // A grid of cells cell_mm wide over the active robots: cell c's robots are
+  // members_[start_[c] .. start_[c + 1]) (none below scan_max robots: a scan is cheaper).
+  double cell_mm_ = 1, x0_ = 0, y0_ = 0;
+  long nx_ = 0, ny_ = 0;
+  std::vector<std::size_t> start_, members_;
+  std::vector<std::size_t> near_;
+  std::vector<line_chain> found_;
+};
+
+}  // namespace sbs::sim
