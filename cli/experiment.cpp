@@ -147,6 +147,7 @@ int run_experiment_command(const experiment_options& o) {
         auto scen = sim::load_task_scenario(c.scenario_dir, c.physics_overrides, s);
         sim::run_options ro;
         ro.keep_paths = true;
+        ro.watch_lines = true;  // the replay marks the lines the JSON counts
         ro.time_limit_s = c.time_limit_s;
         ro.stop = &sim::batch_stop_flag();
         auto res = sim::run_scenario(*rules, scen, first->seed, ro);

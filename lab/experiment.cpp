@@ -154,6 +154,11 @@ trial_result summarize_trial(const run_result& r, const std::string& situation, 
     if (it != rb.situation_s.end()) t.true_s += it->second;
     for (const auto& [id, n] : rb.behavior_fired) t.fired[id] += n;
   }
+  for (const auto& e : r.line_events) {
+    ++t.line_events;
+    t.line_side_push += e.side_push;
+    t.line_s += e.end_s - e.start_s;
+  }
   return t;
 }
 
@@ -181,6 +186,7 @@ trial_result run_trial(const compiled_rules& rules, const scenario& scen,
   if (!o.stop) o.stop = &batch_stop_flag();
   o.time_limit_s = time_limit_s;
   o.stop_at_success = true;
+  o.watch_lines = true;  // the paper's worlds have a few robots: the watch costs nothing to speak of
   std::uint64_t fingerprint = 0;
   o.on_start = [&, chained = extra.on_start](const world& w) {
     fingerprint = world_fingerprint(w);

@@ -31,6 +31,10 @@ struct trial_result {
   double robot_s = 0;        ///< robot-time: sum over robots of their active time, s
   double true_s = 0;         ///< of that, time spent recognizing the true situation, s
   std::map<std::string, long> fired;  ///< selections per behavior ID ("default" too)
+  /// Lines of robots (sim/line_watch.hpp, the scenario's [line] keys): line events, how many a
+  /// side-push followed, and the time the lines held, simulated s (summed over lines).
+  long line_events = 0, line_side_push = 0;
+  double line_s = 0;
   /// Fingerprint of the world at its start (every robot's and box's pose, every box's size):
   /// the same for any rules on the same trial (`sbs compare` checks it).
   std::uint64_t world = 0;
@@ -90,6 +94,9 @@ struct experiment_data {
   /// Per situation name, the behaviors of the set it activates (for never-fired reports).
   std::map<std::string, std::vector<behavior_ref>> set_behaviors;
   std::vector<trial_result> trials;
+  /// The trials carry line counts (trial_result::line_events ...); false for results written
+  /// before they were counted (their JSON has no `lines_counted`).
+  bool lines_counted = true;
   std::vector<transition_result> transitions;
   /// Shards this data holds (sorted); {0..count-1} or empty when complete.
   std::vector<int> shards;

@@ -65,6 +65,10 @@ std::vector<situation_summary> summarize(const experiment_data& d) {
       robot_s += t.robot_s;
       true_s += t.true_s;
       for (const auto& [id, n] : t.fired) s.fired[id] += n;
+      s.line_events += t.line_events;
+      s.line_side_push += t.line_side_push;
+      s.trials_with_line += t.line_events > 0;
+      s.line_s += t.line_s;
     }
     if (s.trials == 0) continue;
     s.success_rate = double(s.successes) / s.trials;
@@ -131,6 +135,12 @@ std::string format_table(const experiment_data& d) {
         o += fmt::format("  {} never:{}\n", s.name, nv);
       }
     }
+  }
+  if (!sums.empty() && d.lines_counted) {
+    o += "\nlines of robots (a head pushing a box, robots queued behind it: docs/simulator.md)\n";
+    for (const auto& s : sums)
+      o += fmt::format("  {}: {} line events in {} of {} trials, {} followed by a side-push; lines held {:.1f} s\n",
+                       s.name, s.line_events, s.trials_with_line, s.trials, s.line_side_push, s.line_s);
   }
   if (!d.coverage.empty()) {
     o += "\nruntime coverage (robot-cycles of the static trials per set; 'default' = in states where\n"
@@ -205,6 +215,11 @@ std::string to_json_text(const experiment_data& d) {
                     {"true_situation_share", s.true_share},
                     {"behaviors_fired", s.fired},
                     {"never_fired", never}});
+    if (d.lines_counted)
+      sits.back().update({{"line_events", s.line_events},
+                          {"trials_with_line", s.trials_with_line},
+                          {"line_side_push", s.line_side_push},
+                          {"line_s", s.line_s}});
   }
   j["situations"] = sits;
   json tr = json::array();
@@ -221,7 +236,7 @@ std::string to_json_text(const experiment_data& d) {
                   {"world", t.world}});
   j["transitions"] = tr;
   json trials = json::array();
-  for (const auto& t : d.trials)
+  for (const auto& t : d.trials) {
     trials.push_back({{"situation", t.situation},
                       {"index", t.index},
                       {"seed", t.seed},
@@ -232,7 +247,11 @@ std::string to_json_text(const experiment_data& d) {
                       {"true_s", t.true_s},
                       {"fired", t.fired},
                       {"world", t.world}});
+    if (d.lines_counted)
+      trials.back().update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", t.line_s}});
+  }
   j["trial_results"] = trials;
+  if (d.lines_counted) j["lines_counted"] = true;
   if (c.coverage) j["coverage"] = coverage_to_json(d.coverage);
   json sb = json::object();
   for (const auto& [s, v] : d.set_behaviors) {
@@ -262,6 +281,7 @@ std::string trials_csv(const experiment_data& d, const std::string& label, bool 
   if (header) {
     if (!label.empty()) o += "file,";
     o += "rules_hash,situation,index,seed,world,success,success_s,end_s,robot_s,true_s,true_share";
+    if (d.lines_counted) o += ",line_events,line_side_push,line_s";
     for (const auto& [k, v] : physics) o += ",physics." + k;
     o += "\n";
   }
@@ -271,6 +291,7 @@ std::string trials_csv(const experiment_data& d, const std::string& label, bool 
                      t.seed, t.world, t.success ? "true" : "false",
                      t.success ? fmt::format("{}", t.success_s) : std::string(), t.end_s, t.robot_s, t.true_s,
                      t.robot_s > 0 ? fmt::format("{}", t.true_s / t.robot_s) : std::string());
+    if (d.lines_counted) o += fmt::format(",{},{},{}", t.line_events, t.line_side_push, t.line_s);
     for (const auto& [k, v] : physics) o += "," + v;
     o += "\n";
   }
@@ -298,6 +319,8 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
     if (!j["physics"].is_object()) throw experiment_error(file + ": 'physics' is not an object");
     d.physics = j["physics"].dump();
   }
+  // Results written before lines were counted have no `lines_counted`: they read as such.
+  d.lines_counted = j.contains("lines_counted") && get<bool>(j, "lines_counted", file);
   for (const auto& t : get<json>(j, "trial_results", file)) {
     trial_result r;
     r.situation = get<std::string>(t, "situation", file);
@@ -310,6 +333,11 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
     r.true_s = get<double>(t, "true_s", file);
     r.fired = get<std::map<std::string, long>>(t, "fired", file);
     if (t.contains("world")) r.world = get<std::uint64_t>(t, "world", file);
+    if (d.lines_counted) {
+      r.line_events = get<long>(t, "line_events", file);
+      r.line_side_push = get<long>(t, "line_side_push", file);
+      r.line_s = get<double>(t, "line_s", file);
+    }
     d.trials.push_back(std::move(r));
   }
   for (const auto& t : get<json>(j, "transitions", file)) {
@@ -360,6 +388,7 @@ experiment_data merge(const std::vector<experiment_data>& parts,
   out.physics = parts[0].physics;
   out.coverage = parts[0].coverage;
   out.set_behaviors = parts[0].set_behaviors;
+  out.lines_counted = parts[0].lines_counted;
   std::set<int> held;
   int complete_part_index = -1;
   bool complete_part = false;
@@ -385,6 +414,12 @@ experiment_data merge(const std::vector<experiment_data>& parts,
     if (a.situations != b.situations || a.transitions != b.transitions) differs("the situation list");
     if (parts[i].set_behaviors != out.set_behaviors) differs("the rules' behaviors");
     if (a.coverage != b.coverage) differs("the coverage counting (--no-coverage)");
+    if (parts[i].lines_counted != out.lines_counted) {
+      const std::string with = parts[i].lines_counted ? name(i) : name(0), without = parts[i].lines_counted ? name(0) : name(i);
+      throw experiment_error(fmt::format("{}: its trials have no line counts (line_events), {}'s have: it was written "
+                                         "before lines were counted; run it again to merge it with newer parts",
+                                         without, with));
+    }
     if (const auto why = first_physics_difference(parts[0].physics, parts[i].physics); !why.empty())
       throw experiment_error(fmt::format("{}: its physics differ from {}'s ({}); parts of one batch must share "
                                          "their physics", name(i), name(0), why));

@@ -30,6 +30,11 @@ struct situation_summary {
   double true_share = 0;            ///< robot-time in the true situation / all robot-time, 0..1
   std::map<std::string, long> fired;       ///< selections per behavior ID, summed over trials
   std::vector<behavior_ref> never_fired;   ///< behaviors of the situation's set with 0 selections
+  /// Lines of robots over the trials (experiment_data::lines_counted): line events, trials
+  /// with at least one, events a side-push followed, and the time lines held, s.
+  long line_events = 0, line_side_push = 0;
+  int trials_with_line = 0;
+  double line_s = 0;
 };
 
 /// Statistics of every situation present in `d`, in the config's order.

@@ -52,6 +52,13 @@ void check_part_records(const experiment_data& d, const std::string& name) {
     if (!t.success && t.success_s != -1) throw bad(fmt::format("success_s {} without success (want -1)", t.success_s));
     if (!finite_in(t.robot_s, 0, max_limit_s)) throw bad(fmt::format("robot_s {} is not a time", t.robot_s));
     if (!finite_in(t.true_s, 0, t.robot_s)) throw bad(fmt::format("true_s {} is not between 0 and robot_s ({})", t.true_s, t.robot_s));
+    if (!d.lines_counted) continue;
+    if (t.line_events < 0) throw bad(fmt::format("line_events {} is negative", t.line_events));
+    if (t.line_side_push < 0 || t.line_side_push > t.line_events)
+      throw bad(fmt::format("line_side_push {} is not between 0 and line_events ({})", t.line_side_push, t.line_events));
+    // Lines at several boxes may hold at once; each holds within the run.
+    if (!finite_in(t.line_s, 0, static_cast<double>(t.line_events) * t.end_s))
+      throw bad(fmt::format("line_s {} is not between 0 and line_events x end_s ({} x {})", t.line_s, t.line_events, t.end_s));
   }
   for (const auto& t : d.transitions) {
     const std::string key = t.from + "-to-" + t.to;

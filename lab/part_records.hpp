@@ -11,7 +11,8 @@ namespace sbs::sim {
 /// Throws experiment_error "NAME: S1 trial 3: WHY" unless `d` holds exactly the static trials
 /// and changes of its shards (all of them when it is unsharded), each once, of the header's
 /// situations and trial count, with times a run can give: finite, 0 <= end_s <= the time
-/// limit, success_s in [0, end_s] with success and -1 without, 0 <= true_s <= robot_s.
+/// limit, success_s in [0, end_s] with success and -1 without, 0 <= true_s <= robot_s; and when it
+/// counts lines 0 <= line_side_push <= line_events and 0 <= line_s <= line_events x end_s.
 void check_part_records(const experiment_data& d, const std::string& name);
 
 }  // namespace sbs::sim

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -181,4 +182,41 @@ TEST_CASE("a change run does not wait for robots the change removed") {
   // r2..r4 ran their last cycle at the change itself (the events fire in the step after it).
   CHECK(t.robot_seconds.size() == 1);
   CHECK(t.robot_seconds.count("r1") == 1);
+}
+
+TEST_CASE("every trial's record counts its line events; a line that holds is one event a trial") {
+  // The paper's S3: every trial record and situation has the counts, as numbers.
+  auto c = quick();
+  c.situations = {"S3"};
+  auto d = run_experiment(paper_rules(), c, 1);
+  auto j = nlohmann::json::parse(to_json_text(d));
+  CHECK(j["lines_counted"] == true);
+  REQUIRE(j["trial_results"].size() == 2);
+  for (const auto& t : j["trial_results"])
+    for (auto key : {"line_events", "line_side_push", "line_s"}) CHECK_MESSAGE(t[key].is_number(), key);
+  for (auto key : {"line_events", "trials_with_line", "line_side_push", "line_s"})
+    CHECK_MESSAGE(j["situations"][0][key].is_number(), key);
+  CHECK(format_table(d).find("S3: ") != std::string::npos);
+
+  // A fixed line of robots that stand still (tests/scenarios/line-fixed.toml as every S1 trial):
+  // one event each, held from the first boundary to the end, no side-push in these rules.
+  const auto dir = sbs_test::make_scratch_dir("experiment_lines");
+  std::ofstream(dir / "s1.toml") << "include = \"" << SBS_SOURCE_DIR << "/tests/scenarios/line-fixed.toml\"\n";
+  auto still = compile_file(std::string(SBS_SOURCE_DIR) + "/tests/rules/stand-still.sbs");
+  REQUIRE(still.rules);
+  c.situations = {"S1"};
+  c.time_limit_s = 3;
+  c.scenario_dir = dir.string();
+  auto fixed = run_experiment(std::make_shared<const compiled_rules>(std::move(*still.rules)), c, 2);
+  REQUIRE(fixed.trials.size() == 2);
+  for (const auto& t : fixed.trials) {
+    CHECK(t.line_events == 1);
+    CHECK(t.line_side_push == 0);
+    CHECK(t.line_s == doctest::Approx(2.9));
+  }
+  const auto sums = summarize(fixed);
+  REQUIRE(sums.size() == 1);
+  CHECK(sums[0].line_events == 2);
+  CHECK(sums[0].trials_with_line == 2);
+  CHECK(format_table(fixed).find("S1: 2 line events in 2 of 2 trials, 0 followed by a side-push") != std::string::npos);
 }

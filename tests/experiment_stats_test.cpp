@@ -55,6 +55,9 @@ experiment_data synthetic(const experiment_config& c) {
       r.true_s = r.end_s * 0.75;
       r.fired["B-1"] = 100 + t.index;
       if (t.index % 2) r.fired["B-2"] = 3;
+      r.line_events = t.index % 3;
+      r.line_side_push = t.index % 3 == 2;
+      r.line_s = 2.5 * r.line_events;
       d.trials.push_back(r);
     }
   }
@@ -227,4 +230,59 @@ TEST_CASE("bad JSON parts get a message naming the file") {
   }
   CHECK_THROWS_AS(parse_json_text("not json", "x.json"), experiment_error);
   CHECK_THROWS_AS(parse_json_text("[1,2]", "x.json"), experiment_error);
+}
+
+TEST_CASE("line counts: per trial and situation; parts written before them merge alone, not with newer ones") {
+  auto c = small_config();
+  const auto d = synthetic(c);
+  auto j = nlohmann::json::parse(to_json_text(d));
+  CHECK(j["lines_counted"] == true);
+  CHECK(j["trial_results"][2]["line_events"] == 2);
+  CHECK(j["trial_results"][2]["line_side_push"] == 1);
+  CHECK(j["situations"][0]["line_events"] == 0 + 1 + 2 + 0 + 1);
+  CHECK(j["situations"][0]["trials_with_line"] == 3);
+  CHECK(j["situations"][0]["line_side_push"] == 1);
+  CHECK(format_table(d).find("S1: 4 line events in 3 of 5 trials, 1 followed by a side-push; lines held 10.0 s") !=
+        std::string::npos);
+
+  // A part of before: no `lines_counted`, no counts. It reads, merges with its like, and says nothing of lines.
+  auto old_text = [&](int k, int n) {
+    auto ck = c;
+    ck.shard_index = k;
+    ck.shard_count = n;
+    auto o = nlohmann::json::parse(to_json_text(synthetic(ck)));
+    o.erase("lines_counted");
+    for (auto& t : o["trial_results"]) t.erase("line_events"), t.erase("line_side_push"), t.erase("line_s");
+    for (auto& s : o["situations"]) s.erase("line_events"), s.erase("trials_with_line"), s.erase("line_side_push"), s.erase("line_s");
+    return o.dump();
+  };
+  auto old0 = parse_json_text(old_text(0, 2), "old0.json"), old1 = parse_json_text(old_text(1, 2), "old1.json");
+  CHECK(!old0.lines_counted);
+  auto merged = merge({old0, old1}, {"old0.json", "old1.json"});
+  CHECK(!merged.lines_counted);
+  CHECK(to_json_text(merged).find("line_events") == std::string::npos);
+  CHECK(format_table(merged).find("lines of robots") == std::string::npos);
+  // With a newer part: refused, naming the old one.
+  auto c1 = c;
+  c1.shard_index = 1;
+  c1.shard_count = 2;
+  auto new1 = parse_json_text(to_json_text(synthetic(c1)), "new1.json");
+  try {
+    merge({old0, new1}, {"old0.json", "new1.json"});
+    FAIL("no throw");
+  } catch (const experiment_error& e) {
+    CHECK(std::string(e.what()).find("old0.json: its trials have no line counts (line_events), new1.json's have") == 0);
+  }
+  // A newer part with a trial's counts missing, or impossible, is refused with the trial.
+  auto cut = nlohmann::json::parse(to_json_text(d));
+  cut["trial_results"][1].erase("line_events");
+  CHECK_THROWS_WITH_AS(parse_json_text(cut.dump(), "cut.json"), "cut.json: missing key 'line_events'", experiment_error);
+  auto odd = nlohmann::json::parse(to_json_text(d));
+  odd["trial_results"][1]["line_side_push"] = 5;
+  try {
+    merge({parse_json_text(odd.dump(), "odd.json")}, {"odd.json"});
+    FAIL("no throw");
+  } catch (const experiment_error& e) {
+    CHECK(std::string(e.what()) == "odd.json: S1 trial 1: line_side_push 5 is not between 0 and line_events (1)");
+  }
 }
