@@ -84,6 +84,7 @@ int run_on_simulator(const run_options& o) {
   sim::run_options ro;
   ro.time_limit_s = o.time_s;
   ro.keep_paths = !o.svg.empty() || !o.replay.empty();
+  ro.watch_lines = ro.keep_paths;  // the replay marks lines; a run without pictures needs not look
   ro.stop = &g_stop;
   ro.threads = o.jobs > 0 ? static_cast<int>(o.jobs) : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (trace)

@@ -400,6 +400,11 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   ro.time_limit_s = scen.time_limit_s;
   ro.stop_at_success = false;  // keep going: the page shows what the robots do next
   ro.stop = &end_run_;
+  ro.watch_lines = true;  // the page marks lines of robots while they hold
+  std::vector<sim::line_chain> lines_now;  // the counted lines of the last captured boundary
+  ro.on_lines = [&](const std::vector<sim::line_chain>& now) {
+    if (capture) lines_now = now;
+  };
   // At every boundary: rules, controls, pacing. The only place the run thread ever waits.
   ro.reload = [&]() -> std::shared_ptr<const compiled_rules> {
     poll_rules(false);
@@ -473,6 +478,11 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
     d.time_s = t_now;
     if (!views.empty() && views.front().rules) names_of(d, *views.front().rules);
     fill_world(d, w, views);
+    for (const auto& c : lines_now) {
+      line_view l{w.box_name(c.box), {}};
+      for (std::size_t r : c.robots) l.robots.push_back(w.robot_name(r));
+      d.lines.push_back(std::move(l));
+    }
     publish(std::move(d));
   };
   ro.after_step = [&](double) { return !end_run_.load(std::memory_order_relaxed); };

@@ -99,6 +99,9 @@ const std::string& snapshot::json() const {
                        {"angle_deg", round1(heading_180(b.angle_deg))}, {"at_goal", b.at_goal}, {"w_mm", b.w_mm},
                        {"h_mm", b.h_mm}, {"kind", b.kind}});
     j["boxes"] = std::move(boxes);
+    nlohmann::json lines = nlohmann::json::array();
+    for (auto& l : d.lines) lines.push_back({{"box", l.box}, {"robots", l.robots}});
+    j["lines"] = std::move(lines);
     json_ = j.dump();
   });
   return json_;

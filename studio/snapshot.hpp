@@ -44,6 +44,12 @@ struct box_view {
   std::string kind;  ///< light or heavy
 };
 
+/// A line of robots at the boundary (sim/line_watch.hpp): counted, and holding now.
+struct line_view {
+  std::string box;                  ///< the box its head pushes
+  std::vector<std::string> robots;  ///< the head first, then each one queued behind
+};
+
 /// The rule file as loaded: the version in use, and what its last save said.
 struct rules_status {
   std::string file;
@@ -74,6 +80,7 @@ struct snapshot_data {
   std::vector<std::string> situations, sets;  ///< names, of the rules in use
   std::vector<robot_view> robots;
   std::vector<box_view> boxes;
+  std::vector<line_view> lines;  ///< the lines that hold (held the scenario's line.min_hold_s)
   std::shared_ptr<const rules_status> rules;
 };
 

@@ -3,7 +3,7 @@
 Selenium and chromedriver), used as a person uses them: the page loads without a console
 error, robots are drawn, pause stops the clock, step advances it by one cycle, clicking a
 robot shows its explain table, a broken save shows the diagnostic text (and the fix clears
-it); the replay plays, its slider and #t= work. Screenshots go into the build folder.
+it); the replay plays, its slider and #t= work; a line of robots is marked in both. Screenshots go into the build folder.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
   studio_browser_test.py --sbs build/sbs --source . --out build [--screenshot docs/img/studio.png]
@@ -258,6 +258,60 @@ def test_replay(args, d, work):
     print("replay: ok")
 
 
+LINE_BAND_JS = """
+  const a = arguments[0], f = a && a.last;
+  if (!f || !f.lines || f.lines.length !== 1) return false;
+  // Between the head and the robot behind it, in the gap between their bodies: the band's orange
+  // over the table (rgba(255,140,0,0.6) on #fbfaf5).
+  const l = f.lines[0], x = (l[0][0] + l[1][0]) / 2, y = (l[0][1] + l[1][1]) / 2;
+  const p = a.cv.getContext('2d').getImageData(Math.round(a.X(x)), Math.round(a.Y(y)), 1, 1).data;
+  return Math.abs(p[0] - 253) < 12 && Math.abs(p[1] - 184) < 12 && Math.abs(p[2] - 98) < 12;"""
+
+
+def test_lines(args, d, work, env):
+    """A line of robots that stand still (tests/scenarios/line-fixed.toml) is marked in the replay
+    once it has held 1 s, and on the studio page."""
+    rules = os.path.join(args.source, "tests", "rules", "stand-still.sbs")
+    scenario = os.path.join(args.source, "tests", "scenarios", "line-fixed.toml")
+    html = os.path.join(args.out, "studio-test-line-replay.html")
+    subprocess.run([args.sbs, "run", rules, "--scenario", scenario, "--time", "3", "--html", html],
+                   check=False, cwd=work, stdout=subprocess.DEVNULL)
+    if not os.path.exists(html):
+        fail("sbs run --html wrote no replay of the line")
+    d.get("file://" + html + "#t=0.5")
+    eventually("the line replay draws", lambda: d.find_element(By.ID, "clock").text.startswith("0.5 s of"))
+    if js(d, "return arena.last.lines.length") != 0:
+        fail("the replay marks a line before it has held 1 s")
+    if "line: robots queued" not in d.find_element(By.ID, "legend").text:
+        fail("the replay's legend has no entry for lines: " + d.find_element(By.ID, "legend").text)
+    js(d, "const s = document.getElementById('time'); s.value = 20; s.dispatchEvent(new Event('input'));")
+    eventually("the slider moves to 2 s", lambda: d.find_element(By.ID, "clock").text.startswith("2.0 s of"))
+    if not d.execute_script("return (function() {" + LINE_BAND_JS + "}).apply(null, [arena])"):
+        fail("the replay does not draw the line's band at 2 s")
+    if "line: r1 < r2 < r3 < r4" not in d.find_element(By.ID, "info").text:
+        fail("the replay's list does not name the line: " + d.find_element(By.ID, "info").text)
+    check_no_console_error(d, "line replay")
+    d.save_screenshot(os.path.join(args.out, "replay-line.png"))
+
+    p, url = start_studio(args, rules, scenario, 10, env)
+    try:
+        d.get(url)
+        eventually("the page shows the line", lambda: js(d, "const s = window.sbsStudio.state; return s && s.lines.length === 1"))
+        eventually("the page draws the line's band",
+                   lambda: d.execute_script("return (function() {" + LINE_BAND_JS + "}).apply(null, [window.sbsStudio.arena])"))
+        if "line: robots queued" not in d.find_element(By.ID, "legend").text:
+            fail("the studio's legend has no entry for lines")
+        eventually("the robot list names the line", lambda: "line at b1: r1 < r2 < r3 < r4" in d.find_element(By.ID, "robots").text)
+        check_no_console_error(d, "studio line")
+        d.save_screenshot(os.path.join(args.out, "studio-line.png"))
+    finally:
+        d.get("about:blank")
+        d.get_log("browser")
+        p.terminate()
+        p.wait(timeout=30)
+    print("lines: ok")
+
+
 def measure_fps(args, d, work, env, seconds):
     rules = os.path.join(work, "rules-fps.sbs")
     shutil.copy(os.path.join(args.source, "rules", "yamada-saito.sbs"), rules)
@@ -305,6 +359,7 @@ def main():
         else:
             test_studio(args, d, work, env)
             test_replay(args, d, work)
+            test_lines(args, d, work, env)
     finally:
         d.quit()
         shutil.rmtree(work, ignore_errors=True)

@@ -61,6 +61,21 @@ TEST_CASE("the page and the state: every key of studio.md") {
   CHECK(!s["rules"]["lint"]["coverage"].empty());
 }
 
+TEST_CASE("the state lists the lines of robots that hold, head first") {
+  // Robots that stand still in a line (tests/scenarios/line-fixed.toml): marked once it held 1 s.
+  studio_fixture f("s3", 10, [](sbs::studio::session_options& o) {
+    o.scenario = SBS_SOURCE_DIR + "/tests/scenarios/line-fixed.toml";
+    write_all(o.rules_file, read_all(SBS_SOURCE_DIR + "/tests/rules/stand-still.sbs"));
+  });
+  CHECK(f.state()["lines"].is_array());
+  REQUIRE(eventually([&] { return !f.state()["lines"].empty(); }));
+  auto s = f.state();
+  REQUIRE(s["lines"].size() == 1);
+  CHECK(s["time_s"].get<double>() >= 1.1 - 1e-9);
+  CHECK(s["lines"][0]["box"] == "b1");
+  CHECK(s["lines"][0]["robots"] == json::parse(R"(["r1", "r2", "r3", "r4"])"));
+}
+
 TEST_CASE("scenarios: the shipped ones, by name") {
   studio_fixture f;
   auto r = f.client->Get("/api/scenarios");

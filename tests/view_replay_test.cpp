@@ -150,3 +150,39 @@ TEST_CASE("the replay keeps a broken robot on the table and lets a removed one g
   CHECK(d["robots"][1]["k"].back().get<long>() <= 20);
   CHECK(d["robots"][1]["k"].back().get<long>() > 10);
 }
+
+TEST_CASE("the replay marks a line of robots while it holds, and says when lines were not watched") {
+  const std::string src = SBS_SOURCE_DIR;
+  // sbs run --html watches lines: robots that stand still in a line (tests/scenarios/line-fixed.toml).
+  auto path = (std::filesystem::temp_directory_path() / ("sbs_replay_line_" + std::to_string(::getpid()) + ".html")).string();
+  std::filesystem::remove(path);
+  auto [code, err] = sbs_run(src + "/tests/rules/stand-still.sbs --scenario " + src +
+                             "/tests/scenarios/line-fixed.toml --time 3 --html " + path);
+  CHECK(code == 1);  // the box stays: time up
+  const std::string page = test::read_text(path);
+  auto d = replay_data(page);
+  CHECK(d["lines_watched"] == true);
+  // Marked from the boundary at which the line had held 1 s (cycle 11) to the end (cycle 30).
+  REQUIRE(d["lines"].size() == 20);
+  CHECK(d["lines"][0]["k"] == 11);
+  CHECK(d["lines"][0]["c"] == nlohmann::json::parse("[[0, 1, 2, 3]]"));
+  CHECK(d["lines"].back()["k"] == 30);
+  // The player draws it and the legend names it.
+  CHECK(page.find("drawLine(points)") != std::string::npos);
+  CHECK(page.find("line: robots queued behind one pushing a box") != std::string::npos);
+  CHECK(page.find("linesAt(k)") != std::string::npos);
+
+  // A run that did not watch lines has none, and the page says nothing of them.
+  sim::run_options o;
+  o.keep_paths = true;
+  o.time_limit_s = 3;
+  auto rules = compile_file(src + "/tests/rules/stand-still.sbs");
+  REQUIRE(rules.rules);
+  auto scen = sim::load_scenario(src + "/tests/scenarios/line-fixed.toml");
+  auto r = sim::run_scenario(*rules.rules, scen, 1, o);
+  std::ostringstream html;
+  sim::write_replay_html(html, scen, r, "unwatched");
+  auto u = replay_data(html.str());
+  CHECK(u["lines_watched"] == false);
+  CHECK(u["lines"].empty());
+}

@@ -97,6 +97,18 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
     write_frames(it, r.box_paths[j], cycle_s, false);
     fmt::format_to(it, "}}");
   }
+  // The cycles at which a counted line held: "k" the cycle, "c" each line's robots (head first).
+  fmt::format_to(it, "],\"lines_watched\":{},\"lines\":[", r.lines_watched);
+  for (size_t f = 0; f < r.line_frames.size(); ++f) {
+    fmt::format_to(it, "{}{{\"k\":{},\"c\":[", f ? "," : "", std::lround(r.line_frames[f].time_s / cycle_s));
+    for (size_t c = 0; c < r.line_frames[f].chains.size(); ++c) {
+      fmt::format_to(it, "{}[", c ? "," : "");
+      const auto& robots = r.line_frames[f].chains[c].robots;
+      for (size_t q = 0; q < robots.size(); ++q) fmt::format_to(it, "{}{}", q ? "," : "", robots[q]);
+      fmt::format_to(it, "]");
+    }
+    fmt::format_to(it, "]}}");
+  }
   fmt::format_to(it, "]}}</script>\n<script>{}</script>\n<script>{}</script>\n</body></html>\n",
                  embedded::replay_player_js, embedded::replay_html_js);
   out.write(b.data(), static_cast<std::streamsize>(b.size()));

@@ -2,7 +2,8 @@
 // A replay of one simulated run that a browser plays: one self-contained HTML file (no
 // network, no library) holding the run's poses, one per robot and box per 100 ms cycle, and
 // a small player: play / pause, speed, a time slider, each robot coloured by its situation
-// with the behavior that ran, boxes turning, the lamp and the goal wall, trails.
+// with the behavior that ran, boxes turning, the lamp and the goal wall, trails, and lines of
+// robots (a head pushing a box, robots queued behind it) marked while they hold.
 #include <ostream>
 
 #include "sim/runner.hpp"
@@ -10,7 +11,8 @@
 
 namespace sbs::sim {
 
-/// Writes the replay of `r` (run with run_options::keep_paths) on `s`'s table. `title` heads
+/// Writes the replay of `r` (run with run_options::keep_paths) on `s`'s table; a run that also
+/// watched lines (run_options::watch_lines) has its lines marked while they hold. `title` heads
 /// the page (e.g. "S3, trial 0, seed 123"). About 25 bytes a body a cycle: 1800 s with four
 /// robots and a box is ~2 MB.
 void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title);

@@ -32,8 +32,19 @@ function robotAt(r, i, live) {
   return {name: r.name, x: r.f[5 * i], y: r.f[5 * i + 1], h: r.f[5 * i + 2], sit: r.f[5 * i + 3],
           label: live ? behaviorName(r.f[5 * i + 4]) : '', live: live};
 }
+// The lines that hold at cycle kk: each a list of robot indices, the head first.
+function linesAt(kk) {
+  const all = run.lines || [];
+  let lo = 0, hi = all.length - 1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (all[mid].k === kk) return all[mid].c;
+    if (all[mid].k < kk) lo = mid + 1; else hi = mid - 1;
+  }
+  return [];
+}
 function draw() {
-  const frame = {boxes: [], robots: [], boxTrails: [], robotTrails: []}, rows = [];
+  const frame = {boxes: [], robots: [], boxTrails: [], robotTrails: [], lines: []}, rows = [];
   for (const b of run.boxes) {
     const i = frameAt(b, k);
     if (i < 0 || (i === b.k.length - 1 && k > b.k[i] + 1 && !b.on_table_at_end)) continue;
@@ -54,6 +65,15 @@ function draw() {
     const sit = r.f[5 * i + 3];
     rows.push(r.name + ': ' + (live ? (sit >= 0 ? run.situations[sit] : '?') + ', ' +
               behaviorName(r.f[5 * i + 4]) : 'stopped'));
+  }
+  for (const line of linesAt(k)) {
+    const points = [];
+    for (const q of line) {
+      const r = run.robots[q], i = r ? frameAt(r, k) : -1;
+      if (i >= 0) points.push([r.f[5 * i], r.f[5 * i + 1]]);
+    }
+    if (points.length > 1) frame.lines.push(points);
+    rows.push('line: ' + line.map(q => run.robots[q] ? run.robots[q].name : '?').join(' < '));
   }
   arena.draw(frame);
   const t = k * run.cycle_s;
@@ -77,7 +97,7 @@ play.onclick = () => {
 };
 slider.oninput = () => { pos = Number(slider.value); show(); };
 trails.onchange = show;
-SbsPlayer.legend(document.getElementById('legend'), run.situations);
+SbsPlayer.legend(document.getElementById('legend'), run.situations, run.lines_watched);
 // replay.html#t=150 opens at 150 s.
 const at = typeof location !== 'undefined' && /t=([0-9.]+)/.exec(location.hash);
 if (at) pos = Math.min(endK, Number(at[1]) / run.cycle_s);

@@ -4,11 +4,14 @@
 //
 //   const arena = new SbsPlayer.Arena(canvas, {arena: {w, h}, lamp: {x, y}, robot_d});
 //   arena.draw({boxes: [{x, y, a, w, h}], robots: [{name, x, y, h, sit, label, live}],
-//               boxTrails: [[[x, y], ...]], robotTrails: [[[x, y, sit], ...]], selected: NAME});
+//               boxTrails: [[[x, y], ...]], robotTrails: [[[x, y, sit], ...]], selected: NAME,
+//               lines: [[[x, y], ...]]});   // lines of robots: the head's centre first
+//   SbsPlayer.legend(element, situations, withLines)
 //   arena.robotAt(clientX, clientY) -> the robot's name under the pointer, or null
 const SbsPlayer = (() => {
   const colours = ['#1f77b4', '#2ca02c', '#d62728', '#7f7f7f', '#9467bd', '#8c564b'];
   const colourOf = sit => (sit >= 0 ? colours[sit % colours.length] : '#000');
+  const lineColour = 'rgba(255,140,0,0.6)', lineLabel = '#c05a00';
 
   class Arena {
     constructor(canvas, world) {
@@ -67,10 +70,23 @@ const SbsPlayer = (() => {
       g.fillStyle = '#000'; g.font = '12px sans-serif';
       g.fillText(r.label ? r.name + ' ' + r.label : r.name, x + rad + 2, y - rad);
     }
+    // A line of robots: a broad band through their centres under the robots, "line" at its tail.
+    drawLine(points) {
+      const g = this.g;
+      g.beginPath();
+      g.moveTo(this.X(points[0][0]), this.Y(points[0][1]));
+      for (const p of points.slice(1)) g.lineTo(this.X(p[0]), this.Y(p[1]));
+      g.strokeStyle = lineColour; g.lineWidth = Math.max(6, this.world.robot_d * 0.7 * this.scale);
+      g.lineCap = 'round'; g.lineJoin = 'round'; g.stroke(); g.lineCap = 'butt'; g.lineJoin = 'miter';
+      const tail = points[points.length - 1];
+      g.fillStyle = lineLabel; g.font = 'bold 13px sans-serif';
+      g.fillText('line', this.X(tail[0]) - 12, this.Y(tail[1]) + this.world.robot_d / 2 * this.scale + 14);
+    }
     draw(frame) {
       this.drawTable();
       (frame.boxTrails || []).forEach(t => this.drawTrail(t, () => 'rgba(139,90,43,0.6)'));
       (frame.robotTrails || []).forEach(t => this.drawTrail(t, p => colourOf(Math.max(0, p[2]))));
+      (frame.lines || []).forEach(l => this.drawLine(l));
       frame.boxes.forEach(b => this.drawBox(b));
       frame.robots.forEach(r => this.drawRobot(r, r.name === frame.selected));
       this.last = frame;
@@ -95,15 +111,21 @@ const SbsPlayer = (() => {
     }
   }
 
-  // A legend: one coloured dot per situation.
-  function legend(element, situations) {
+  // A legend: one coloured dot per situation; with `withLines` the band that marks a line.
+  function legend(element, situations, withLines) {
     element.textContent = '';
     situations.forEach((s, i) => {
       const e = document.createElement('span');
       e.textContent = '\u25cf robot in ' + s + '  '; e.style.color = colourOf(i);
       element.appendChild(e);
     });
+    if (withLines) {
+      const e = document.createElement('span');
+      e.className = 'legend-line';
+      e.textContent = '\u2501 line: robots queued behind one pushing a box'; e.style.color = lineLabel;
+      element.appendChild(e);
+    }
   }
 
-  return {Arena, colours, colourOf, legend};
+  return {Arena, colours, colourOf, legend, lineColour};
 })();

@@ -50,8 +50,10 @@ function draw() {
     arenaKey = key;
     studio.arena = arena;
   }
-  SbsPlayer.legend($('legend'), s.situations);
+  SbsPlayer.legend($('legend'), s.situations, true);
+  const at = new Map(s.robots.map(r => [r.name, [r.x_mm, r.y_mm]]));
   arena.draw({
+    lines: (s.lines || []).map(l => l.robots.filter(n => at.has(n)).map(n => at.get(n))).filter(l => l.length > 1),
     boxes: s.boxes.map(b => ({x: b.x_mm, y: b.y_mm, a: b.angle_deg, w: b.w_mm, h: b.h_mm})),
     robots: s.robots.map(r => ({name: r.name, x: r.x_mm, y: r.y_mm, h: r.heading_deg,
                                 sit: r.situation === null ? -1 : s.situations.indexOf(r.situation),
@@ -70,7 +72,8 @@ function draw() {
   $('rules').textContent = s.rules.file + ', rules version ' + s.rules.version + (s.rules.refused ? ' (last save refused)' : '');
   $('diagnostics').textContent = s.diagnostics.length ? s.diagnostics_text : '';
   $('robots').textContent = s.robots.map(r => r.name + ': ' + (r.status !== 'active' ? r.status :
-      (r.situation || '?') + ' ' + (r.set || '') + ', ' + r.behavior + ' -> ' + r.action)).join('\n');
+      (r.situation || '?') + ' ' + (r.set || '') + ', ' + r.behavior + ' -> ' + r.action))
+      .concat((s.lines || []).map(l => 'line at ' + l.box + ': ' + l.robots.join(' < '))).join('\n');
   const lint = s.rules.lint || {};
   $('lint').textContent = 'lint of the rules in use: ' + (lint.coverage || []).map(c =>
       c.set + ' covers ' + (c.feasible - c.uncovered) + ' of ' + c.feasible + ' states').join('; ') +
