@@ -70,7 +70,9 @@ int run(const studio_args& a) {
   try {
     session = std::make_unique<studio::session>(so);
   } catch (const studio::session_error& e) {
-    fmt::print(stderr, "{}", e.what());
+    // Diagnostics come with their line ends, a scenario's error without one.
+    const std::string what = e.what();
+    fmt::print(stderr, "{}{}", what, !what.empty() && what.back() == '\n' ? "" : "\n");
     return exit_failure;
   }
   studio::server_options wo;

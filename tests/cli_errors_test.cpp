@@ -117,6 +117,8 @@ void check_rows(const std::vector<row>& rows) {
     CHECK(got.err.find("File is actually a directory") == std::string::npos);
     CHECK(got.err.find("stoi") == std::string::npos);
     CHECK(got.err.find("179769313486231570814527") == std::string::npos);  // DBL_MAX's digits
+    // Every message ends its line: the shell prompt or the next message starts on a new one.
+    if (!got.err.empty()) CHECK(got.err.back() == '\n');
     CHECK_FALSE(temporaries_left());
   }
 }
@@ -205,6 +207,7 @@ TEST_CASE("every reader stops at its limit, whatever the file: /dev/zero, a FIFO
       {"experiment FIFO --trials 1", 2, "file too large"},
       {"improve FIFO --budget 10", 2, "file too large"},
       {"studio FIFO --port 0", 2, "not a regular file [file]"},
+      {"studio PAPER --scenario TMP/no-robots.toml --port 0", 1, "key 'robots': scenario has no robots (add a [[robots]] table)\n"},
       {"studio MISSING --port 0", 2, "MISSING: error: cannot read `MISSING`: No such file or directory [file]"},
       {"studio PAPER --port 0 --host ''", 2, "--host: must name an address"},
       {"compare MISSING PAPER --trials 1", 2, "MISSING: error: cannot read `MISSING`: No such file or directory [file]"},
