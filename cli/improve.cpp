@@ -94,9 +94,9 @@ sim::batch_runner dispatcher(const improve_options& o) {
     for (auto [key, value] : {std::pair<std::string, std::string>{"{batch}", path}, {"{shards}", std::to_string(o.shards)}})
       for (std::size_t at = cmd.find(key); at != std::string::npos; at = cmd.find(key, at + value.size()))
         cmd.replace(at, key.size(), value);
-    const int rc = std::system(cmd.c_str());
-    // system() ignores SIGINT while the command runs: a command ended by it (or by SIGTERM)
-    // is the user's Ctrl-C, as is a SIGTERM that reached this process meanwhile.
+    // Ctrl-C or SIGTERM while it runs ends the command's whole group and the search.
+    const int rc = run_stoppable_command(cmd);
+    // A command ended by SIGINT or SIGTERM from elsewhere is a user's stop too.
     if (rc != -1 && WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGTERM)) throw sim::batch_interrupted();
     sim::throw_if_stopped();
     if (rc != 0) {

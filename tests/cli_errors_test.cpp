@@ -22,17 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct result {
-  int code;
-  std::string out, err;
-};
+using result = sbs_test::cli_result;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return sbs_test::read_file(p.string()); }
 
 // A scratch folder per test process (removed at exit), holding the fixtures.
 const fs::path& scratch() {
@@ -71,7 +63,6 @@ const fs::path& endless_fifo() {
 }
 
 result sbs(const std::string& args) {
-  auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
   std::string line = expand(args), writer;
   if (auto at = line.find("FIFO"); at != std::string::npos) {
     fs::remove(endless_fifo());
@@ -80,15 +71,12 @@ result sbs(const std::string& args) {
     // The open is inside timeout's bound too, and the writer holds none of the suite's output.
     writer = "(timeout -s KILL 120 sh -c 'exec yes >" + endless_fifo().string() + "' </dev/null >/dev/null 2>&1 &); ";
   }
-  // A hang is a failure (exit 137), never a suite that waits for ever.
-  std::string cmd = writer + "timeout -s KILL 120 " + std::string(SBS_BINARY_DIR) + "/sbs " + line +
-                    " </dev/null >" + out.string() + " 2>" + err.string();
-  int status = std::system(cmd.c_str());
+  auto r = sbs_test::run_cli(line, scratch(), writer);
   if (!writer.empty()) {  // a writer still waiting for a reader (sbs never opened it) is let go
     int fd = ::open(endless_fifo().c_str(), O_RDONLY | O_NONBLOCK);
     if (fd >= 0) ::close(fd);
   }
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return r;
 }
 
 struct row {

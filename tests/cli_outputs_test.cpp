@@ -22,16 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct result {
-  int code;
-  std::string out, err;
-};
+using result = sbs_test::cli_result;
 
+// A file's bytes; "" when it is not there (an output that must not have been written).
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::error_code ec;
+  return fs::exists(p, ec) ? sbs_test::read_file(p.string()) : std::string();
 }
 
 const fs::path& scratch() {
@@ -51,13 +47,7 @@ std::string expand(std::string s) {
 
 std::string sbs_path() { return std::string(SBS_BINARY_DIR) + "/sbs"; }
 
-result sbs(const std::string& args) {
-  auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  std::string cmd = "timeout -s KILL 120 " + sbs_path() + " " + expand(args) + " </dev/null >" + out.string() +
-                    " 2>" + err.string();
-  int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+result sbs(const std::string& args) { return sbs_test::run_cli(expand(args), scratch()); }
 
 // Runs sbs where every write to a regular file fails (RLIMIT_FSIZE 0: EFBIG, with SIGXFSZ
 // ignored), as a full disk fails it; stderr goes through a pipe, which the limit spares.
@@ -272,7 +262,17 @@ result interrupted(const std::string& args, const fs::path& dir, int sig) {
   CHECK(seen);
   if (!ended) {
     ::kill(pid, seen ? sig : SIGKILL);
-    ::waitpid(pid, &status, 0);
+    // It must end by itself (the commands' work is far longer: 1e5 s runs, a 600 s dispatch);
+    // one that does not within 2 minutes is killed and fails the code check.
+    for (int i = 0; i < 12000 && !ended; ++i) {
+      ended = ::waitpid(pid, &status, WNOHANG) == pid;
+      if (!ended) ::usleep(10000);
+    }
+    if (!ended) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return {-2, slurp(out), "(did not end within 2 minutes of the signal) " + slurp(err)};
+    }
   }
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -282,8 +282,9 @@ result interrupted(const std::string& args, const fs::path& dir, int sig) {
 TEST_CASE("Ctrl-C or SIGTERM during a batch: its temporaries dropped, the old files kept, exit 1") {
   struct case_ {
     std::string args;
-    std::vector<std::string> outputs;
+    std::vector<std::string> outputs;  ///< in TMP/sig, whose change tells that the batch began
     int sig;
+    std::vector<std::string> elsewhere = {};  ///< outputs in TMP that must stay old too
   };
   const std::vector<case_> cases{
       {"experiment PAPER --situation S1 --trials 100000 --jobs 1 --json TMP/sig/e.json", {"e.json"}, SIGINT},
@@ -294,10 +295,26 @@ TEST_CASE("Ctrl-C or SIGTERM during a batch: its temporaries dropped, the old fi
       {"improve PAPER --situation S1 --budget 10000000 --jobs 1 --out TMP/sig/n.sbs --json TMP/sig/r.json",
        {"n.sbs", "r.json"}, SIGTERM},
   };
-  for (auto& c : cases) {
+  // A worker's batch that cannot end soon (S4: the lone robot never reaches the goal, 1e5 s a run).
+  REQUIRE(sbs("improve PAPER --situation S4 --budget 14 --held-out 1 --time 100000 --jobs 1 --dispatch true --shards 1 "
+              "--work-dir TMP/wd-long").code == 1);
+  REQUIRE(fs::exists(scratch() / "wd-long/batch-00001.json"));
+  const std::vector<case_> workers{
+      {"improve --run-batch TMP/wd-long/batch-00001.json --shard 0/1 --jobs 1 --out TMP/sig/o.json", {"o.json"}, SIGINT},
+      {"improve --run-batch TMP/wd-long/batch-00001.json --shard 0/1 --jobs 1 --out TMP/sig/o.json", {"o.json"}, SIGTERM},
+      // The dispatch command runs in its own group: the signal to sbs alone ends it too.
+      // Its pid file appearing in TMP/sig (renamed in whole) says the command runs.
+      {"improve PAPER --situation S4 --budget 14 --held-out 1 --jobs 1 --shards 1 --work-dir TMP/wd-sig --json TMP/r.json "
+       "--dispatch 'sleep 600 & echo $! > TMP/pid.new && mv TMP/pid.new TMP/sig/dispatch.pid; wait'",
+       {}, SIGTERM, {"r.json"}},
+  };
+  std::vector<case_> all = cases;
+  all.insert(all.end(), workers.begin(), workers.end());
+  for (auto& c : all) {
     fs::remove_all(scratch() / "sig");
     fs::create_directories(scratch() / "sig");
     for (auto& o : c.outputs) std::ofstream(scratch() / "sig" / o) << "old\n";
+    for (auto& o : c.elsewhere) std::ofstream(scratch() / o) << "old\n";
     auto got = interrupted(c.args, scratch() / "sig", c.sig);
     CAPTURE(c.args);
     CAPTURE(c.sig);
@@ -305,6 +322,23 @@ TEST_CASE("Ctrl-C or SIGTERM during a batch: its temporaries dropped, the old fi
     CHECK(got.code == 1);
     CHECK(got.err.find("interrupted (Ctrl-C or SIGTERM) before the batch was done: no file written") != std::string::npos);
     for (auto& o : c.outputs) CHECK(slurp(scratch() / "sig" / o) == "old\n");
+    for (auto& o : c.elsewhere) CHECK(slurp(scratch() / o) == "old\n");
     CHECK_FALSE(temporaries_left());
+    if (c.args.find("--dispatch 'sleep") != std::string::npos) {
+      // The command had started (its pid is written) and is gone: sbs ended its group.
+      const std::string pid = slurp(scratch() / "sig" / "dispatch.pid");
+      REQUIRE(!pid.empty());
+      // Gone, or a zombie nobody reaps (a container's init); polled, the signal is async.
+      auto gone = [&] {
+        std::ifstream stat("/proc/" + std::to_string(std::stoi(pid)) + "/stat");
+        std::string all;
+        std::getline(stat, all);
+        auto close = all.rfind(')');
+        return !stat || (close != std::string::npos && close + 2 < all.size() && all[close + 2] == 'Z');
+      };
+      bool ended = gone();
+      for (int i = 0; i < 500 && !ended; ++i, ::usleep(10000)) ended = gone();
+      CHECK(ended);
+    }
   }
 }

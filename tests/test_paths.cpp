@@ -1,5 +1,6 @@
 #include "test_paths.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -24,6 +25,13 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+cli_result run_cli(const std::string& args, const std::filesystem::path& scratch, const std::string& before) {
+  const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string cmd = before + "timeout -s KILL 120 " + binary_dir() + "/sbs " + args + " </dev/null >" +
+                          out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out.string()), read_file(err.string())};
 }
 std::filesystem::path make_scratch_dir(const std::string& name) {
   namespace fs = std::filesystem;
