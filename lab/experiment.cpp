@@ -322,7 +322,8 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
   std::map<std::string, scenario> scenarios;
   for (const auto& t : tasks) {
     if (scenarios.count(t.situation)) continue;
-    scenarios[t.situation] = load_task_scenario(c.scenario_dir, c.physics_overrides, t.situation, t.from, t.to);
+    if (c.loaded && !t.is_transition && c.loaded->count(t.situation)) scenarios[t.situation] = c.loaded->at(t.situation);
+    else scenarios[t.situation] = load_task_scenario(c.scenario_dir, c.physics_overrides, t.situation, t.from, t.to);
     const std::string physics = physics_json(scenarios[t.situation].physics);
     if (d.physics.empty()) d.physics = physics;
     if (physics != d.physics)

@@ -86,6 +86,10 @@ struct experiment_config {
   bool coverage = true;
   /// --physics KEY=VALUE: set in every scenario of the batch, after its file (sim/scenario.hpp).
   std::vector<physics_override> physics_overrides;
+  /// Static situations' scenarios already loaded (overrides applied), used instead of reading
+  /// scenario_dir again (`sbs improve`'s held-out test runs on what its search ran on). Null:
+  /// load them. Not written to results.
+  std::shared_ptr<const std::map<std::string, scenario>> loaded;
 };
 
 /// A batch's results (one shard's, or merged). Tasks are kept in task order.

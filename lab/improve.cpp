@@ -270,7 +270,11 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     if (base->rules->model.find_situation(rule_situation(base->rules->model, s)) < 0)
       throw improve_error(fmt::format("{} declares no situation {}", c.rules_file, s));
   // The one robot model: the scenario's (runtime/robot_model.hpp, built from its physics keys).
-  scenario first = load_task_scenario(c.scenario_dir, c.physics_overrides, c.situations.front());
+  // Every scenario once, now: the search and its held-out test run on these, whatever happens to
+  // the files meanwhile (dispatched workers read the files themselves).
+  auto loaded = std::make_shared<std::map<std::string, scenario>>();
+  for (const auto& s : c.situations) (*loaded)[s] = load_task_scenario(c.scenario_dir, c.physics_overrides, s);
+  const scenario& first = loaded->at(c.situations.front());
   const robot_model robot = first.physics.robot;
 
   res.search_seed = derive_seed(c.seed, "improve-search", 0);
@@ -293,6 +297,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
     b.time_limit_s = c.time_limit_s;
     b.scenario_dir = c.scenario_dir;
     b.physics_overrides = c.physics_overrides;
+    b.loaded = loaded;
     for (std::size_t k = 0; k < cands.size(); ++k)
       for (const auto& s : c.situations)
         for (int i = 0; i < plan.block; ++i) b.tasks.push_back({static_cast<int>(k), s, next_index[s] + i});
@@ -420,6 +425,7 @@ improve_result run_improve(const improve_config& c, const batch_runner& run, uns
   hc.time_limit_s = c.time_limit_s;
   hc.scenario_dir = c.scenario_dir;
   hc.physics_overrides = c.physics_overrides;
+  hc.loaded = loaded;
   hc.coverage = false;
   hc.rules_file = c.rules_file;
   auto original = make_candidate(c, {});

@@ -36,10 +36,12 @@ std::vector<std::optional<batch_outcome>> run_batch_shard(const improve_batch& b
   for (std::size_t j = 0; j < b.tasks.size(); ++j)
     if (static_cast<int>(j % static_cast<std::size_t>(shard_count)) == shard_index) mine.push_back(j);
   // Scenarios are loaded before any thread starts (a bad file fails the batch at once).
-  std::map<std::string, scenario> scenarios;
-  for (std::size_t j : mine)
-    if (!scenarios.count(b.tasks[j].situation))
-      scenarios[b.tasks[j].situation] = load_task_scenario(b.scenario_dir, b.physics_overrides, b.tasks[j].situation);
+  std::map<std::string, scenario> own;
+  if (!b.loaded)
+    for (std::size_t j : mine)
+      if (!own.count(b.tasks[j].situation))
+        own[b.tasks[j].situation] = load_task_scenario(b.scenario_dir, b.physics_overrides, b.tasks[j].situation);
+  const auto& scenarios = b.loaded ? *b.loaded : own;
   std::vector<std::optional<batch_outcome>> out(b.tasks.size());
   parallel_for(mine.size(), jobs, [&](std::size_t i) {
     const auto& t = b.tasks[mine[i]];

@@ -7,6 +7,7 @@
 // same outcomes.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,10 @@ struct improve_batch {
   double time_limit_s = 0;            ///< per run, simulated s; 0 = the scenario's
   std::string scenario_dir;
   std::vector<physics_override> physics_overrides;  ///< --physics, set in every scenario
+  /// The scenarios by situation as the search loaded them at its start (overrides applied), so
+  /// that an edit of a file during a search changes none of its batches; not serialized: a
+  /// worker (`--run-batch`) loads them from scenario_dir. Null: load them.
+  std::shared_ptr<const std::map<std::string, scenario>> loaded;
 };
 
 /// What one run gave.

@@ -262,6 +262,34 @@ TEST_CASE("the search: the same NEW.sbs and report for --jobs 1, --jobs 2 and tw
   CHECK(sbs_test::read_file(d + "/seed4.json") != j1);
 }
 
+TEST_CASE("a scenario file edited during a search changes none of its batches nor its held-out test") {
+  const auto dir = scratch() / "edited-scenarios";
+  fs::remove_all(dir);
+  fs::copy(std::string(SBS_SOURCE_DIR) + "/sim/scenarios", dir, fs::copy_options::recursive);
+  sbs::sim::improve_config c;
+  c.rules_file = paper_path();
+  c.text = paper();
+  c.situations = {"S1"};
+  c.budget = 80;
+  c.candidates = 3;
+  c.held_out_trials = 3;
+  c.time_limit_s = 200;
+  c.seed = 2;
+  c.scenario_dir = dir.string();
+  auto local = [](const sbs::sim::improve_batch& b) { return sbs::sim::run_batch_local(b, 1); };
+  const auto reference = sbs::sim::run_improve(c, local, 1);
+  int batches = 0;
+  // After the first batch, s1.toml no longer parses: a search that read it again would throw.
+  auto editing = [&](const sbs::sim::improve_batch& b) {
+    auto out = sbs::sim::run_batch_local(b, 1);
+    if (batches++ == 0) std::ofstream(dir / "s1.toml") << "this is not [toml\n";
+    return out;
+  };
+  const auto edited = sbs::sim::run_improve(c, editing, 1);
+  CHECK(batches > 1);
+  CHECK(sbs::sim::improve_json(edited) == sbs::sim::improve_json(reference));
+}
+
 TEST_CASE("the report: one round is a round, and a round no mutant won says so") {
   sbs::sim::improve_result r;
   r.rounds.resize(1);
