@@ -325,6 +325,11 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
     if (c.loaded && !t.is_transition && c.loaded->count(t.situation)) scenarios[t.situation] = c.loaded->at(t.situation);
     else scenarios[t.situation] = load_task_scenario(c.scenario_dir, c.physics_overrides, t.situation, t.from, t.to);
     const std::string physics = physics_json(scenarios[t.situation].physics);
+    const std::string line = line_json(scenarios[t.situation].line);
+    if (d.line.empty()) d.line = line;
+    if (line != d.line)
+      throw scenario_error(fmt::format("{}: its [line] keys differ from the batch's other scenarios' ({} against {})",
+                                       scenarios[t.situation].path, line, d.line));
     if (d.physics.empty()) d.physics = physics;
     if (physics != d.physics)
       throw scenario_error(fmt::format("{}: its physics differ from the batch's other scenarios' ({})",

@@ -109,6 +109,8 @@ struct experiment_data {
   /// The physics in effect, a JSON object (sim::physics_json of the batch's scenarios, which
   /// must agree); "" for results written before it was recorded.
   std::string physics;
+  /// The [line] keys the line counts used, a JSON object (sim::line_json); "" when not recorded.
+  std::string line;
 };
 
 /// The first [physics] key whose values differ between two physics JSON objects (text), as

@@ -196,6 +196,7 @@ std::string to_json_text(const experiment_data& d) {
   j["rules"] = c.rules_file;
   if (!c.rules_hash.empty()) j["rules_hash"] = c.rules_hash;
   if (!d.physics.empty()) j["physics"] = json::parse(d.physics);
+  if (!d.line.empty()) j["line"] = json::parse(d.line);
   j["seed"] = c.seed;
   j["trials_per_situation"] = c.trials;
   j["time_limit_s"] = c.time_limit_s;
@@ -319,6 +320,10 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
     if (!j["physics"].is_object()) throw experiment_error(file + ": 'physics' is not an object");
     d.physics = j["physics"].dump();
   }
+  if (j.contains("line")) {
+    if (!j["line"].is_object()) throw experiment_error(file + ": 'line' is not an object");
+    d.line = j["line"].dump();
+  }
   // Results written before lines were counted have no `lines_counted`: they read as such.
   d.lines_counted = j.contains("lines_counted") && get<bool>(j, "lines_counted", file);
   for (const auto& t : get<json>(j, "trial_results", file)) {
@@ -386,6 +391,7 @@ experiment_data merge(const std::vector<experiment_data>& parts,
   experiment_data out;
   out.config = parts[0].config;
   out.physics = parts[0].physics;
+  out.line = parts[0].line;
   out.coverage = parts[0].coverage;
   out.set_behaviors = parts[0].set_behaviors;
   out.lines_counted = parts[0].lines_counted;
@@ -420,6 +426,11 @@ experiment_data merge(const std::vector<experiment_data>& parts,
                                          "before lines were counted; run it again to merge it with newer parts",
                                          without, with));
     }
+    // Line counts made with other [line] keys are counts of another thing.
+    if (!parts[0].line.empty() && !parts[i].line.empty() && json::parse(parts[0].line) != json::parse(parts[i].line))
+      throw experiment_error(fmt::format("{}: its [line] keys differ from {}'s ({} against {}); parts of one batch must "
+                                         "share them", name(i), name(0), json::parse(parts[i].line).dump(),
+                                         json::parse(parts[0].line).dump()));
     if (const auto why = first_physics_difference(parts[0].physics, parts[i].physics); !why.empty())
       throw experiment_error(fmt::format("{}: its physics differ from {}'s ({}); parts of one batch must share "
                                          "their physics", name(i), name(0), why));

@@ -589,6 +589,14 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
   check_step(s.physics, overrides.empty() ? s.path : flags);
 }
 
+std::string line_json(const line_spec& l) {
+  return fmt::format("{{\"behind_deg\": {}, \"box_ahead_deg\": {}, \"break_s\": {}, \"contact_mm\": {}, "
+                     "\"gap_mm\": {}, \"heading_deg\": {}, \"min_hold_s\": {}, \"min_queued\": {}, "
+                     "\"side_push_action\": \"{}\", \"side_push_within_s\": {}}}",
+                     l.behind_deg, l.box_ahead_deg, l.break_s, l.contact_mm, l.gap_mm, l.heading_deg, l.min_hold_s,
+                     l.min_queued, l.side_push_action, l.side_push_within_s);
+}
+
 std::string physics_json(const physics_params& p) {
   std::map<std::string, std::string> v;  // sorted by key: the same text for the same physics
   auto num = [](double d) { return fmt::format("{}", d); };

@@ -276,6 +276,8 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
 /// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
 /// the same physics gives the same text (experiment, compare and improve record it).
 std::string physics_json(const physics_params& p);
+/// The [line] keys in effect as a JSON object (sorted keys), recorded beside the physics.
+std::string line_json(const line_spec& l);
 
 /// "add_robot", "heavy", ... (for traces and messages).
 const char* to_string(event_action a);

@@ -273,6 +273,25 @@ TEST_CASE("line counts: per trial and situation; parts written before them merge
   } catch (const experiment_error& e) {
     CHECK(std::string(e.what()).find("old0.json: its trials have no line counts (line_events), new1.json's have") == 0);
   }
+  // Parts whose line counts used other [line] keys are refused, naming both.
+  auto c0 = c;
+  c0.shard_index = 0;
+  c0.shard_count = 2;
+  auto new0 = synthetic(c0);
+  new0.line = sbs::sim::line_json(sbs::sim::line_spec{});
+  auto loose = nlohmann::json::parse(to_json_text(synthetic(c1)));
+  auto spec = sbs::sim::line_spec{};
+  spec.gap_mm = 80;
+  loose["line"] = nlohmann::json::parse(sbs::sim::line_json(spec));
+  auto new0_back = parse_json_text(to_json_text(new0), "new0.json");
+  CHECK(nlohmann::json::parse(to_json_text(new0_back))["line"]["gap_mm"] == 50);
+  try {
+    merge({new0_back, parse_json_text(loose.dump(), "loose.json")}, {"new0.json", "loose.json"});
+    FAIL("no throw");
+  } catch (const experiment_error& e) {
+    CHECK(std::string(e.what()).find("loose.json: its [line] keys differ from new0.json's") == 0);
+    CHECK(std::string(e.what()).find("\"gap_mm\":80") != std::string::npos);
+  }
   // A newer part with a trial's counts missing, or impossible, is refused with the trial.
   auto cut = nlohmann::json::parse(to_json_text(d));
   cut["trial_results"][1].erase("line_events");
