@@ -52,8 +52,7 @@ int run_in_runs(const explain_options& o, const compiled_rules& rules, const std
              "won/held", "held, any set");
   for (const auto& row : r.members) {
     auto& bd = m.behaviors[static_cast<size_t>(row.behavior)];
-    std::vector<std::pair<std::string, long>> by(row.beaten_by.begin(), row.beaten_by.end());
-    std::stable_sort(by.begin(), by.end(), [](auto& x, auto& y) { return x.second > y.second; });
+    const auto by = row.beaten_by_most();
     std::string beaten;
     for (size_t k = 0; k < by.size() && k < 4; ++k)
       beaten += fmt::format("{}{} {}", k ? ", " : "", by[k].first, by[k].second);

@@ -20,6 +20,12 @@ state_vector vector_of(const model& m, const std::vector<std::string>& true_stat
 }
 }  // namespace
 
+std::vector<std::pair<std::string, long>> behavior_in_runs::beaten_by_most() const {
+  std::vector<std::pair<std::string, long>> by(beaten_by.begin(), beaten_by.end());
+  std::stable_sort(by.begin(), by.end(), [](auto& x, auto& y) { return x.second > y.second; });
+  return by;
+}
+
 set_in_runs behaviors_in_runs(const compiled_rules& rules, int set, const run_coverage& runs) {
   const model& m = rules.model;
   const auto& def = m.sets[static_cast<size_t>(set)];
@@ -63,10 +69,8 @@ nlohmann::json behaviors_in_runs_json(const compiled_rules& rules, const set_in_
   j["behaviors"] = nlohmann::json::array();
   for (const auto& row : r.members) {
     const auto& bd = m.behaviors[static_cast<size_t>(row.behavior)];
-    std::vector<std::pair<std::string, long>> by(row.beaten_by.begin(), row.beaten_by.end());
-    std::stable_sort(by.begin(), by.end(), [](auto& x, auto& y) { return x.second > y.second; });
     nlohmann::json beaten = nlohmann::json::array();
-    for (const auto& [id, n] : by) beaten.push_back({{"id", id}, {"cycles", n}});
+    for (const auto& [id, n] : row.beaten_by_most()) beaten.push_back({{"id", id}, {"cycles", n}});
     j["behaviors"].push_back({{"id", bd.id},
                               {"action", m.actions[static_cast<size_t>(bd.action)].name},
                               {"held", row.held},

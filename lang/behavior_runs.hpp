@@ -5,6 +5,7 @@
 // "why does this behavior never act": its IF part never holds, or something always beats it.
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,8 @@ struct behavior_in_runs {
   long held_any_set = 0;      ///< robot-cycles in any set of the runs in which its IF part held
   std::map<std::string, long> beaten_by;  ///< winner's ID -> cycles it held and that one won
   double won_share() const { return held > 0 ? double(won) / held : 0.0; }
+  /// beaten_by, most cycles first (ties by ID).
+  std::vector<std::pair<std::string, long>> beaten_by_most() const;
 };
 
 /// The set in the runs.
