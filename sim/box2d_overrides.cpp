@@ -15,18 +15,24 @@
 // each definition counts its calls (box2d_override_calls) and the test steps a world.
 #include "sim/box2d_overrides.hpp"
 
+#include <box2d/b2_body.h>
 #include <box2d/b2_broad_phase.h>
+#include <box2d/b2_circle_shape.h>
 #include <box2d/b2_contact_manager.h>
 #include <box2d/b2_dynamic_tree.h>
 #include <box2d/b2_friction_joint.h>
+#include <box2d/b2_fixture.h>
 #include <box2d/b2_time_step.h>
 #include <box2d/b2_timer.h>
+#include <box2d/b2_world.h>
+#include <dlfcn.h>
 #include <sys/time.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -37,7 +43,24 @@ namespace {
 thread_local int mute_depth = 0;  // experiments step worlds on several threads
 thread_local box2d_override_counts counts;
 thread_local box2d_pair_search pair_search = box2d_pair_search::automatic;
+thread_local int reference_depth = 0;
+// The library's own definitions of what the overrides below replace (the next definition
+// after this executable's in the dynamic linker's order), for box2d_reference_scope.
+using synchronize_fixtures_fn = void (*)(b2Body*);
+using init_velocity_fn = void (*)(b2FrictionJoint*, const b2SolverData&);
+synchronize_fixtures_fn library_synchronize_fixtures = nullptr;
+init_velocity_fn library_init_velocity = nullptr;
 }  // namespace
+box2d_reference_scope::box2d_reference_scope() {
+  library_synchronize_fixtures =
+      reinterpret_cast<synchronize_fixtures_fn>(dlsym(RTLD_NEXT, "_ZN6b2Body19SynchronizeFixturesEv"));
+  library_init_velocity = reinterpret_cast<init_velocity_fn>(
+      dlsym(RTLD_NEXT, "_ZN15b2FrictionJoint23InitVelocityConstraintsERK12b2SolverData"));
+  if (!library_synchronize_fixtures || !library_init_velocity)
+    throw std::runtime_error("box2d_reference_scope: the Box2D library's own definitions are not found (a static Box2D?)");
+  ++reference_depth;
+}
+box2d_reference_scope::~box2d_reference_scope() { --reference_depth; }
 box2d_pair_search_scope::box2d_pair_search_scope(box2d_pair_search how) : previous_(pair_search) { pair_search = how; }
 box2d_pair_search_scope::~box2d_pair_search_scope() { pair_search = previous_; }
 box2d_clock_mute::box2d_clock_mute() { ++mute_depth; }
@@ -165,6 +188,8 @@ SBS_PRIVATE(bp_query_proxy, int32 b2BroadPhase::*, b2BroadPhase::m_queryProxyId)
 SBS_PRIVATE(bp_query_callback, bool (b2BroadPhase::*)(int32), b2BroadPhase::QueryCallback)
 SBS_PRIVATE(fj_linear_impulse, b2Vec2 b2FrictionJoint::*, b2FrictionJoint::m_linearImpulse)
 SBS_PRIVATE(fj_angular_impulse, float b2FrictionJoint::*, b2FrictionJoint::m_angularImpulse)
+SBS_PRIVATE(body_xf, b2Transform b2Body::*, b2Body::m_xf)
+SBS_PRIVATE(body_sweep, b2Sweep b2Body::*, b2Body::m_sweep)
 SBS_PRIVATE(tree_root, int32 b2DynamicTree::*, b2DynamicTree::m_root)
 SBS_PRIVATE(tree_nodes, b2TreeNode* b2DynamicTree::*, b2DynamicTree::m_nodes)
 SBS_PRIVATE(tree_capacity, int32 b2DynamicTree::*, b2DynamicTree::m_nodeCapacity)
@@ -313,6 +338,18 @@ void sbs::sim::set_friction_joint_impulse(b2FrictionJoint& joint, b2Vec2 linear,
   joint.*get(fj_angular_impulse{}) = angular;
 }
 
+void sbs::sim::place_drive_body(b2Body& drive, const b2Body& robot) {
+  ++counts.place_drive_body;
+  if (reference_depth > 0) return drive.SetTransform(robot.GetPosition(), robot.GetAngle());
+  b2Transform& xf = drive.*get(body_xf{});
+  b2Sweep& sweep = drive.*get(body_sweep{});
+  xf = robot.GetTransform();
+  sweep.c = b2Mul(xf, sweep.localCenter);
+  sweep.a = robot.GetAngle();
+  sweep.c0 = sweep.c;
+  sweep.a0 = sweep.a;
+}
+
 void b2ContactManager::FindNewContacts() {
   ++sbs::sim::counts.find_new_contacts;
   using sbs::sim::box2d_pair_search;
@@ -326,6 +363,100 @@ void b2ContactManager::FindNewContacts() {
   grid_update_pairs(m_broadPhase, *this);
 }
 
+// ---- b2Body::SynchronizeFixtures ----
+// After a step Box2D re-files a moved body's fixtures in the broad-phase by the AABB swept from
+// its pose at the step's start to its pose now, and builds the start's transform from its
+// angle with a sincosf. A body without fixtures (a robot's drive body) has nothing to file,
+// and a body whose fixtures are circles on its origin, which is its centre of mass (a robot),
+// has AABBs that do not depend on its rotation: for both the sincosf is skipped. The AABBs,
+// the displacements and the calls into the broad-phase are the same as Box2D 2.4.1's.
+void b2Body::SynchronizeFixtures() {
+  ++sbs::sim::counts.synchronize_fixtures;
+  if (sbs::sim::reference_depth > 0) return sbs::sim::library_synchronize_fixtures(this);
+  if (m_fixtureList == nullptr) return;
+  b2BroadPhase* broad_phase = &m_world->m_contactManager.m_broadPhase;
+  if ((m_flags & e_awakeFlag) == 0) {
+    for (b2Fixture* f = m_fixtureList; f; f = f->m_next) f->Synchronize(broad_phase, m_xf, m_xf);
+    return;
+  }
+  bool turns_nothing = m_sweep.localCenter.x == 0 && m_sweep.localCenter.y == 0;
+  for (const b2Fixture* f = m_fixtureList; f && turns_nothing; f = f->m_next) {
+    const b2Shape* shape = f->m_shape;
+    turns_nothing = shape->m_type == b2Shape::e_circle && static_cast<const b2CircleShape*>(shape)->m_p.x == 0 &&
+                    static_cast<const b2CircleShape*>(shape)->m_p.y == 0;
+  }
+  b2Transform start;
+  if (turns_nothing) {
+    start.q = m_xf.q;  // any rotation gives these AABBs; the start's is not needed
+    ++sbs::sim::counts.synchronize_unturned;
+  } else {
+    start.q.Set(m_sweep.a0);
+  }
+  start.p = m_sweep.c0 - b2Mul(start.q, m_sweep.localCenter);
+  for (b2Fixture* f = m_fixtureList; f; f = f->m_next) f->Synchronize(broad_phase, start, m_xf);
+}
+
+// ---- b2FrictionJoint::InitVelocityConstraints ----
+// Each step, before its velocity iterations, a friction joint takes its anchors to the world
+// frame at both bodies' angles, forms its effective masses and applies last step's impulses
+// (warm starting). Box2D 2.4.1 computes each body's rotation from its angle with a sincosf;
+// the island's angle at this point is the body's own, whose rotation its transform already
+// holds (b2Body keeps m_xf.q as the rotation of m_sweep.a), so it is read from there. The
+// arithmetic is Catto's, in Box2D's order: the same impulses to the bit (bench_sim_bench
+// --hashes).
+namespace {
+b2Rot rotation_of(const b2Body& body, float angle) {
+  if (angle == body.GetAngle()) return body.GetTransform().q;
+  ++sbs::sim::counts.friction_init_turned;
+  return b2Rot(angle);
+}
+}  // namespace
+
+void b2FrictionJoint::InitVelocityConstraints(const b2SolverData& data) {
+  ++sbs::sim::counts.friction_init;
+  if (sbs::sim::reference_depth > 0) return sbs::sim::library_init_velocity(this, data);
+  m_indexA = m_bodyA->m_islandIndex;
+  m_indexB = m_bodyB->m_islandIndex;
+  m_localCenterA = m_bodyA->m_sweep.localCenter;
+  m_localCenterB = m_bodyB->m_sweep.localCenter;
+  m_invMassA = m_bodyA->m_invMass;
+  m_invMassB = m_bodyB->m_invMass;
+  m_invIA = m_bodyA->m_invI;
+  m_invIB = m_bodyB->m_invI;
+  const b2Rot qA = rotation_of(*m_bodyA, data.positions[m_indexA].a);
+  const b2Rot qB = rotation_of(*m_bodyB, data.positions[m_indexB].a);
+  b2Vec2 vA = data.velocities[m_indexA].v, vB = data.velocities[m_indexB].v;
+  float wA = data.velocities[m_indexA].w, wB = data.velocities[m_indexB].w;
+  m_rA = b2Mul(qA, m_localAnchorA - m_localCenterA);
+  m_rB = b2Mul(qB, m_localAnchorB - m_localCenterB);
+  const float mA = m_invMassA, mB = m_invMassB, iA = m_invIA, iB = m_invIB;
+  // The point constraint's effective mass: K = (mA + mB) I + iA [rA]x^T [rA]x + iB [rB]x^T [rB]x.
+  b2Mat22 k;
+  k.ex.x = mA + mB + iA * m_rA.y * m_rA.y + iB * m_rB.y * m_rB.y;
+  k.ex.y = -iA * m_rA.x * m_rA.y - iB * m_rB.x * m_rB.y;
+  k.ey.x = k.ex.y;
+  k.ey.y = mA + mB + iA * m_rA.x * m_rA.x + iB * m_rB.x * m_rB.x;
+  m_linearMass = k.GetInverse();
+  m_angularMass = iA + iB;
+  if (m_angularMass > 0.0f) m_angularMass = 1.0f / m_angularMass;
+  if (!data.step.warmStarting) {
+    m_linearImpulse.SetZero();
+    m_angularImpulse = 0.0f;
+  } else {
+    m_linearImpulse *= data.step.dtRatio;
+    m_angularImpulse *= data.step.dtRatio;
+    const b2Vec2 p = m_linearImpulse;
+    vA -= mA * p;
+    wA -= iA * (b2Cross(m_rA, p) + m_angularImpulse);
+    vB += mB * p;
+    wB += iB * (b2Cross(m_rB, p) + m_angularImpulse);
+  }
+  data.velocities[m_indexA].v = vA;
+  data.velocities[m_indexA].w = wA;
+  data.velocities[m_indexB].v = vB;
+  data.velocities[m_indexB].w = wB;
+}
+
 // ---- b2FrictionJoint::SolveVelocityConstraints ----
 // One sequential-impulse pass of a friction joint (Catto's method, as Box2D solves it): the
 // relative angular and linear velocities driven to zero, each accumulated impulse capped at
@@ -333,6 +464,31 @@ void b2ContactManager::FindNewContacts() {
 // linear impulse per axis of body B's heading instead, the motor's push along it and the
 // tyre's hold across it (Box2D 2.4.1 has no joint with two caps).
 void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
+  const auto* wheel = reinterpret_cast<const sbs::sim::wheel_grip*>(GetUserData().pointer);
+  if (wheel && m_maxTorque == 0 && m_invMassA == 0 && m_invIA == 0 && sbs::sim::reference_depth == 0) {
+    // A wheel: no torque (its angular impulse stays 0) and a kinematic drive body A, whose
+    // velocity no impulse changes; only B's is solved (the same numbers as the general case).
+    ++sbs::sim::counts.wheel_solve;
+    const b2Vec2 vA = data.velocities[m_indexA].v;
+    const float wA = data.velocities[m_indexA].w;
+    b2Vec2 vB = data.velocities[m_indexB].v;
+    float wB = data.velocities[m_indexB].w;
+    const float h = data.step.dt;
+    const b2Vec2 cdot = vB + b2Cross(wB, m_rB) - vA - b2Cross(wA, m_rA);
+    const b2Vec2 before = m_linearImpulse;
+    m_linearImpulse += -b2Mul(m_linearMass, cdot);
+    const b2Rot& q = wheel->heading;
+    const float cap = h * m_maxForce, side_cap = h * wheel->lateral_max_force;
+    const float along = b2Clamp(b2Dot(m_linearImpulse, q.GetXAxis()), -cap, cap);
+    const float side = b2Clamp(b2Dot(m_linearImpulse, q.GetYAxis()), -side_cap, side_cap);
+    m_linearImpulse = along * q.GetXAxis() + side * q.GetYAxis();
+    const b2Vec2 impulse = m_linearImpulse - before;
+    vB += m_invMassB * impulse;
+    wB += m_invIB * b2Cross(m_rB, impulse);
+    data.velocities[m_indexB].v = vB;
+    data.velocities[m_indexB].w = wB;
+    return;
+  }
   b2Vec2 vA = data.velocities[m_indexA].v, vB = data.velocities[m_indexB].v;
   float wA = data.velocities[m_indexA].w, wB = data.velocities[m_indexB].w;
   const float h = data.step.dt;

@@ -37,6 +37,25 @@ struct wheel_grip {
 /// back the impulses of its last step. Box2D 2.4.1 has no public setter.
 void set_friction_joint_impulse(b2FrictionJoint& joint, b2Vec2 linear, float angular);
 
+/// Puts a drive body (no fixtures) on the robot's pose, as b2Body::SetTransform does with the
+/// robot's position and angle, but with the rotation copied from the robot's transform instead
+/// of a sincosf of its angle (the same numbers). No broad-phase work: the drive has no
+/// fixtures, so it does not set the world's new-contacts flag either.
+void place_drive_body(b2Body& drive, const b2Body& robot);
+
+/// RAII: within the scope, on this thread, the overrides that only save work do it Box2D's
+/// way: b2Body::SynchronizeFixtures and b2FrictionJoint::InitVelocityConstraints call the
+/// library's own definitions (found with dlsym(RTLD_NEXT); throws std::runtime_error when
+/// there are none), a wheel's solve takes the general friction joint's path and
+/// place_drive_body calls b2Body::SetTransform. For tests: a run must be the same either way.
+class box2d_reference_scope {
+ public:
+  box2d_reference_scope();
+  ~box2d_reference_scope();
+  box2d_reference_scope(const box2d_reference_scope&) = delete;
+  box2d_reference_scope& operator=(const box2d_reference_scope&) = delete;
+};
+
 /// How FindNewContacts searches pairs: from the tree or the grid by the number of moved proxies
 /// (automatic), or always one way (for tests: both must give the same pairs in the same order).
 enum class box2d_pair_search { automatic, tree, grid };
@@ -60,6 +79,11 @@ struct box2d_override_counts {
   long find_new_contacts = 0;  ///< b2ContactManager::FindNewContacts (the pair search after moves)
   long grid_pair_search = 0;   ///< of those, the ones that searched a grid instead of the tree
   long wheel_solve = 0;        ///< b2FrictionJoint::SolveVelocityConstraints on a wheel (a wheel_grip)
+  long friction_init = 0;        ///< b2FrictionJoint::InitVelocityConstraints
+  long friction_init_turned = 0;  ///< of those, a body's rotation computed (its angle was not its own)
+  long synchronize_fixtures = 0;  ///< b2Body::SynchronizeFixtures (a body re-filed after a step)
+  long synchronize_unturned = 0;  ///< of those, a body of centred circles (no rotation computed)
+  long place_drive_body = 0;      ///< place_drive_body
 };
 /// The counts of this thread since it started (each call is one thread-local increment).
 box2d_override_counts box2d_override_calls();

@@ -80,7 +80,7 @@ void simulated_khepera::drive([[maybe_unused]] double dt) {
     wheel_[i] = c + (wheel_[i] - c) * a;
   }
   // The drive body starts each step on the robot (the wheels' anchors on both coincide).
-  drive_body_->SetTransform(body_->GetPosition(), body_->GetAngle());
+  place_drive_body(*drive_body_, *body_);
   grip_.heading = body_->GetTransform().q;
   const b2Vec2 fwd = body_->GetWorldVector(b2Vec2(1, 0));
   const double v = units::len(0.5 * (mean[0] + mean[1]));

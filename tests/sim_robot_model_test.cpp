@@ -2,6 +2,7 @@
 // step reach the world AND the controllers through the real runner, and a rule file whose
 // cycle is not the world's is refused with both values.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,6 +147,67 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   CHECK(after.find_new_contacts > before.find_new_contacts);
   const long steps = 10 * scen.physics.steps_per_cycle();
   CHECK(after.wheel_solve - before.wheel_solve == 2 * steps * scen.physics.velocity_iterations);
+  // Each step: both wheel joints prepared, with the bodies' rotations from their transforms
+  // (none computed: every angle the solver starts from is the body's own), the drive placed
+  // on the robot, and the robot and its drive re-filed without a rotation.
+  CHECK(after.friction_init - before.friction_init == 2 * steps);
+  CHECK(after.friction_init_turned == before.friction_init_turned);
+  CHECK(after.place_drive_body - before.place_drive_body == steps);
+  CHECK(after.synchronize_fixtures - before.synchronize_fixtures == 2 * steps);
+  CHECK(after.synchronize_unturned - before.synchronize_unturned == steps);
+}
+
+TEST_CASE("the overrides that save work give Box2D's own numbers (the same run, bit for bit)") {
+  // The friction joints' preparation, the re-filing of bodies after a step, the wheel's short
+  // solve and the drive's placement skip work Box2D 2.4.1 does; under box2d_reference_scope
+  // they do it Box2D's way (the library's own definitions). Robots into boxes, walls and each
+  // other, boxes turning: the state hash after every cycle must be the same, with robots
+  // outside the solver and with every robot solved.
+  for (const int outside : {1, 0}) {
+    CAPTURE(outside);
+    auto scen = sim::parse_scenario(fmt::format(R"([physics]
+robots_outside_solver = {}
+[arena]
+width_mm = 1200
+height_mm = 900
+[[robots]]
+count = 24
+[[boxes]]
+kind = "light"
+count = 4
+[[boxes]]
+kind = "heavy"
+count = 2
+)",
+                                                outside),
+                                    "reference.toml");
+    auto run = [&](bool reference) {
+      std::optional<sim::box2d_reference_scope> scope;
+      if (reference) scope.emplace();
+      sim::world w(scen, 11);
+      std::vector<std::uint64_t> hashes;
+      for (int c = 0; c < 150; ++c) {
+        for (std::size_t i = 0; i < w.robot_count(); ++i) {
+          const double s = (c / 20 + i) % 4 == 0 ? -300 : 400;
+          w.robot(i).set_wheel_speeds(s, (i % 3 == 0) ? s : 0.6 * s);
+        }
+        w.step();
+        hashes.push_back(w.state_hash());
+      }
+      return hashes;
+    };
+    const auto c0 = sim::box2d_override_calls();
+    const auto fast = run(false);
+    const auto c1 = sim::box2d_override_calls();
+    const auto reference = run(true);
+    CHECK(c1.synchronize_unturned > c0.synchronize_unturned);
+    CHECK(c1.friction_init_turned == c0.friction_init_turned);
+    REQUIRE(fast.size() == reference.size());
+    std::size_t first_differing = fast.size();
+    for (std::size_t k = 0; k < fast.size() && first_differing == fast.size(); ++k)
+      if (fast[k] != reference[k]) first_differing = k;
+    CHECK(first_differing == fast.size());
+  }
 }
 
 TEST_CASE("the pair search from a grid files Box2D's pairs in the tree's order (the same run)") {
