@@ -72,6 +72,9 @@ void world::impl::build_grid() {
 
 void world::impl::build_table() {
   w.SetContinuousPhysics(false);  // robots are slow and walls thick: no tunnelling
+  // Nothing here applies a force or torque (the wheels and the table's friction are joints):
+  // Box2D's walk over every body after each step to clear them is skipped.
+  w.SetAutoClearForces(false);
   b2BodyDef gd;
   ground = w.CreateBody(&gd);
   walls = w.CreateBody(&gd);
@@ -427,13 +430,19 @@ void world::step() {
   box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
   m.start_free_robots();
+  // Each step: the last step's encoders and this step's drive, robot by robot (their own bodies).
   for (int k = 0; k < m.steps_per_cycle; ++k) {
-    for (auto& r : m.robots)
-      if (!r->free()) r->drive(dt);
+    m.for_each_robot([&](std::size_t i) {
+      auto& r = *m.robots[i];
+      if (r.free()) return;
+      if (k > 0) r.count_encoders(dt);
+      r.drive(dt);
+    });
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
-    for (auto& r : m.robots)
-      if (!r->free()) r->count_encoders(dt);
   }
+  m.for_each_robot([&](std::size_t i) {
+    if (!m.robots[i]->free()) m.robots[i]->count_encoders(dt);
+  });
   for (auto* r : m.free_now) {
     if (!r->finish_free_cycle()) ++m.free_interrupted;
     r->set_free(false);
@@ -459,22 +468,27 @@ void world::impl::start_free_robots() {
   }
   const double others_u = v_max * p.robot.control_cycle_s + units::len(free_margin_mm);
   if (robots.size() + boxes.size() > scan_bodies_max) build_grid();
-  for (auto& r : robots) {
-    b2Body* body = r->body();
-    if (!body) continue;
+  // Each robot's choice reads the world at the cycle's start and plans only its own path.
+  free_pick.assign(robots.size(), 0);
+  for_each_robot([&](std::size_t i) {
+    simulated_khepera& r = *robots[i];
+    b2Body* body = r.body();
+    if (!body) return;
     bool touching = false;
     for (b2ContactEdge* e = body->GetContactList(); e && !touching; e = e->next) touching = e->contact->IsTouching();
-    if (touching || !r->plan_free_cycle(steps_per_cycle, step_s)) continue;
-    const double reach = r->free_travel_u() + others_u;
-    const double to_wall = r->free_travel_u() + units::len(free_margin_mm);  // walls stay put
+    if (touching || !r.plan_free_cycle(steps_per_cycle, step_s)) return;
+    const double reach = r.free_travel_u() + others_u;
+    const double to_wall = r.free_travel_u() + units::len(free_margin_mm);  // walls stay put
     const b2Vec2 c = body->GetPosition();
-    const double radius_u = r->model().radius_u;
+    const double radius_u = r.model().radius_u;
     if (c.x - radius_u < to_wall || c.y - radius_u < to_wall || width_u - c.x - radius_u < to_wall ||
         height_u - c.y - radius_u < to_wall)
-      continue;
-    if (!clear_of_bodies(*r, reach)) continue;
-    free_now.push_back(r.get());
-  }
+      return;
+    if (!clear_of_bodies(r, reach)) return;
+    free_pick[i] = 1;
+  });
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    if (free_pick[i]) free_now.push_back(robots[i].get());
   for (auto* r : free_now) {
     r->set_free(true);
     r->start_free_cycle();
@@ -514,6 +528,13 @@ bool world::impl::clear_of_bodies(const simulated_khepera& r, double reach_u) {
     }
   return true;
 }
+
+void world::impl::for_each_robot(const std::function<void(std::size_t)>& f) {
+  if (parallel && robots.size() >= world::parallel_robots_min) return parallel(robots.size(), f);
+  for (std::size_t i = 0; i < robots.size(); ++i) f(i);
+}
+
+void world::set_parallel_for(parallel_for run) { impl_->parallel = std::move(run); }
 
 std::size_t world::free_robot_cycles() const { return impl_->free_cycles; }
 std::size_t world::free_robot_cycles_interrupted() const { return impl_->free_interrupted; }

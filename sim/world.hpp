@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,15 @@ class world {
   /// several threads may then call read_sensors() of different robots at once; each reading is
   /// the same as on one thread. Nothing else may be called until they are done.
   void prepare_reads();
+  /// Runs f(i) for every i < n, on any threads, and returns when all are done.
+  using parallel_for = std::function<void(std::size_t n, const std::function<void(std::size_t)>& f)>;
+  /// Lets step() share its per-robot parts (the free robots' plans, the drives and encoders
+  /// of each Box2D step) out with `run` in worlds of parallel_robots_min robots or more; each
+  /// robot's part touches only its own bodies, so the run is the same for any threads. Empty
+  /// (the default): one thread. `run` must outlive its use here (set it empty before).
+  void set_parallel_for(parallel_for run);
+  /// From this many robots step() uses the parallel_for (a hand-off costs microseconds).
+  static constexpr std::size_t parallel_robots_min = 48;
   const std::string& robot_name(std::size_t i) const;
   robot_state state(std::size_t i) const;
   /// Pose of robot i (the last pose for a removed robot).

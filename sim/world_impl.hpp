@@ -214,6 +214,10 @@ struct world::impl {
   static constexpr double free_margin_mm = 2;
   std::size_t free_cycles = 0, free_interrupted = 0;
   std::vector<simulated_khepera*> free_now;  ///< the robots moving outside the solver this cycle
+  std::vector<char> free_pick;               ///< by robot: picked this cycle (filled on any thread)
+  world::parallel_for parallel;              ///< world::set_parallel_for's
+  /// Runs f(i) for every robot index, through `parallel` when set and the world is big enough.
+  void for_each_robot(const std::function<void(std::size_t)>& f);
   /// Picks this cycle's free robots (physics.robots_outside_solver) and puts them to sleep.
   void start_free_robots();
   /// Whether nothing but the table's walls is within `reach_u` of robot `r`'s disc, units.
