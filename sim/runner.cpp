@@ -225,7 +225,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   std::vector<cycle_record> recs;  ///< this cycle's, per robot
   std::vector<char> ran;           ///< the robot's controller ran this cycle
   worker_pool pool(o.threads);
-  // The world's own per-robot parts of a cycle (free robots' plans, drives, encoders) on the same threads.
+  // The world's own per-robot part of a cycle (the free robots' plans) on the same threads.
   if (pool.size() > 1)
     w.set_parallel_for([&pool](std::size_t n, const std::function<void(std::size_t)>& f) { pool.run(n, f); });
   // Switch-on times: their own stream, so the world's draws are the same with or without.

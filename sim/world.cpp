@@ -430,19 +430,15 @@ void world::step() {
   box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
   m.start_free_robots();
-  // Each step: the last step's encoders and this step's drive, robot by robot (their own bodies).
+  // (Each step's drives and encoders stay on this thread: a hand-off each step cost more than
+  // they take, at 400 and at 10,000 robots.)
   for (int k = 0; k < m.steps_per_cycle; ++k) {
-    m.for_each_robot([&](std::size_t i) {
-      auto& r = *m.robots[i];
-      if (r.free()) return;
-      if (k > 0) r.count_encoders(dt);
-      r.drive(dt);
-    });
+    for (auto& r : m.robots)
+      if (!r->free()) r->drive(dt);
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
+    for (auto& r : m.robots)
+      if (!r->free()) r->count_encoders(dt);
   }
-  m.for_each_robot([&](std::size_t i) {
-    if (!m.robots[i]->free()) m.robots[i]->count_encoders(dt);
-  });
   for (auto* r : m.free_now) {
     if (!r->finish_free_cycle()) ++m.free_interrupted;
     r->set_free(false);

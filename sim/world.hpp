@@ -73,10 +73,10 @@ class world {
   void prepare_reads();
   /// Runs f(i) for every i < n, on any threads, and returns when all are done.
   using parallel_for = std::function<void(std::size_t n, const std::function<void(std::size_t)>& f)>;
-  /// Lets step() share its per-robot parts (the free robots' plans, the drives and encoders
-  /// of each Box2D step) out with `run` in worlds of parallel_robots_min robots or more; each
-  /// robot's part touches only its own bodies, so the run is the same for any threads. Empty
-  /// (the default): one thread. `run` must outlive its use here (set it empty before).
+  /// Lets step() share its per-robot part out with `run` in worlds of parallel_robots_min
+  /// robots or more: which robots move outside the solver this cycle and their planned paths
+  /// (each reads the world at the cycle's start and writes only its own plan), so the run is
+  /// the same for any threads. Empty (the default): one thread. `run` must outlive its use.
   void set_parallel_for(parallel_for run);
   /// From this many robots step() uses the parallel_for (a hand-off costs microseconds).
   static constexpr std::size_t parallel_robots_min = 48;
