@@ -298,7 +298,6 @@ int main(int argc, char** argv) {
 
   fmt::print("{:<22} {:<12} {:>6} {:>7} {:>13} {:>12}\n", "what", "scenario", "robots", "sim s", "sim s/wall s",
              "sim s/CPU s");
-  std::vector<double> wander_med(scens.size(), 0);
   for (std::size_t k = 0; k < scens.size(); ++k) {
     const auto& s = scens[k];
     const double secs = secs_for(s);
@@ -319,27 +318,43 @@ int main(int argc, char** argv) {
         print_line(std::filesystem::path(rf).filename().string(), s.name, s.robots.size(), secs, stats(fs));
       }
     if (only.empty() || only == "wander" || only == "enki") {
-      std::vector<figures> fs;
-      for (int r = 0; r < repeats; ++r) fs.push_back(run_wander(s, secs, 1 + static_cast<std::uint64_t>(r)));
+      // The wander and Enki's take turns, seed by seed, so that each pair of runs sees the
+      // machine in the same state (a shared core's speed moves by a third from minute to
+      // minute); the ratio is the median of the pairs' ratios.
+#if SBS_HAVE_ENKI
+      const bool with_enki = enki && (only.empty() || only == "enki");
+#else
+      const bool with_enki = false;
+#endif
+      // Enki is slower per robot at 400: a shorter run gives the same ratio.
+      const double esecs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 30.0 : 600.0);
+      std::vector<figures> fs, es;
+      std::vector<double> pairs;
+      for (int r = 0; r < repeats; ++r) {
+        fs.push_back(run_wander(s, secs, 1 + static_cast<std::uint64_t>(r)));
+#if SBS_HAVE_ENKI
+        if (with_enki) {
+          es.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r),
+                                static_cast<unsigned>(s.physics.steps_per_cycle())));
+          pairs.push_back(fs.back().cpu_ratio() / es.back().cpu_ratio());
+        }
+#endif
+      }
       if (hashes)
         for (int r = 0; r < repeats; ++r)
           fmt::print("  wander {} seed {} hash {:016x}\n", s.name, r + 1, fs[static_cast<std::size_t>(r)].hash);
       const auto st = stats(fs);
-      wander_med[k] = st.cpu_med;
       print_line("wander (synthetic)", s.name, s.robots.size(), secs, st);
+      if (with_enki) {
+        print_line("Enki wander", s.name, s.robots.size(), esecs, stats(es));
+        std::sort(pairs.begin(), pairs.end());
+        const double mid = pairs.size() % 2 ? pairs[pairs.size() / 2]
+                                            : 0.5 * (pairs[pairs.size() / 2 - 1] + pairs[pairs.size() / 2]);
+        fmt::print("{:<22} {:<12} sbs wander / Enki wander = {:.2f} (per CPU s; median of {} pairs run in turn, {:.2f}-{:.2f})\n",
+                   "", s.name, mid, pairs.size(), pairs.front(), pairs.back());
+      }
     }
-#if SBS_HAVE_ENKI
-    if (enki && (only.empty() || only == "enki")) {
-      // Enki is slower per robot at 400: a shorter run gives the same ratio.
-      const double esecs = seconds > 0 ? seconds : (s.robots.size() > 50 ? 30.0 : 600.0);
-      std::vector<figures> fs;
-      for (int r = 0; r < repeats; ++r) fs.push_back(run_enki(s, esecs, 1 + static_cast<std::uint64_t>(r),
-                                                     static_cast<unsigned>(s.physics.steps_per_cycle())));
-      const auto st = stats(fs);
-      print_line("Enki wander", s.name, s.robots.size(), esecs, st);
-      fmt::print("{:<22} {:<12} sbs wander / Enki wander = {:.2f} (per CPU s)\n", "", s.name, wander_med[k] / st.cpu_med);
-    }
-#else
+#if !SBS_HAVE_ENKI
     if (enki && k == 0) fmt::print("(no Enki: libenki-dev was not found when this was built)\n");
 #endif
   }

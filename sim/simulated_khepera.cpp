@@ -118,6 +118,24 @@ void simulated_khepera::count_encoders(double dt) {
 // (the post-step velocity on the post-step heading). The impulses each wheel would need are
 // checked against 90% of its caps, the push along the heading and the hold across it (all of
 // the sideways impulse on one wheel: the solver may share it out unevenly).
+double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
+  // The wheels' speeds over the steps as plan_free_cycle has them.
+  const double a_lag = w_.lag_end, k_lag = w_.lag_mean;
+  std::array<double, 2> wheel = wheel_;
+  double travel_u = 0;
+  for (int k = 0; k < steps; ++k) {
+    double mean[2];
+    for (int i = 0; i < 2; ++i) {
+      const double c = cmd_[i] * (1 + wheel_err_[i]);
+      mean[i] = c + (wheel[i] - c) * k_lag;
+      wheel[i] = c + (wheel[i] - c) * a_lag;
+    }
+    const double u = units::len(0.5 * (mean[0] + mean[1]));
+    travel_u += std::abs(u) * dt;
+  }
+  return travel_u;
+}
+
 bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   if (!body_) return false;
   const double a_lag = w_.lag_end, k_lag = w_.lag_mean, b = model_.half_base_u;
@@ -153,7 +171,6 @@ bool simulated_khepera::plan_free_cycle(int steps, double dt) {
     f.impulse[1].Set(static_cast<float>(right * fx - 0.5 * side * fy), static_cast<float>(right * fy + 0.5 * side * fx));
     f.vx = vx, f.vy = vy, f.omega = omega;
     f.x += dt * vx, f.y += dt * vy, f.angle += dt * omega;
-    f.travel_u += std::abs(u) * dt;
     fx = std::cos(f.angle), fy = std::sin(f.angle);  // after the step: the next one's start
     const double vf = vx * fx + vy * fy;
     f.travel[0] += (vf - omega * b) * dt / per_pulse;

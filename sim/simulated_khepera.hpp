@@ -52,8 +52,9 @@ class simulated_khepera final : public sbs::robot {
   /// False when a wheel's push or hold would come near its cap in some step (the solver must
   /// share the force out then) or a step would reach Box2D's travel clamp.
   bool plan_free_cycle(int steps, double dt);
-  /// The plan's path length, units (how far the robot may get from where it is).
-  double free_travel_u() const { return plan_.travel_u; }
+  /// The path length of the cycle plan_free_cycle(steps, dt) would plan, units (how far the
+  /// robot may get from where it is), without planning it (no heading: no sine or cosine).
+  double free_cycle_travel_u(int steps, double dt) const;
   /// Puts body and drive to sleep: Box2D's steps of this cycle leave them where they are.
   void start_free_cycle();
   /// Moves the robot to the plan's end (pose, velocities, encoders, wheels, the wheel joints'
@@ -110,7 +111,6 @@ class simulated_khepera final : public sbs::robot {
     double x = 0, y = 0, angle = 0, vx = 0, vy = 0, omega = 0;
     std::array<double, 2> wheel{0, 0}, travel{0, 0};
     std::array<b2Vec2, 2> impulse;  ///< each wheel joint's last impulse (left, right), world frame
-    double travel_u = 0;
   } plan_;
   bool free_ = false;
   float push_max_force_ = 0;                 ///< a wheel joint's maxForce (the motor's push), units

@@ -472,15 +472,17 @@ void world::impl::start_free_robots() {
     if (!body) return;
     bool touching = false;
     for (b2ContactEdge* e = body->GetContactList(); e && !touching; e = e->next) touching = e->contact->IsTouching();
-    if (touching || !r.plan_free_cycle(steps_per_cycle, step_s)) return;
-    const double reach = r.free_travel_u() + others_u;
-    const double to_wall = r.free_travel_u() + units::len(free_margin_mm);  // walls stay put
+    if (touching) return;
+    // The cheap tests first: the path's length is known without planning it.
+    const double travel_u = r.free_cycle_travel_u(steps_per_cycle, step_s);
+    const double reach = travel_u + others_u;
+    const double to_wall = travel_u + units::len(free_margin_mm);  // walls stay put
     const b2Vec2 c = body->GetPosition();
     const double radius_u = r.model().radius_u;
     if (c.x - radius_u < to_wall || c.y - radius_u < to_wall || width_u - c.x - radius_u < to_wall ||
         height_u - c.y - radius_u < to_wall)
       return;
-    if (!clear_of_bodies(r, reach)) return;
+    if (!clear_of_bodies(r, reach) || !r.plan_free_cycle(steps_per_cycle, step_s)) return;
     free_pick[i] = 1;
   });
   for (std::size_t i = 0; i < robots.size(); ++i)
