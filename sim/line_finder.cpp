@@ -20,25 +20,29 @@ double direction_deg(double dx, double dy) { return std::atan2(dy, dx) / deg; }
 
 }  // namespace
 
-line_finder::line_finder(const line_spec& spec, double robot_d_mm) : spec_(spec), r_mm_(robot_d_mm / 2) {}
+line_finder::line_finder(const line_spec& spec) : spec_(spec) {}
 
 void line_finder::build(const world& w) {
   const std::size_t n = w.robot_count();
   poses_.resize(n);
   active_.resize(n);
+  r_mm_.resize(n);
   used_.assign(n, 0);
+  r_max_mm_ = 0;
   double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300;
   for (std::size_t k = 0; k < n; ++k) {
     active_[k] = w.state(k) == robot_state::active;
     if (!active_[k]) continue;
     poses_[k] = w.robot_pose(k);
+    r_mm_[k] = w.model(k).body_diameter_mm / 2;
+    r_max_mm_ = std::max(r_max_mm_, r_mm_[k]);
     xlo = std::min(xlo, poses_[k].x_mm), xhi = std::max(xhi, poses_[k].x_mm);
     ylo = std::min(ylo, poses_[k].y_mm), yhi = std::max(yhi, poses_[k].y_mm);
   }
   nx_ = ny_ = 0;
   if (n <= scan_max || !(xhi >= xlo)) return;
-  // One queue step (2 r + gap) a cell, at most 2 n cells a side.
-  cell_mm_ = 2 * r_mm_ + spec_.gap_mm;
+  // One queue step (2 r + gap, the largest r) a cell, at most 2 n cells a side.
+  cell_mm_ = 2 * r_max_mm_ + spec_.gap_mm;
   x0_ = xlo, y0_ = ylo;
   nx_ = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm_) + 1, 2L * static_cast<long>(n)));
   ny_ = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm_) + 1, 2L * static_cast<long>(n)));
@@ -82,14 +86,14 @@ void line_finder::near(double x, double y, double reach, std::vector<std::size_t
 const std::vector<line_chain>& line_finder::find(const world& w) {
   found_.clear();
   build(w);
-  const double step_mm = 2 * r_mm_ + spec_.gap_mm;  // centre to centre, the farthest queued
+  const double step_mm = 2 * r_max_mm_ + spec_.gap_mm;  // centre to centre, the farthest queued
   std::vector<std::size_t> chain;
   for (std::size_t j = 0; j < w.box_count(); ++j) {
     if (!w.box_present(j)) continue;
     const pose b = w.box_pose(j);
     const auto size = w.box_size_mm(j);
     const double hx = size[0] / 2, hy = size[1] / 2, ca = std::cos(b.heading_deg * deg), sa = std::sin(b.heading_deg * deg);
-    near(b.x_mm, b.y_mm, std::hypot(hx, hy) + r_mm_ + spec_.contact_mm, near_);
+    near(b.x_mm, b.y_mm, std::hypot(hx, hy) + r_max_mm_ + spec_.contact_mm, near_);
     const std::vector<std::size_t> heads = near_;
     for (std::size_t h : heads) {
       if (used_[h]) continue;
@@ -99,7 +103,7 @@ const std::vector<line_chain>& line_finder::find(const world& w) {
       const double lx = dx * ca + dy * sa, ly = -dx * sa + dy * ca;
       const double qx = std::clamp(lx, -hx, hx), qy = std::clamp(ly, -hy, hy);
       const double dist = std::hypot(lx - qx, ly - qy);
-      if (dist - r_mm_ > spec_.contact_mm) continue;
+      if (dist - r_mm_[h] > spec_.contact_mm) continue;
       // Toward that point (toward the centre when the body overlaps the box), in the table's frame.
       const double vx = dist > 1e-9 ? qx - lx : -lx, vy = dist > 1e-9 ? qy - ly : -ly;
       const double toward = direction_deg(vx * ca - vy * sa, vx * sa + vy * ca);
@@ -115,7 +119,7 @@ const std::vector<line_chain>& line_finder::find(const world& w) {
           if (used_[k]) continue;
           const pose& q = poses_[k];
           const double d = std::hypot(q.x_mm - a.x_mm, q.y_mm - a.y_mm);
-          if (d - 2 * r_mm_ > spec_.gap_mm || d < 1e-9) continue;
+          if (d - (r_mm_[chain.back()] + r_mm_[k]) > spec_.gap_mm || d < 1e-9) continue;
           if (angle_between(q.heading_deg, a.heading_deg) > spec_.heading_deg) continue;
           if (angle_between(direction_deg(q.x_mm - a.x_mm, q.y_mm - a.y_mm), a.heading_deg + 180) > spec_.behind_deg) continue;
           if (best == poses_.size() || d < best_d) best = k, best_d = d;

@@ -22,8 +22,8 @@ struct line_chain {
 /// Finds the lines of a world; keeps its buffers from one call to the next.
 class line_finder {
  public:
-  /// `robot_d_mm`: the robots' body diameter, mm (physics.robot_diameter_mm).
-  line_finder(const line_spec& spec, double robot_d_mm);
+  /// Each robot's body is its own model's (world::model): a world may mix robots.
+  explicit line_finder(const line_spec& spec);
 
   /// Every line now: per present box (in index order) each active robot that pushes it (in
   /// index order) with the chain behind it, kept when at least spec.min_queued robots queue.
@@ -36,7 +36,8 @@ class line_finder {
   void build(const world& w);
 
   line_spec spec_;
-  double r_mm_;  ///< body radius, mm
+  double r_max_mm_ = 0;         ///< the largest active robot's body radius, mm
+  std::vector<double> r_mm_;   ///< per robot: its body radius, mm
   std::vector<pose> poses_;
   std::vector<char> active_, used_;
   // A grid of cells cell_mm wide over the active robots: cell c's robots are

@@ -33,12 +33,15 @@ void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules)
   s.fired.assign(rules.model.behaviors.size() + 1, 0);
 }
 
-/// The robots' poses at a cycle's start and a grid of cells near_mm wide over them, so that
-/// "is another robot within near_mm" costs a few cells, not every robot (swarm-10k: 10^8
-/// pairs a cycle). The same exact test on the same poses as a scan of every robot.
+/// The robots' poses at a cycle's start and a grid of cells over them, so that "is another
+/// robot within gap_mm, edge to edge" costs a few cells, not every robot (swarm-10k: 10^8
+/// pairs a cycle). The same exact test on the same poses as a scan of every robot; each
+/// robot's body is its own model's (a world may mix robots).
 struct near_index {
-  double near_mm;
+  double gap_mm;
+  double cell_mm = 1;             ///< the largest centre-to-centre reach: 2 r_max + gap
   std::vector<pose> poses;        ///< per robot index, world::robot_pose
+  std::vector<double> r_mm;       ///< per robot index: its body radius
   std::vector<char> present;      ///< not removed
   std::vector<std::size_t> cell;  ///< per robot: its cell (present ones)
   std::vector<std::size_t> start, members;  ///< cell c's robots: members[start[c] .. start[c+1])
@@ -47,28 +50,32 @@ struct near_index {
   /// Up to this many robots, the scan of them all is cheaper than the grid.
   static constexpr std::size_t scan_max = 32;
 
-  explicit near_index(double near) : near_mm(near) {}
+  explicit near_index(double gap) : gap_mm(gap) {}
 
-  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / near_mm)), 0L, nx - 1); }
-  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / near_mm)), 0L, ny - 1); }
+  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / cell_mm)), 0L, nx - 1); }
+  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / cell_mm)), 0L, ny - 1); }
 
   void build(const world& w, std::size_t n) {
     poses.resize(n);
     present.resize(n);
-    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300;
+    r_mm.resize(n);
+    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300, r_max = 0;
     for (std::size_t k = 0; k < n; ++k) {
       poses[k] = w.robot_pose(k);
       present[k] = w.state(k) != robot_state::removed;
+      r_mm[k] = w.model(k).body_diameter_mm / 2;
       if (!present[k]) continue;
+      r_max = std::max(r_max, r_mm[k]);
       xlo = std::min(xlo, poses[k].x_mm), xhi = std::max(xhi, poses[k].x_mm);
       ylo = std::min(ylo, poses[k].y_mm), yhi = std::max(yhi, poses[k].y_mm);
     }
+    cell_mm = 2 * r_max + gap_mm;
     if (n <= scan_max || !(xhi >= xlo) || !(yhi >= ylo)) return;
-    // Cells near_mm wide (clamped at the edges: a robot within near_mm is still in one of the
-    // 3 x 3 cells around), at most about 4 per robot.
+    // Cells of the largest reach (clamped at the edges: a robot within reach is still in one
+    // of the 3 x 3 cells around), at most about 4 per robot.
     x0 = xlo, y0 = ylo;
-    nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / near_mm) + 1, 2L * static_cast<long>(n)));
-    ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / near_mm) + 1, 2L * static_cast<long>(n)));
+    nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm) + 1, 2L * static_cast<long>(n)));
+    ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm) + 1, 2L * static_cast<long>(n)));
     const std::size_t cells = static_cast<std::size_t>(nx * ny);
     start.assign(cells + 1, 0);
     cell.resize(n);
@@ -82,6 +89,7 @@ struct near_index {
   }
 
   bool close(std::size_t i, std::size_t k) const {
+    const double near_mm = r_mm[i] + r_mm[k] + gap_mm;  // centre to centre
     const double dx = poses[k].x_mm - poses[i].x_mm, dy = poses[k].y_mm - poses[i].y_mm;
     // hypot's answer where it is certain without the call (1% either side of the line).
     const double d2 = dx * dx + dy * dy;
@@ -90,7 +98,7 @@ struct near_index {
     return std::hypot(dx, dy) <= near_mm;
   }
 
-  /// Another robot on the table (not removed) within near_mm of robot i's centre.
+  /// Another robot on the table (not removed) within gap_mm of robot i's body, edge to edge.
   bool any_near(std::size_t i) const {
     const std::size_t n = poses.size();
     if (n <= scan_max) {
@@ -218,10 +226,10 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   run_result res;
   const double limit = o.time_limit_s > 0 ? o.time_limit_s : scen.time_limit_s;
   const double cycle = w.cycle_s();
-  // Centre to centre distance at which another robot is within the IR's ~50 mm reach.
-  const double near_mm = scen.physics.robot.body_diameter_mm + 50;
+  // Edge to edge distance at which another robot is within the IR's ~50 mm reach.
+  constexpr double near_gap_mm = 50;
   std::vector<robot_slot> slots;
-  near_index nearby(near_mm);
+  near_index nearby(near_gap_mm);
   std::vector<cycle_record> recs;  ///< this cycle's, per robot
   std::vector<char> ran;           ///< the robot's controller ran this cycle
   worker_pool pool(o.threads);
@@ -258,7 +266,7 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   // Lines: observed after each step, in this thread, from the poses and the cycle's records.
   std::optional<line_finder> finder;
   std::optional<line_watch> lines;
-  if (o.watch_lines) finder.emplace(scen.line, scen.physics.robot.body_diameter_mm), lines.emplace(scen.line);
+  if (o.watch_lines) finder.emplace(scen.line), lines.emplace(scen.line);
   std::vector<std::size_t> side_pushers;
   const compiled_rules* side_push_rules = nullptr;  // the rules side_push_action was looked up in
   int side_push_action = -1;

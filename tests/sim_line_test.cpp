@@ -43,7 +43,7 @@ std::vector<place> queue(const std::vector<double>& gaps, double heading = 0) {
 
 std::vector<line_chain> lines_of(const scenario& s) {
   world w(s, 1);
-  line_finder f(s.line, s.physics.robot.body_diameter_mm);
+  line_finder f(s.line);
   return f.find(w);
 }
 
@@ -63,6 +63,33 @@ std::string load_error(const std::string& line) {
 }
 
 }  // namespace
+
+TEST_CASE("robots of other models are a line by their own bodies (a mixed world)") {
+  // E-pucks (70 mm): a head 1 mm from the west face, three behind it 45 mm apart edge to
+  // edge; then a Khepera head with e-pucks behind. By a Khepera's 55 mm body the e-puck head
+  // would be 8.5 mm from the face and the gaps 60 mm: no line.
+  auto mixed = [](const std::vector<place>& robots, const std::vector<bool>& epuck) {
+    std::string text = "time_limit_s = 20\n[placement]\nstart_spread_s = 0\n";
+    text += "[[boxes]]\nkind = \"heavy\"\nx_mm = 600\ny_mm = 450\nangle_deg = 0\n";
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      text += fmt::format("[[robots]]\nx_mm = {}\ny_mm = {}\nheading_deg = {}\n{}", robots[i][0], robots[i][1],
+                          robots[i][2], epuck[i] ? "model = \"e-puck\"\n" : "");
+    return parse_scenario(text, "mixed-line.toml", std::string(SBS_SOURCE_DIR) + "/sim/scenarios");
+  };
+  const std::vector<place> epucks{{519, 450, 0}, {404, 450, 0}, {289, 450, 0}, {174, 450, 0}};
+  const auto found = lines_of(mixed(epucks, {true, true, true, true}));
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].robots == std::vector<std::size_t>{0, 1, 2, 3});
+  // A Khepera head (27.5 mm), then e-pucks: centre to centre 27.5 + 35 + 45, then 35 + 35 + 45.
+  const std::vector<place> behind_khepera{{526.5, 450, 0}, {419, 450, 0}, {304, 450, 0}, {189, 450, 0}};
+  const auto found2 = lines_of(mixed(behind_khepera, {false, true, true, true}));
+  REQUIRE(found2.size() == 1);
+  CHECK(found2[0].robots == std::vector<std::size_t>{0, 1, 2, 3});
+  // One e-puck 6 mm farther back: 51 mm from the robot ahead, edge to edge: the line ends there.
+  auto short_queue = epucks;
+  short_queue[3][0] -= 6;
+  CHECK(lines_of(mixed(short_queue, {true, true, true, true})).empty());
+}
 
 TEST_CASE("a head at the box and three robots queued behind it are a line") {
   const auto found = lines_of(scene(queue({30, 30, 30})));

@@ -92,32 +92,46 @@ TEST_CASE("the same seed gives the same run on 1, 2 and 3 threads") {
   CHECK(run(2, 8).hashes.front() != one.hashes.front());
 }
 
-TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair") {
-  const scenario s = crowd();
+TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair, by each robot's body") {
+  // The crowd with 30 e-pucks (70 mm) among the Kheperas (55 mm): "near" is another robot's
+  // body within 50 mm of one's own, edge to edge, each body its own model's.
+  scenario s = crowd();
+  {
+    std::string text = "[[robots]]\ncount = 30\nmodel = \"e-puck\"\n";
+    const scenario epucks = parse_scenario(text, "e-pucks.toml", std::string(SBS_SOURCE_DIR) + "/sim/scenarios");
+    s.robots.insert(s.robots.end(), epucks.robots.begin(), epucks.robots.end());
+    s.models.insert(epucks.models.begin(), epucks.models.end());
+  }
   const world* wp = nullptr;
-  std::vector<long> scan(s.robots.size(), 0);
+  std::vector<long> scan(s.robots.size(), 0), by_khepera(s.robots.size(), 0);
   run_options o;
   o.stop_at_success = false;
   o.time_limit_s = 20;
   o.on_start = [&](const world& w) { wp = &w; };
   // The hook runs before the world steps: the poses are those the runner tested.
   o.on_cycle = [&](const cycle_view& v) {
-    const double near_mm = s.physics.robot.body_diameter_mm + 50;
+    const double r = wp->model(v.robot).body_diameter_mm / 2;
+    bool near = false, near_khepera = false;
     for (std::size_t k = 0; k < wp->robot_count(); ++k) {
       if (k == v.robot || wp->state(k) == robot_state::removed) continue;
       const pose p = wp->robot_pose(k);
-      if (std::hypot(p.x_mm - v.where.x_mm, p.y_mm - v.where.y_mm) <= near_mm) {
-        ++scan[v.robot];
-        break;
-      }
+      const double d = std::hypot(p.x_mm - v.where.x_mm, p.y_mm - v.where.y_mm);
+      near = near || d <= r + wp->model(k).body_diameter_mm / 2 + 50;
+      near_khepera = near_khepera || d <= s.physics.robot.body_diameter_mm + 50;  // every body a Khepera's
     }
+    scan[v.robot] += near;
+    by_khepera[v.robot] += near_khepera;
   };
   const run_result r = run_scenario(paper_rules(), s, 3, o);
-  long total = 0;
+  REQUIRE(r.robots.size() == 90);
+  CHECK(r.robots[89].model == "e-puck");
+  long total = 0, total_khepera = 0;
   for (std::size_t i = 0; i < r.robots.size(); ++i) {
     CAPTURE(i);
     CHECK(r.robots[i].near_cycles == scan[i]);
     total += scan[i];
+    total_khepera += by_khepera[i];
   }
-  CHECK(total > 100);  // the robots do meet: the test compares something
+  CHECK(total > 100);            // the robots do meet: the test compares something
+  CHECK(total > total_khepera);  // and the e-pucks' bodies count: a Khepera's would miss some
 }
