@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "lang/file_reader.hpp"
+#include "runtime/toml_keys.hpp"
 
 namespace sbs {
 namespace {
@@ -28,78 +29,64 @@ class reader {
     throw robot_model_error(fmt::format("{}: key '{}': {}", file_, key, msg));
   }
 
-  static std::string join(const std::string& prefix, std::string_view k) {
-    return prefix.empty() ? std::string(k) : prefix + "." + std::string(k);
-  }
 
-  static std::string type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::table: return "a table";
-      case toml::node_type::array: return "an array";
-      default: return "a date/time";
-    }
-  }
 
   /// Every key of `t` must be in `allowed`: a misspelt key must not fall back to a default.
   void only(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
     for (auto&& [k, v] : t)
       if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
-        fail(&v, join(prefix, k.str()), fmt::format("unknown key (known here: {})", fmt::join(allowed, ", ")));
+        fail(&v, toml_key(prefix, k.str()), fmt::format("unknown key (known here: {})", fmt::join(allowed, ", ")));
   }
 
   /// The node of a required key; `where` is the table's node for the message.
   const toml::node& need(const toml::table& t, const std::string& prefix, std::string_view k) const {
     if (auto* n = t.get(k)) return *n;
-    fail(&t, join(prefix, k), "missing");
+    fail(&t, toml_key(prefix, k), "missing");
   }
 
   const toml::table& table(const toml::node& n, const std::string& key) const {
     if (auto* t = n.as_table()) return *t;
-    fail(&n, key, fmt::format("expected a table, found {}", type_name(n)));
+    fail(&n, key, fmt::format("expected a table, found {}", toml_type_name(n)));
   }
   const toml::table& sub(const toml::table& t, const std::string& prefix, std::string_view k) const {
-    return table(need(t, prefix, k), join(prefix, k));
+    return table(need(t, prefix, k), toml_key(prefix, k));
   }
 
   double number(const toml::node& n, const std::string& key, double lo, double hi) const {
     double v = 0;
     if (auto i = n.as_integer()) v = static_cast<double>(i->get());
     else if (auto f = n.as_floating_point()) v = f->get();
-    else fail(&n, key, fmt::format("expected a number, found {}", type_name(n)));
+    else fail(&n, key, fmt::format("expected a number, found {}", toml_type_name(n)));
     if (!std::isfinite(v)) fail(&n, key, "must be a finite number");
     if (v < lo || v > hi) fail(&n, key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
     return v;
   }
   double num(const toml::table& t, const std::string& prefix, std::string_view k, double lo, double hi) const {
-    return number(need(t, prefix, k), join(prefix, k), lo, hi);
+    return number(need(t, prefix, k), toml_key(prefix, k), lo, hi);
   }
   void opt_num(const toml::table& t, const std::string& prefix, std::string_view k, double& out, double lo,
                double hi) const {
-    if (auto* n = t.get(k)) out = number(*n, join(prefix, k), lo, hi);
+    if (auto* n = t.get(k)) out = number(*n, toml_key(prefix, k), lo, hi);
   }
   int integer(const toml::node& n, const std::string& key, long long lo, long long hi) const {
     auto i = n.as_integer();
-    if (!i) fail(&n, key, fmt::format("expected an integer, found {}", type_name(n)));
+    if (!i) fail(&n, key, fmt::format("expected an integer, found {}", toml_type_name(n)));
     if (i->get() < lo || i->get() > hi) fail(&n, key, fmt::format("{} is out of range [{}, {}]", i->get(), lo, hi));
     return static_cast<int>(i->get());
   }
   std::string str(const toml::table& t, const std::string& prefix, std::string_view k) const {
     auto& n = need(t, prefix, k);
     auto s = n.as_string();
-    if (!s) fail(&n, join(prefix, k), fmt::format("expected a string, found {}", type_name(n)));
+    if (!s) fail(&n, toml_key(prefix, k), fmt::format("expected a string, found {}", toml_type_name(n)));
     return s->get();
   }
 
   std::vector<double> numbers(const toml::table& t, const std::string& prefix, std::string_view k, double lo,
                               double hi) const {
     auto& n = need(t, prefix, k);
-    const std::string key = join(prefix, k);
+    const std::string key = toml_key(prefix, k);
     auto a = n.as_array();
-    if (!a) fail(&n, key, fmt::format("expected an array of numbers, found {}", type_name(n)));
+    if (!a) fail(&n, key, fmt::format("expected an array of numbers, found {}", toml_type_name(n)));
     std::vector<double> v;
     for (std::size_t i = 0; i < a->size(); ++i) v.push_back(number((*a)[i], fmt::format("{}[{}]", key, i), lo, hi));
     return v;
@@ -112,9 +99,9 @@ class reader {
     c.reading = numbers(t, prefix, "reading", 0, max_reading);
     const toml::node* d = t.get("distance_mm");
     if (c.distance_mm.size() != c.reading.size())
-      fail(d, join(prefix, "distance_mm"), fmt::format("distance_mm and reading differ in length ({} vs {})",
+      fail(d, toml_key(prefix, "distance_mm"), fmt::format("distance_mm and reading differ in length ({} vs {})",
                                                         c.distance_mm.size(), c.reading.size()));
-    if (c.distance_mm.size() < 2) fail(d, join(prefix, "distance_mm"), "needs at least 2 points");
+    if (c.distance_mm.size() < 2) fail(d, toml_key(prefix, "distance_mm"), "needs at least 2 points");
     for (std::size_t i = 1; i < c.distance_mm.size(); ++i)
       if (!(c.distance_mm[i] > c.distance_mm[i - 1]))
         fail(&(*d->as_array())[i], fmt::format("{}.distance_mm[{}]", prefix, i), "distances must increase");
@@ -128,7 +115,7 @@ class reader {
     m.name = str(root, "", "name");
     if (m.name.empty()) fail(root.get("name"), "name", "must not be empty");
     if (auto* n = root.get("description"); n && !n->is_string())
-      fail(n, "description", fmt::format("expected a string, found {}", type_name(*n)));
+      fail(n, "description", fmt::format("expected a string, found {}", toml_type_name(*n)));
 
     auto& body = sub(root, "", "body");
     only(body, "body", {"diameter_mm", "mass_g"});
@@ -195,7 +182,7 @@ class reader {
   void mounts(const toml::table& ir, robot_model& m) const {
     auto& n = need(ir, "ir", "mounts");
     auto a = n.as_array();
-    if (!a) fail(&n, "ir.mounts", fmt::format("expected an array of tables ([[ir.mounts]]), found {}", type_name(n)));
+    if (!a) fail(&n, "ir.mounts", fmt::format("expected an array of tables ([[ir.mounts]]), found {}", toml_type_name(n)));
     if (a->size() != 8) fail(&n, "ir.mounts", fmt::format("expected 8 sensors, found {}", a->size()));
     std::set<int> channels;
     for (std::size_t i = 0; i < 8; ++i) {

@@ -20,6 +20,7 @@
 
 #include "lang/file_reader.hpp"
 #include "runtime/robot_model_file.hpp"
+#include "runtime/toml_keys.hpp"
 
 namespace sbs::sim {
 namespace {
@@ -132,21 +133,18 @@ class reader {
     throw scenario_error(fmt::format("{}: key '{}': {}", file_, key, msg));
   }
 
-  static std::string join(const std::string& prefix, std::string_view k) {
-    return prefix.empty() ? std::string(k) : prefix + "." + std::string(k);
-  }
 
   /// Every key of t must be in `allowed`; catches misspelt keys that would silently default.
   void only(const toml::table& t, const std::string& prefix,
             std::initializer_list<std::string_view> allowed) const {
     for (auto&& [k, v] : t) {
       if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
-        fail(&v, join(prefix, k.str()), "unknown key");
+        fail(&v, toml_key(prefix, k.str()), "unknown key");
     }
   }
   void only(const toml::table& t, const std::string& prefix, const std::set<std::string>& allowed) const {
     for (auto&& [k, v] : t)
-      if (!allowed.count(std::string(k.str()))) fail(&v, join(prefix, k.str()), "unknown key");
+      if (!allowed.count(std::string(k.str()))) fail(&v, toml_key(prefix, k.str()), "unknown key");
   }
 
   double number(const toml::node& n, const std::string& key) const {
@@ -156,27 +154,16 @@ class reader {
       if (!std::isfinite(v)) fail(&n, key, "must be a finite number");
       return v;
     }
-    fail(&n, key, fmt::format("expected a number, found {}", type_name(n)));
+    fail(&n, key, fmt::format("expected a number, found {}", toml_type_name(n)));
   }
 
-  static std::string type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::table: return "a table";
-      case toml::node_type::array: return "an array";
-      default: return "a date/time";
-    }
-  }
 
   /// Reads key `k` of `t` into `out` when present, checking lo <= v <= hi.
   bool num(const toml::table& t, const std::string& prefix, std::string_view k, double& out,
            double lo = -1e300, double hi = 1e300) const {
     auto* n = t.get(k);
     if (!n) return false;
-    std::string key = join(prefix, k);
+    std::string key = toml_key(prefix, k);
     double v = number(*n, key);
     if (v < lo || v > hi) fail(n, key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
     out = v;
@@ -193,9 +180,9 @@ class reader {
                int lo, int hi) const {
     auto* n = t.get(k);
     if (!n) return false;
-    std::string key = join(prefix, k);
+    std::string key = toml_key(prefix, k);
     auto i = n->as_integer();
-    if (!i) fail(n, key, fmt::format("expected an integer, found {}", type_name(*n)));
+    if (!i) fail(n, key, fmt::format("expected an integer, found {}", toml_type_name(*n)));
     if (i->get() < lo || i->get() > hi)
       fail(n, key, fmt::format("{} is out of range [{}, {}]", i->get(), lo, hi));
     out = static_cast<int>(i->get());
@@ -205,7 +192,7 @@ class reader {
     auto* n = t.get(k);
     if (!n) return false;
     auto b = n->as_boolean();
-    if (!b) fail(n, join(prefix, k), fmt::format("expected true or false, found {}", type_name(*n)));
+    if (!b) fail(n, toml_key(prefix, k), fmt::format("expected true or false, found {}", toml_type_name(*n)));
     out = b->get();
     return true;
   }
@@ -213,7 +200,7 @@ class reader {
     auto* n = t.get(k);
     if (!n) return false;
     auto s = n->as_string();
-    if (!s) fail(n, join(prefix, k), fmt::format("expected a string, found {}", type_name(*n)));
+    if (!s) fail(n, toml_key(prefix, k), fmt::format("expected a string, found {}", toml_type_name(*n)));
     out = s->get();
     return true;
   }
@@ -221,9 +208,9 @@ class reader {
                std::vector<double>& out) const {
     auto* n = t.get(k);
     if (!n) return false;
-    std::string key = join(prefix, k);
+    std::string key = toml_key(prefix, k);
     auto a = n->as_array();
-    if (!a) fail(n, key, fmt::format("expected an array of numbers, found {}", type_name(*n)));
+    if (!a) fail(n, key, fmt::format("expected an array of numbers, found {}", toml_type_name(*n)));
     std::vector<double> v;
     for (std::size_t i = 0; i < a->size(); ++i) v.push_back(number((*a)[i], fmt::format("{}[{}]", key, i)));
     out = std::move(v);
@@ -231,7 +218,7 @@ class reader {
   }
   const toml::table& table(const toml::node& n, const std::string& key) const {
     auto t = n.as_table();
-    if (!t) fail(&n, key, fmt::format("expected a table, found {}", type_name(n)));
+    if (!t) fail(&n, key, fmt::format("expected a table, found {}", toml_type_name(n)));
     return *t;
   }
 
@@ -240,7 +227,7 @@ class reader {
     str(t, prefix, "kind", k);
     if (k == "light") return box_kind::light;
     if (k == "heavy") return box_kind::heavy;
-    fail(t.get("kind"), join(prefix, "kind"), fmt::format("'{}' is not 'light' or 'heavy'", k));
+    fail(t.get("kind"), toml_key(prefix, "kind"), fmt::format("'{}' is not 'light' or 'heavy'", k));
   }
 
   /// Reads x_mm, y_mm, and the angle key into a spec's optionals.
@@ -257,7 +244,7 @@ class reader {
     if (!str(t, prefix, "model", out)) return false;
     if (s_.models.count(out)) return true;
     const toml::node* n = t.get("model");
-    const std::string key = join(prefix, "model");
+    const std::string key = toml_key(prefix, "model");
     if (out.empty()) fail(n, key, "must name a robot model (robots/NAME.toml) or a .toml file");
     fs::path file;
     if (out.find('/') != std::string::npos || out.ends_with(".toml")) {
