@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -48,6 +50,23 @@ double wrap_deg(double d) {
   if (d > 180) d -= 360;
   if (d <= -180) d += 360;
   return d;
+}
+
+/// The state hash after each of `cycles` cycles of a world of `scen` from `seed`, robot i's
+/// wheels commanded wheels(cycle, i) (left, right, mm/s) before each cycle.
+std::vector<std::uint64_t> cycle_hashes(const sim::scenario& scen, std::uint64_t seed, int cycles,
+                                        const std::function<std::array<double, 2>(int, std::size_t)>& wheels) {
+  sim::world w(scen, seed);
+  std::vector<std::uint64_t> hashes;
+  for (int c = 0; c < cycles; ++c) {
+    for (std::size_t i = 0; i < w.robot_count(); ++i) {
+      const auto lr = wheels(c, i);
+      w.robot(i).set_wheel_speeds(lr[0], lr[1]);
+    }
+    w.step();
+    hashes.push_back(w.state_hash());
+  }
+  return hashes;
 }
 
 }  // namespace
@@ -184,17 +203,10 @@ count = 2
     auto run = [&](bool reference) {
       std::optional<sim::box2d_reference_scope> scope;
       if (reference) scope.emplace();
-      sim::world w(scen, 11);
-      std::vector<std::uint64_t> hashes;
-      for (int c = 0; c < 150; ++c) {
-        for (std::size_t i = 0; i < w.robot_count(); ++i) {
-          const double s = (c / 20 + i) % 4 == 0 ? -300 : 400;
-          w.robot(i).set_wheel_speeds(s, (i % 3 == 0) ? s : 0.6 * s);
-        }
-        w.step();
-        hashes.push_back(w.state_hash());
-      }
-      return hashes;
+      return cycle_hashes(scen, 11, 150, [](int c, std::size_t i) {
+        const double s = (static_cast<std::size_t>(c) / 20 + i) % 4 == 0 ? -300 : 400;
+        return std::array<double, 2>{s, (i % 3 == 0) ? s : 0.6 * s};
+      });
     };
     const auto c0 = sim::box2d_override_calls();
     const auto fast = run(false);
@@ -230,17 +242,10 @@ count = 5
                                   "grid.toml");
   auto run = [&](sim::box2d_pair_search how) {
     sim::box2d_pair_search_scope scope(how);
-    sim::world w(scen, 7);
-    std::vector<std::uint64_t> hashes;
-    for (int c = 0; c < 60; ++c) {
-      for (std::size_t i = 0; i < w.robot_count(); ++i) {
-        const double s = (c / 10 + i) % 3 == 0 ? -1016 : 1016;
-        w.robot(i).set_wheel_speeds(s, (i % 2 == 0) ? s : 0.8 * s);
-      }
-      w.step();
-      hashes.push_back(w.state_hash());
-    }
-    return hashes;
+    return cycle_hashes(scen, 7, 60, [](int c, std::size_t i) {
+      const double s = (static_cast<std::size_t>(c) / 10 + i) % 3 == 0 ? -1016 : 1016;
+      return std::array<double, 2>{s, (i % 2 == 0) ? s : 0.8 * s};
+    });
   };
   const auto c0 = sim::box2d_override_calls();
   const auto tree = run(sim::box2d_pair_search::tree);
