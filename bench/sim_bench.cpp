@@ -9,15 +9,17 @@
 // seeds). --curve adds the scaling curve n = 4, 40, 400, 4000, 10000, 100000 robots at swarm-400's
 // density with the paper's rules (robot-seconds simulated per wall second).
 //
-//   bench_sim_bench [--seconds S] [--repeats N] [--threads N] [--hashes] [--curve] [--no-enki]
+//   bench_sim_bench [--seconds S] [--repeats N] [--threads N] [--hashes] [--box2d] [--curve] [--no-enki]
 //                   [--only rules|wander|enki] [SCENARIO.toml ...]
 // --seconds overrides every line's simulated time; --threads is run_options::threads (sensor
 // threads; the same hashes for any count); --hashes prints each seed's final
-// world::state_hash(), to check that a change kept the trajectories bit for bit.
+// world::state_hash(), to check that a change kept the trajectories bit for bit. --box2d times
+// each b2World::Step of the rules' runs (two clock reads a step) and prints its share.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -29,6 +31,7 @@
 
 #include "lang/compile.hpp"
 #include "sim/rng.hpp"
+#include "sim/box2d_overrides.hpp"
 #include "sim/runner.hpp"
 #include "sim/world.hpp"
 
@@ -47,6 +50,7 @@ struct figures {
   double wall_s = 0;    ///< wall time of the run
   double cpu_s = 0;     ///< CPU time of this process during the run (all threads)
   std::uint64_t hash = 0;
+  double box2d_s = -1;  ///< wall time inside b2World::Step (--box2d), else -1
   double ratio() const { return sim_s / wall_s; }
   double cpu_ratio() const { return sim_s / cpu_s; }
 };
@@ -73,9 +77,11 @@ figures timed(const std::function<std::pair<double, std::uint64_t>()>& body) {
 /// The shipped rules on a scenario, as `sbs run` runs them (also after success, so every seed
 /// simulates the same time).
 figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const scenario& s, double seconds,
-                  std::uint64_t seed, int threads) {
+                  std::uint64_t seed, int threads, bool time_box2d = false) {
   std::uint64_t hash = 0;
-  return timed([&] {
+  std::optional<sbs::sim::box2d_step_timer> box2d;
+  if (time_box2d) box2d.emplace();
+  figures f = timed([&] {
     run_options o;
     o.time_limit_s = seconds;
     o.stop_at_success = false;
@@ -84,6 +90,8 @@ figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const
     auto r = run_scenario(rules, s, seed, o);
     return std::pair{r.end_s, hash};
   });
+  if (box2d) f.box2d_s = box2d->seconds();
+  return f;
 }
 
 /// The synthetic wander, on the sbs world alone (no runtime).
@@ -217,6 +225,7 @@ scenario at_density(const scenario& swarm400, int n) {
 
 struct line_stats {
   double wall_med = 0, cpu_med = 0, lo = 0, hi = 0;
+  double box2d_share = -1;  ///< median share of the wall time inside b2World::Step (--box2d)
   std::size_t n = 0;
 };
 
@@ -231,12 +240,21 @@ line_stats stats(std::vector<figures> fs) {
   st.cpu_med = cpu[cpu.size() / 2];
   st.lo = wall.front();
   st.hi = wall.back();
+  if (fs.front().box2d_s >= 0) {
+    std::vector<double> share;
+    for (auto& f : fs) share.push_back(f.box2d_s / f.wall_s);
+    std::sort(share.begin(), share.end());
+    st.box2d_share = share[share.size() / 2];
+  }
   return st;
 }
 
 void print_line(const std::string& what, const std::string& scen, std::size_t robots, double secs, const line_stats& st) {
   fmt::print("{:<22} {:<12} {:>6} {:>7.0f} {:>12.1f}x {:>11.1f}x   (median of {}, wall {:.1f}-{:.1f})\n", what, scen,
              robots, secs, st.wall_med, st.cpu_med, st.n, st.lo, st.hi);
+  if (st.box2d_share >= 0)
+    fmt::print("{:<22} {:<12} of the wall time, in Box2D's b2World::Step: {:.0f}% ({:.3g} s of {:.3g} s a run)\n", "", scen,
+               100 * st.box2d_share, st.box2d_share * secs / st.wall_med, secs / st.wall_med);
 }
 
 std::shared_ptr<const sbs::compiled_rules> load_rules(const std::string& path) {
@@ -253,7 +271,7 @@ std::shared_ptr<const sbs::compiled_rules> load_rules(const std::string& path) {
 int main(int argc, char** argv) {
   double seconds = 0;
   int repeats = 3, threads = 1;
-  bool hashes = false, curve = false, enki = true;
+  bool hashes = false, curve = false, enki = true, time_box2d = false;
   std::string only;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -264,6 +282,8 @@ int main(int argc, char** argv) {
       repeats = std::max(1, std::atoi(argv[++i]));
     else if (a == "--threads" && i + 1 < argc)
       threads = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--box2d")
+      time_box2d = true;
     else if (a == "--hashes")
       hashes = true;
     else if (a == "--curve")
@@ -310,7 +330,8 @@ int main(int argc, char** argv) {
           continue;
         }
         std::vector<figures> fs;
-        for (int r = 0; r < repeats; ++r) fs.push_back(run_rules(rules, s, secs, 1 + static_cast<std::uint64_t>(r), threads));
+        for (int r = 0; r < repeats; ++r)
+          fs.push_back(run_rules(rules, s, secs, 1 + static_cast<std::uint64_t>(r), threads, time_box2d));
         if (hashes)
           for (int r = 0; r < repeats; ++r)
             fmt::print("  {} {} seed {} hash {:016x}\n", std::filesystem::path(rf).filename().string(), s.name, r + 1,

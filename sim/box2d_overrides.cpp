@@ -61,6 +61,12 @@ box2d_reference_scope::box2d_reference_scope() {
   ++reference_depth;
 }
 box2d_reference_scope::~box2d_reference_scope() { --reference_depth; }
+namespace {
+thread_local box2d_step_timer* step_timer = nullptr;
+}  // namespace
+box2d_step_timer::box2d_step_timer() : outer_(step_timer) { step_timer = this; }
+box2d_step_timer::~box2d_step_timer() { step_timer = outer_; }
+box2d_step_timer* box2d_step_timer::current() { return step_timer; }
 box2d_pair_search_scope::box2d_pair_search_scope(box2d_pair_search how) : previous_(pair_search) { pair_search = how; }
 box2d_pair_search_scope::~box2d_pair_search_scope() { pair_search = previous_; }
 box2d_clock_mute::box2d_clock_mute() { ++mute_depth; }

@@ -56,6 +56,26 @@ class box2d_reference_scope {
   box2d_reference_scope& operator=(const box2d_reference_scope&) = delete;
 };
 
+/// RAII: while alive, the worlds stepped on this thread add the wall time of each
+/// b2World::Step to it (two clock reads a step: for benchmarks, which say so). Nestable: the
+/// innermost counts.
+class box2d_step_timer {
+ public:
+  box2d_step_timer();
+  ~box2d_step_timer();
+  box2d_step_timer(const box2d_step_timer&) = delete;
+  box2d_step_timer& operator=(const box2d_step_timer&) = delete;
+  /// Seconds spent in b2World::Step so far.
+  double seconds() const { return seconds_; }
+  void add(double s) { seconds_ += s; }
+  /// This thread's innermost live timer, or null.
+  static box2d_step_timer* current();
+
+ private:
+  double seconds_ = 0;
+  box2d_step_timer* outer_;
+};
+
 /// How FindNewContacts searches pairs: from the tree or the grid by the number of moved proxies
 /// (automatic), or always one way (for tests: both must give the same pairs in the same order).
 enum class box2d_pair_search { automatic, tree, grid };

@@ -3,6 +3,8 @@
 // sim/box2d_overrides.cpp. Scale and unit conversions: sim/units.hpp.
 #include "sim/world_impl.hpp"
 
+#include <chrono>
+
 #include "runtime/angles.hpp"
 #include "sim/box2d_overrides.hpp"
 
@@ -432,10 +434,13 @@ void world::step() {
   m.start_free_robots();
   // (Each step's drives and encoders stay on this thread: a hand-off each step cost more than
   // they take, at 400 and at 10,000 robots.)
+  box2d_step_timer* timer = box2d_step_timer::current();
   for (int k = 0; k < m.steps_per_cycle; ++k) {
     for (auto& r : m.robots)
       if (!r->free()) r->drive(dt);
+    const auto t0 = timer ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
+    if (timer) timer->add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     for (auto& r : m.robots)
       if (!r->free()) r->count_encoders(dt);
   }
