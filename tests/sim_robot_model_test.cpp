@@ -176,6 +176,25 @@ TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D
   CHECK(after.synchronize_unturned - before.synchronize_unturned == steps);
 }
 
+TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's worlds, the innermost only") {
+  auto scen = sim::parse_scenario("[[robots]]\ncount = 4\n[[boxes]]\nkind = \"heavy\"\n", "timed.toml");
+  const auto before = cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
+  sim::box2d_step_timer outer;
+  CHECK(sim::box2d_step_timer::current() == &outer);
+  double inner_s = 0;
+  {
+    sim::box2d_step_timer inner;
+    // Timed, the run is the same.
+    CHECK(cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; }) == before);
+    inner_s = inner.seconds();
+  }
+  CHECK(inner_s > 0);
+  CHECK(outer.seconds() == 0);
+  CHECK(sim::box2d_step_timer::current() == &outer);
+  cycle_hashes(scen, 3, 5, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
+  CHECK(outer.seconds() > 0);
+}
+
 TEST_CASE("the overrides that save work give Box2D's own numbers (the same run, bit for bit)") {
   // The friction joints' preparation, the re-filing of bodies after a step, the wheel's short
   // solve and the drive's placement skip work Box2D 2.4.1 does; under box2d_reference_scope
