@@ -208,7 +208,7 @@ scenario at_density(const scenario& swarm400, int n) {
   s.arena.height_mm *= f;
   s.lamp.x_mm = s.arena.width_mm + (swarm400.lamp.x_mm - swarm400.arena.width_mm) * f;
   s.lamp.y_mm *= f;
-  for (auto& d : s.physics.light_distance_mm) d *= f;
+  for (auto& d : s.physics.robot.light_curve.distance_mm) d *= f;
   s.placement.box_goal_clearance_mm *= f;
   s.robots.assign(static_cast<std::size_t>(n), robot_spec{});
   for (int i = 0; i < n; ++i) s.robots[static_cast<std::size_t>(i)].name = fmt::format("r{}", i + 1);

@@ -63,7 +63,7 @@ int emulate(const emulate_args& a) {
     // encoder travel: a false stall) and double ones. So the world steps finer, with Box2D
     // steps of at most the scenario's step_s.
     auto& ph = scen.physics;
-    if (model) sbs::sim::set_robot_model(ph, *model);
+    if (model) ph.robot = *model;
     if (!(ph.robot.speed_step_mm_s > 0))
       throw std::runtime_error(fmt::format("{}: key 'physics.speed_quantum_mm_s': the emulator needs a speed step "
                                            "(the D command counts in it)", scen.path));

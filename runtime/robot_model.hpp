@@ -73,15 +73,19 @@ struct robot_model {
   /// its file maps its sensors onto the Khepera's order and rule files keep their groups.
   std::array<int, 8> sensor_channels{{0, 1, 2, 3, 4, 5, 6, 7}};
 
-  // --- the body as physics sees it (the simulator's defaults, sim/scenario.hpp) ---
+  // --- the body as physics sees it (a scenario's [physics] keys robot_mass_g, wheel_force_max_n,
+  // the proximity_* and light_* curves and light_dark_reading set these, sim/scenario.cpp) ---
   /// Whole robot, g (Khepera: about 70).
   double body_mass_g = 70;
   /// Wheel diameter, mm (Khepera: about 15.5).
   double wheel_diameter_mm = 15.5;
-  /// The drive's strength: the most one wheel pushes with when it is held, N (Khepera 0.15:
-  /// one robot pushes a light box but stalls against the heavy one, two move it).
+  /// The drive's strength: the traction limit of ONE wheel, the most the motor and tyre push
+  /// with when the wheel is held, N (the robot pushes at most twice this). Khepera 0.15: one
+  /// robot pushes a light box (0.08 N of table friction) but stalls against the heavy one
+  /// (0.39 N), two move it (khepera.md: a Khepera stalls against what it cannot move; AS-2).
   double wheel_force_max_n = 0.15;
-  /// Proximity (reflected IR) against distance to a white wall (khepera.md, Khepera II).
+  /// Proximity (reflected IR) against distance to a white wall (khepera.md, Khepera II), raw
+  /// 0..ir_reading_max; beyond the last distance 0 (nothing sensed).
   response_curve proximity_curve{{0, 8, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120},
                                  {1023, 1023, 1000, 450, 275, 190, 150, 125, 110, 100, 90, 80, 0}};
   /// Ambient light facing the lamp against distance to it, 50 W lamp (khepera.md); LOWER is

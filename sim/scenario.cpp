@@ -34,8 +34,6 @@ struct robot_key { std::string_view name; double robot_model::*m; double lo, hi;
 inline constexpr physics_key physics_keys[] = {
     {"step_s", &physics_params::step_s, 1e-5, 10},
     {"gravity_m_s2", &physics_params::gravity_m_s2, 0.01, 100},
-    {"robot_mass_g", &physics_params::robot_mass_g, 1, 1e5},
-    {"wheel_force_max_n", &physics_params::wheel_force_max_n, 0, 1000},
     {"tyre_friction", &physics_params::tyre_friction, 0, 10},
     {"wheel_response_time_s", &physics_params::wheel_response_time_s, 0, 10},
     {"wheel_speed_noise_relative", &physics_params::wheel_speed_noise_relative, 0, 1},
@@ -54,7 +52,6 @@ inline constexpr physics_key physics_keys[] = {
     {"goal_tolerance_mm", &physics_params::goal_tolerance_mm, 0, 1000},
     {"proximity_ray_half_angle_deg", &physics_params::proximity_ray_half_angle_deg, 0, 89},
     {"proximity_noise_sd", &physics_params::proximity_noise_sd, 0, 1023},
-    {"light_dark_reading", &physics_params::light_dark_reading, 0, 10000},
     {"light_noise_relative", &physics_params::light_noise_relative, 0, 1},
 };
 inline constexpr robot_key robot_keys[] = {
@@ -64,6 +61,9 @@ inline constexpr robot_key robot_keys[] = {
     {"max_wheel_speed_mm_s", &robot_model::max_wheel_speed_mm_s, 1, 1e4},
     {"encoder_mm_per_pulse", &robot_model::mm_per_pulse, 1e-4, 100},
     {"speed_quantum_mm_s", &robot_model::speed_step_mm_s, 0, 1000},
+    {"robot_mass_g", &robot_model::body_mass_g, 1, 1e5},
+    {"wheel_force_max_n", &robot_model::wheel_force_max_n, 0, 1000},
+    {"light_dark_reading", &robot_model::light_dark_reading, 0, 10000},
 };
 /// Integer keys: name, member, range.
 struct physics_int_key { std::string_view name; int physics_params::*m; int lo, hi; };
@@ -72,11 +72,11 @@ inline constexpr physics_int_key physics_int_keys[] = {
     {"position_iterations", &physics_params::position_iterations, 0, 100},
     {"robots_outside_solver", &physics_params::robots_outside_solver, 0, 1},
 };
-/// Curve keys: distances, readings.
-struct physics_curve_key { std::string_view x, y; std::vector<double> physics_params::*xm, physics_params::*ym; };
+/// Curve keys: distances, readings, the robot model's curve they set.
+struct physics_curve_key { std::string_view x, y; response_curve robot_model::*curve; };
 inline const physics_curve_key physics_curve_keys[] = {
-    {"proximity_distance_mm", "proximity_reading", &physics_params::proximity_distance_mm, &physics_params::proximity_reading},
-    {"light_distance_mm", "light_reading", &physics_params::light_distance_mm, &physics_params::light_reading},
+    {"proximity_distance_mm", "proximity_reading", &robot_model::proximity_curve},
+    {"light_distance_mm", "light_reading", &robot_model::light_curve},
 };
 
 /// The control cycle must be a whole number of Box2D steps.
@@ -133,7 +133,6 @@ class reader {
     throw scenario_error(fmt::format("{}: key '{}': {}", file_, key, msg));
   }
 
-
   /// Every key of t must be in `allowed`; catches misspelt keys that would silently default.
   void only(const toml::table& t, const std::string& prefix,
             std::initializer_list<std::string_view> allowed) const {
@@ -156,7 +155,6 @@ class reader {
     }
     fail(&n, key, fmt::format("expected a number, found {}", toml_type_name(n)));
   }
-
 
   /// Reads key `k` of `t` into `out` when present, checking lo <= v <= hi.
   bool num(const toml::table& t, const std::string& prefix, std::string_view k, double& out,
@@ -364,7 +362,7 @@ class reader {
     for (auto& k : physics_keys) num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
     for (auto& k : robot_keys) num(t, pre, k.name, p.robot.*(k.m), k.lo, k.hi);
     for (auto& k : physics_int_keys) integer(t, pre, k.name, p.*(k.m), k.lo, k.hi);
-    for (auto& k : physics_curve_keys) curve(t, k.x, k.y, p.*(k.xm), p.*(k.ym));
+    for (auto& k : physics_curve_keys) curve(t, k.x, k.y, (p.robot.*(k.curve)).distance_mm, (p.robot.*(k.curve)).reading);
     if (p.robot.wheel_base_mm > p.robot.body_diameter_mm)
       fail(t.get("wheel_base_mm") ? t.get("wheel_base_mm") : &t, "physics.wheel_base_mm",
            "wider than the robot");
@@ -440,7 +438,7 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
   std::string own;
   if (model(root, "", own)) {
     // The scenario's own model: the body's physics keys start from it ([physics] may change them).
-    set_robot_model(s_.physics, s_.models.at(own));
+    s_.physics.robot = s_.models.at(own);
     s_.model = own;
   }
   str(root, "", "name", s_.name);
@@ -580,27 +578,6 @@ scenario parse_scenario(const std::string& text, const std::string& name, const 
   return s;
 }
 
-void set_robot_model(physics_params& p, const robot_model& m) {
-  p.robot = m;
-  p.robot_mass_g = m.body_mass_g;
-  p.wheel_force_max_n = m.wheel_force_max_n;
-  p.proximity_distance_mm = m.proximity_curve.distance_mm;
-  p.proximity_reading = m.proximity_curve.reading;
-  p.light_distance_mm = m.light_curve.distance_mm;
-  p.light_reading = m.light_curve.reading;
-  p.light_dark_reading = m.light_dark_reading;
-}
-
-robot_model own_robot_model(const physics_params& p) {
-  robot_model m = p.robot;
-  m.body_mass_g = p.robot_mass_g;
-  m.wheel_force_max_n = p.wheel_force_max_n;
-  m.proximity_curve = {p.proximity_distance_mm, p.proximity_reading};
-  m.light_curve = {p.light_distance_mm, p.light_reading};
-  m.light_dark_reading = p.light_dark_reading;
-  return m;
-}
-
 scenario load_scenario(const std::string& path) {
   std::string text = read_text(path);
   scenario s = parse_scenario(text, path, fs::path(path).parent_path().string());
@@ -656,7 +633,8 @@ std::string physics_json(const physics_params& p) {
     for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + num(xs[i]);
     return out + "]";
   };
-  for (auto& k : physics_curve_keys) v[std::string(k.x)] = list(p.*(k.xm)), v[std::string(k.y)] = list(p.*(k.ym));
+  for (auto& k : physics_curve_keys)
+    v[std::string(k.x)] = list((p.robot.*(k.curve)).distance_mm), v[std::string(k.y)] = list((p.robot.*(k.curve)).reading);
   std::string out = "{";
   for (auto& [k, x] : v) out += fmt::format("{}\"{}\": {}", out.size() > 1 ? ", " : "", k, x);
   return out + "}";

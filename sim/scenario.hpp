@@ -39,8 +39,9 @@ struct physics_params {
   /// control cycle (the runner calls world::step() once per cycle). Its defaults are the
   /// Khepera's, defined once in runtime/robot_model.hpp; the file's keys physics.
   /// control_cycle_s, robot_diameter_mm, wheel_base_mm, encoder_mm_per_pulse,
-  /// speed_quantum_mm_s and max_wheel_speed_mm_s set it. The world, the controllers and the
-  /// emulator all get this one.
+  /// speed_quantum_mm_s, max_wheel_speed_mm_s, robot_mass_g, wheel_force_max_n,
+  /// light_dark_reading and the proximity_* and light_* curves set it. The world, the
+  /// controllers and the emulator all get this one.
   robot_model robot;
   /// The Box2D step, s. The control cycle must be a whole multiple of it (the scenario is
   /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
@@ -64,13 +65,7 @@ struct physics_params {
   /// Gravity used to turn friction coefficients into forces, m/s^2.
   double gravity_m_s2 = 9.81;
 
-  // --- the Khepera ---
-  double robot_mass_g = 70;        ///< whole robot (khepera.md: about 70 g)
-  /// Traction limit of ONE wheel, N: the most the motor and tyre push with when the wheel is
-  /// held (the robot pushes at most twice this). 0.15: one robot pushes a light box (0.08 N of
-  /// table friction) but stalls against the heavy one (0.39 N), two move it (khepera.md: a
-  /// Khepera stalls against what it cannot move; AS-2).
-  double wheel_force_max_n = 0.15;
+  // --- the Khepera's tyres and servo (its body, mass and drive force: robot, above) ---
   /// Tyre-table friction coefficient: each wheel's force, along and across together, stays
   /// within this times half the robot's weight (0.17 N a wheel at 0.5). Above the motor's push
   /// (0.15 N), so a stalled robot does not skid (AS-2); and it is all a robot can push with,
@@ -129,20 +124,12 @@ struct physics_params {
   /// A box is at the goal when its nearest point is within this of the goal (right) wall.
   double goal_tolerance_mm = 1.0;
 
-  // --- proximity sensors: response vs distance, piecewise linear through these points ---
-  /// Distances, mm, increasing (khepera.md, Khepera II against a white wall).
-  std::vector<double> proximity_distance_mm{0, 8, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120};
-  /// Readings at those distances, 0..1023. Beyond the last distance: 0 (nothing sensed).
-  std::vector<double> proximity_reading{1023, 1023, 1000, 450, 275, 190, 150, 125, 110, 100, 90, 80, 0};
+  // --- proximity sensors (their response curve: robot.proximity_curve) ---
   /// Half-angle of the three rays per sensor (-a, 0, +a), deg (Enki casts 3 at 15 deg).
   double proximity_ray_half_angle_deg = 15;
   double proximity_noise_sd = 10;  ///< Gaussian noise, counts
 
-  // --- ambient light sensors ---
-  /// Readings facing the lamp vs distance to it, piecewise linear (khepera.md, 50 W lamp).
-  std::vector<double> light_distance_mm{0, 75, 100, 200, 400, 550, 750, 900, 1500};
-  std::vector<double> light_reading{20, 75, 100, 250, 375, 400, 425, 450, 500};
-  double light_dark_reading = 500;     ///< facing away or occluded
+  // --- ambient light sensors (their curve and dark reading: robot.light_curve, light_dark_reading) ---
   double light_noise_relative = 0.03;  ///< Gaussian noise sd as a share of the reading
 };
 
@@ -264,13 +251,6 @@ struct scenario {
   std::map<std::string, robot_model> models;
   std::string model;  ///< the top-level `model` as written; empty: the Khepera defaults
 };
-
-/// Makes `model` the scenario's own robot: physics.robot and the body's [physics] keys the
-/// simulator keeps beside it (robot_mass_g, wheel_force_max_n, the proximity and light curves,
-/// light_dark_reading). The one mapping between a robot model and the physics keys.
-void set_robot_model(physics_params& physics, const robot_model& model);
-/// The scenario's own robot as the physics hold it: physics.robot with those keys' values.
-robot_model own_robot_model(const physics_params& physics);
 
 /// Reads and checks a scenario file. A key `include = "base.toml"` (path relative to the
 /// file) reads that file first; this file's keys then override its keys table by table

@@ -376,7 +376,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   auto& m = *impl_;
   // The scenario's own model with its [physics] keys, then the others robots name.
   const double half = units::rad(m.p.proximity_ray_half_angle_deg);
-  m.models.emplace_back(own_robot_model(m.p), half);
+  m.models.emplace_back(m.p.robot, half);
   m.model_by_name[""] = &m.models.front();
   for (const auto& [name, model] : m.sc.models) m.model_by_name[name] = &m.models.emplace_back(model, half);
   for (const auto& sm : m.models) {

@@ -100,7 +100,7 @@ TEST_CASE("a batch records the physics in effect; --physics sets it; parts of ot
   REQUIRE(j.contains("physics"));
   CHECK(j["physics"]["step_s"] == physics_params{}.step_s);
   CHECK(j["physics"]["heavy_box_mass_g"] == physics_params{}.heavy_box_mass_g);
-  CHECK(j["physics"]["proximity_reading"].size() == physics_params{}.proximity_reading.size());
+  CHECK(j["physics"]["proximity_reading"].size() == physics_params{}.robot.proximity_curve.reading.size());
 
   auto fine = c;
   fine.physics_overrides = {{"step_s", "0.005"}, {"box_friction", "0.5"}};

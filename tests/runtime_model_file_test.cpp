@@ -7,7 +7,6 @@
 #include <string>
 
 #include "runtime/robot_model_file.hpp"
-#include "sim/scenario.hpp"
 
 using namespace sbs;
 
@@ -137,18 +136,6 @@ TEST_CASE("robots/khepera.toml is the built-in Khepera, field by field") {
   CHECK(file.light_dark_reading == def.light_dark_reading);
   CHECK(file.dialect == serial_dialect::khepera);
   CHECK(file.default_baud == 38400);
-}
-
-TEST_CASE("the model's physics defaults are the simulator's, until the simulator reads them from it") {
-  const robot_model m;
-  const sim::physics_params p;
-  CHECK(m.body_mass_g == p.robot_mass_g);
-  CHECK(m.wheel_force_max_n == p.wheel_force_max_n);
-  CHECK(m.proximity_curve.distance_mm == p.proximity_distance_mm);
-  CHECK(m.proximity_curve.reading == p.proximity_reading);
-  CHECK(m.light_curve.distance_mm == p.light_distance_mm);
-  CHECK(m.light_curve.reading == p.light_reading);
-  CHECK(m.light_dark_reading == p.light_dark_reading);
 }
 
 TEST_CASE("robots/e-puck.toml loads with the e-puck's figures") {

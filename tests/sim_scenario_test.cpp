@@ -231,3 +231,26 @@ TEST_CASE("a robot model that cannot be found or read is an error with its place
   CHECK(err("model = \"nowhere/x.toml\"\n").find("key 'model': no robot model file") != std::string::npos);
   CHECK(err("model = 3\n").find("key 'model': expected a string") != std::string::npos);
 }
+
+TEST_CASE("the body's [physics] keys set the scenario's robot model, whose defaults are the model's") {
+  const sbs::robot_model def;
+  const physics_params p;
+  CHECK(p.robot.body_mass_g == def.body_mass_g);
+  CHECK(p.robot.proximity_curve.reading == def.proximity_curve.reading);
+  const auto s = parse_scenario(
+      "[physics]\nrobot_mass_g = 90\nwheel_force_max_n = 0.2\nlight_dark_reading = 600\n"
+      "proximity_distance_mm = [0, 50]\nproximity_reading = [1000, 0]\n"
+      "light_distance_mm = [0, 100]\nlight_reading = [10, 500]\n[[robots]]\n",
+      "body.toml");
+  const sbs::robot_model& m = s.physics.robot;
+  CHECK(m.body_mass_g == 90);
+  CHECK(m.wheel_force_max_n == 0.2);
+  CHECK(m.light_dark_reading == 600);
+  CHECK(m.proximity_curve.distance_mm == std::vector<double>{0, 50});
+  CHECK(m.proximity_curve.reading == std::vector<double>{1000, 0});
+  CHECK(m.light_curve.distance_mm == std::vector<double>{0, 100});
+  CHECK(m.light_curve.reading == std::vector<double>{10, 500});
+  const std::string json = physics_json(s.physics);
+  CHECK(json.find("\"robot_mass_g\": 90") != std::string::npos);
+  CHECK(json.find("\"proximity_reading\": [1000, 0]") != std::string::npos);
+}

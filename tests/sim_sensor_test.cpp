@@ -76,14 +76,14 @@ TEST_CASE("proximity sees boxes and robots, on the side sensors too") {
 TEST_CASE("the light curves: facing the lamp, at an angle, from behind") {
   const physics_params p;
   auto at = [&](double d, double c) {
-    return light_response(p.light_distance_mm, p.light_reading, p.light_dark_reading, d, c);
+    return light_response(p.robot.light_curve.distance_mm, p.robot.light_curve.reading, p.robot.light_dark_reading, d, c);
   };
   CHECK(at(200, 1) == doctest::Approx(250));
   CHECK(at(100, 1) == doctest::Approx(100));
   CHECK(at(200, 0.5) > at(200, 1));   // off axis reads darker
   CHECK(at(200, -0.2) == doctest::Approx(500));  // nil from behind
-  CHECK(proximity_response(p.proximity_distance_mm, p.proximity_reading, 20) == doctest::Approx(450));
-  CHECK(proximity_response(p.proximity_distance_mm, p.proximity_reading, 500) == 0);
+  CHECK(proximity_response(p.robot.proximity_curve.distance_mm, p.robot.proximity_curve.reading, 20) == doctest::Approx(450));
+  CHECK(proximity_response(p.robot.proximity_curve.distance_mm, p.robot.proximity_curve.reading, 500) == 0);
 }
 
 TEST_CASE("light readings fall toward the lamp, pass through a box, rise behind a robot") {
