@@ -469,6 +469,20 @@ void b2FrictionJoint::InitVelocityConstraints(const b2SolverData& data) {
 // step x the joint's torque and force. A wheel (user data: a sbs::sim::wheel_grip) caps its
 // linear impulse per axis of body B's heading instead, the motor's push along it and the
 // tyre's hold across it (Box2D 2.4.1 has no joint with two caps).
+namespace sbs::sim {
+namespace {
+/// A wheel's accumulated impulse with its two caps: `push_cap` along body B's heading (the
+/// motor's push), step h x lateral_max_force across it (the tyre's hold).
+inline b2Vec2 wheel_capped(const wheel_grip& wheel, b2Vec2 impulse, float push_cap, float h) {
+  const b2Rot& q = wheel.heading;
+  const float side_cap = h * wheel.lateral_max_force;
+  const float along = b2Clamp(b2Dot(impulse, q.GetXAxis()), -push_cap, push_cap);
+  const float side = b2Clamp(b2Dot(impulse, q.GetYAxis()), -side_cap, side_cap);
+  return along * q.GetXAxis() + side * q.GetYAxis();
+}
+}  // namespace
+}  // namespace sbs::sim
+
 void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
   const auto* wheel = reinterpret_cast<const sbs::sim::wheel_grip*>(GetUserData().pointer);
   if (wheel && m_maxTorque == 0 && m_invMassA == 0 && m_invIA == 0 && sbs::sim::reference_depth == 0) {
@@ -483,11 +497,7 @@ void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
     const b2Vec2 cdot = vB + b2Cross(wB, m_rB) - vA - b2Cross(wA, m_rA);
     const b2Vec2 before = m_linearImpulse;
     m_linearImpulse += -b2Mul(m_linearMass, cdot);
-    const b2Rot& q = wheel->heading;
-    const float cap = h * m_maxForce, side_cap = h * wheel->lateral_max_force;
-    const float along = b2Clamp(b2Dot(m_linearImpulse, q.GetXAxis()), -cap, cap);
-    const float side = b2Clamp(b2Dot(m_linearImpulse, q.GetYAxis()), -side_cap, side_cap);
-    m_linearImpulse = along * q.GetXAxis() + side * q.GetYAxis();
+    m_linearImpulse = sbs::sim::wheel_capped(*wheel, m_linearImpulse, h * m_maxForce, h);
     const b2Vec2 impulse = m_linearImpulse - before;
     vB += m_invMassB * impulse;
     wB += m_invIB * b2Cross(m_rB, impulse);
@@ -511,13 +521,9 @@ void b2FrictionJoint::SolveVelocityConstraints(const b2SolverData& data) {
     const b2Vec2 before = m_linearImpulse;
     m_linearImpulse += -b2Mul(m_linearMass, cdot);
     const float cap = h * m_maxForce;
-    if (const auto* grip = reinterpret_cast<const sbs::sim::wheel_grip*>(GetUserData().pointer)) {
+    if (wheel) {
       ++sbs::sim::counts.wheel_solve;
-      const b2Rot& q = grip->heading;
-      const float side_cap = h * grip->lateral_max_force;
-      const float along = b2Clamp(b2Dot(m_linearImpulse, q.GetXAxis()), -cap, cap);
-      const float side = b2Clamp(b2Dot(m_linearImpulse, q.GetYAxis()), -side_cap, side_cap);
-      m_linearImpulse = along * q.GetXAxis() + side * q.GetYAxis();
+      m_linearImpulse = sbs::sim::wheel_capped(*wheel, m_linearImpulse, cap, h);
     } else if (m_linearImpulse.LengthSquared() > cap * cap) {
       m_linearImpulse.Normalize();
       m_linearImpulse *= cap;

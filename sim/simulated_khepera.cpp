@@ -67,18 +67,22 @@ void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
   cmd_[1] = model_.m.quantize(right_mm_s);
 }
 
-void simulated_khepera::drive([[maybe_unused]] double dt) {
-  if (!body_) return;
-  // Each wheel's speed u follows its command c as du/dt = (c - u) / tau: over a step,
-  // u1 = c + (u0 - c) a with a = exp(-dt / tau), and the step's mean is c + (u0 - c) k with
-  // k = tau (1 - a) / dt (world::impl::lag_*; exact for any dt, the command being constant).
+// Each wheel's speed u follows its command c as du/dt = (c - u) / tau: over a step,
+// u1 = c + (u0 - c) a with a = exp(-dt / tau), and the step's mean is c + (u0 - c) k with
+// k = tau (1 - a) / dt (world::impl::lag_*; exact for any dt, the command being constant).
+void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
   const double a = w_.lag_end, k = w_.lag_mean;
-  double mean[2];
   for (int i = 0; i < 2; ++i) {
     const double c = cmd_[i] * (1 + wheel_err_[i]);
-    mean[i] = c + (wheel_[i] - c) * k;
-    wheel_[i] = c + (wheel_[i] - c) * a;
+    mean[i] = c + (wheel[i] - c) * k;
+    wheel[i] = c + (wheel[i] - c) * a;
   }
+}
+
+void simulated_khepera::drive([[maybe_unused]] double dt) {
+  if (!body_) return;
+  double mean[2];
+  lag_step(wheel_, mean);
   // The drive body starts each step on the robot (the wheels' anchors on both coincide).
   place_drive_body(*drive_body_, *body_);
   grip_.heading = body_->GetTransform().q;
@@ -110,6 +114,19 @@ void simulated_khepera::count_encoders(double dt) {
   travel_[1] += (vf + omega * model_.half_base_u) * dt / per_pulse;
 }
 
+// The wheels' speeds over the steps as plan_free_cycle has them.
+double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
+  std::array<double, 2> wheel = wheel_;
+  double travel_u = 0;
+  for (int k = 0; k < steps; ++k) {
+    double mean[2];
+    lag_step(wheel, mean);
+    const double u = units::len(0.5 * (mean[0] + mean[1]));
+    travel_u += std::abs(u) * dt;
+  }
+  return travel_u;
+}
+
 // A robot that touches nothing: each step Box2D's solve gives its body the drive body's
 // velocity (its two wheel joints' points are met exactly while their impulses stay under their
 // caps), then moves it by that velocity (c += h v, a += h w) and the encoders count it. The
@@ -118,27 +135,9 @@ void simulated_khepera::count_encoders(double dt) {
 // (the post-step velocity on the post-step heading). The impulses each wheel would need are
 // checked against 90% of its caps, the push along the heading and the hold across it (all of
 // the sideways impulse on one wheel: the solver may share it out unevenly).
-double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
-  // The wheels' speeds over the steps as plan_free_cycle has them.
-  const double a_lag = w_.lag_end, k_lag = w_.lag_mean;
-  std::array<double, 2> wheel = wheel_;
-  double travel_u = 0;
-  for (int k = 0; k < steps; ++k) {
-    double mean[2];
-    for (int i = 0; i < 2; ++i) {
-      const double c = cmd_[i] * (1 + wheel_err_[i]);
-      mean[i] = c + (wheel[i] - c) * k_lag;
-      wheel[i] = c + (wheel[i] - c) * a_lag;
-    }
-    const double u = units::len(0.5 * (mean[0] + mean[1]));
-    travel_u += std::abs(u) * dt;
-  }
-  return travel_u;
-}
-
 bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   if (!body_) return false;
-  const double a_lag = w_.lag_end, k_lag = w_.lag_mean, b = model_.half_base_u;
+  const double b = model_.half_base_u;
   const double m = body_->GetMass(), inertia = body_->GetInertia();
   const double push_cap = 0.9 * dt * push_max_force_, side_cap = 0.9 * dt * grip_.lateral_max_force;
   const double max_step_u = 0.75 * b2_maxTranslation;  // Box2D clamps a step's travel there
@@ -151,11 +150,7 @@ bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   double fx = std::cos(f.angle), fy = std::sin(f.angle);  // the heading at the step's start
   for (int k = 0; k < steps; ++k) {
     double mean[2];
-    for (int i = 0; i < 2; ++i) {
-      const double c = cmd_[i] * (1 + wheel_err_[i]);
-      mean[i] = c + (f.wheel[i] - c) * k_lag;
-      f.wheel[i] = c + (f.wheel[i] - c) * a_lag;
-    }
+    lag_step(f.wheel, mean);
     const double u = units::len(0.5 * (mean[0] + mean[1]));
     const double omega = units::len(mean[1] - mean[0]) / (2 * b);
     const double vx = u * fx, vy = u * fy;
@@ -193,7 +188,7 @@ bool simulated_khepera::finish_free_cycle() {
   body_->SetTransform(b2Vec2(static_cast<float>(f.x), static_cast<float>(f.y)), static_cast<float>(f.angle));
   body_->SetLinearVelocity(b2Vec2(static_cast<float>(f.vx), static_cast<float>(f.vy)));
   body_->SetAngularVelocity(static_cast<float>(f.omega));
-  drive_body_->SetTransform(body_->GetPosition(), body_->GetAngle());
+  place_drive_body(*drive_body_, *body_);
   wheel_ = f.wheel;
   travel_ = f.travel;
   for (int i = 0; i < 2; ++i) set_friction_joint_impulse(*wheel_joints_[i], f.impulse[i], 0);

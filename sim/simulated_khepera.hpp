@@ -87,6 +87,9 @@ class simulated_khepera final : public sbs::robot {
  private:
   /// The kinematic body the drive joint holds the robot to, and the joint (one per robot).
   void make_drive();
+  /// One Box2D step of the wheels' speed servo (a first-order lag toward the commands):
+  /// `wheel` becomes each wheel's speed after it, `mean` its mean over it, mm/s.
+  void lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const;
   /// A signed 32-bit counter that wraps like the robot's.
   static std::int32_t wrap(double pulses);
   void compute_frame();
