@@ -77,8 +77,8 @@ int run_on_robot(const run_options& o) {
   const serial_dialect dialect = model->dialect;
   const int baud = o.baud > 0 ? o.baud : model->default_baud;
   if (!dialect_baud(dialect, baud) || !supported_baud(baud)) {
-    fmt::print(stderr, "sbs run: --baud {}: {} talks at {}\n", baud,
-               dialect == serial_dialect::epuck ? "an e-puck" : "a Khepera", dialect_bauds_text(dialect));
+    fmt::print(stderr, "sbs run: --baud {}: {} talks at {}\n", baud, facts(dialect).a_robot,
+               dialect_bauds_text(dialect));
     return exit_usage;
   }
   if (std::abs(model->control_cycle_s - rules->model.params.cycle_s) > 1e-9) {
@@ -107,6 +107,14 @@ int run_on_robot(const run_options& o) {
     ko.model = *model;
     k.emplace(serial_port::open(o.robot, baud, facts(dialect).stop_bits), ko);
     k->handshake();
+  } catch (const port_busy_error& e) {  // another driver has the robot: leave it alone
+    fmt::print(stderr, "sbs run: {}; nothing was sent\n", e.what());
+    return exit_usage;
+  } catch (const wrong_dialect_error& e) {
+    // The wrong --model: nothing but D,0,0, which both dialects take, goes to the robot.
+    fmt::print(stderr, "sbs run: {}: try --model {}\n", e.what(), to_string(e.found()));
+    k->stop();
+    return report_motors(*k) ? exit_usage : exit_failure;
   } catch (const robot_error& e) {
     fmt::print(stderr, "sbs run: {}\n", e.what());
     fmt::print(stderr, "sbs run: no motor command was sent\n");  // none before the handshake's end

@@ -2,17 +2,49 @@
 
 #include <fcntl.h>
 #include <stdlib.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include "serial_port.hpp"
 
 namespace sbs {
+
+namespace {
+// A number from a /proc file; -1 when there is none (not Linux, no /proc).
+long long proc_number(const char* path) {
+  std::ifstream f(path);
+  long long v = -1;
+  if (!(f >> v)) return -1;
+  return v;
+}
+}  // namespace
+
+void reserve_ptys(std::size_t n) {
+  const long long max = proc_number("/proc/sys/kernel/pty/max"), used = proc_number("/proc/sys/kernel/pty/nr");
+  if (max >= 0 && used >= 0 && static_cast<long long>(n) > max - used)
+    throw std::runtime_error(fmt::format(
+        "{} robots need {} pseudo-terminals; the system allows {} more (kernel.pty.max = {}, {} in use; "
+        "raise it with sysctl)", n, n, std::max(0LL, max - used), max, used));
+  const rlim_t want = static_cast<rlim_t>(2 * n + 64);  // ours, plus stdio, files and a margin
+  rlimit r{};
+  if (getrlimit(RLIMIT_NOFILE, &r) != 0 || r.rlim_cur >= want) return;
+  if (r.rlim_max != RLIM_INFINITY && r.rlim_max < want)
+    throw std::runtime_error(fmt::format("{} robots need about {} open files (two a pseudo-terminal); the limit is "
+                                         "{} (ulimit -n)", n, want, r.rlim_max));
+  r.rlim_cur = want;
+  if (setrlimit(RLIMIT_NOFILE, &r) != 0)
+    throw std::runtime_error(fmt::format("cannot raise the limit on open files to {}: {}", want, std::strerror(errno)));
+}
 
 pty pty::open() {
   auto fail = [](const char* what) {
@@ -58,6 +90,15 @@ void pty::close() {
   if (master_ >= 0) ::close(master_);
   if (slave_ >= 0) ::close(slave_);
   master_ = slave_ = -1;
+}
+
+bool pty::release_stale_exclusive() {
+  int exclusive = 0;
+  if (slave_ < 0 || ioctl(slave_, TIOCGEXCL, &exclusive) != 0 || !exclusive) return false;
+  if (flock(slave_, LOCK_EX | LOCK_NB) != 0) return false;  // a driver is there
+  ioctl(slave_, TIOCNXCL);
+  flock(slave_, LOCK_UN);
+  return true;
 }
 
 }  // namespace sbs

@@ -22,6 +22,9 @@ double now_s() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
+// Wall seconds between checks for a stale exclusive flag: a later driver waits at most this.
+constexpr double stale_check_s = 0.25;
+
 struct pending_reply {
   double release_s;
   std::string bytes;
@@ -58,6 +61,7 @@ pty_server_stats serve_ptys(const std::vector<pty_channel>& channels,
   std::vector<pollfd> fds;
   const double tick = o.tick_s > 0 ? o.tick_s : 0.01;
   double next_tick = now_s() + tick;
+  double next_stale_check = now_s();
   char buf[512];
   for (;;) {
     if (o.should_stop && o.should_stop()) return stats;
@@ -76,8 +80,12 @@ pty_server_stats serve_ptys(const std::vector<pty_channel>& channels,
         next_tick += tick;
       }
     }
+    if (now >= next_stale_check) {  // a driver that died holding TIOCEXCL (pty.hpp)
+      for (auto& c : channels) c.port->release_stale_exclusive();
+      next_stale_check = now + stale_check_s;
+    }
     // Replies due.
-    double wake = next_tick;
+    double wake = std::min(next_tick, next_stale_check);
     for (std::size_t i = 0; i < channels.size(); ++i) {
       auto& q = state[i].out;
       while (!q.empty() && q.front().release_s <= now) {

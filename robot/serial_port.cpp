@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
 #include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
@@ -12,8 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-
-#include "runtime/robot.hpp"
+#include <thread>
 
 namespace sbs {
 
@@ -36,6 +36,23 @@ double now_s() {
 }
 
 int poll_ms(double s) { return s <= 0 ? 0 : static_cast<int>(std::ceil(s * 1000.0)); }
+
+port_busy_error busy(const std::string& path) {
+  return port_busy_error(fmt::format("{} is in use by another process", path));
+}
+
+// The advisory lock; a second try after 10 ms, because the emulator holds it for a moment when
+// it checks for a driver that died (pty::release_stale_exclusive).
+bool lock_exclusive(int fd) {
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    int r;
+    while ((r = ::flock(fd, LOCK_EX | LOCK_NB)) != 0 && errno == EINTR) {
+    }
+    if (r == 0 || errno != EWOULDBLOCK) return true;  // locked, or no locks here (TIOCEXCL still holds)
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -69,21 +86,33 @@ serial_port serial_port::open(const std::string& path, int baud, int stop_bits) 
     throw robot_error(fmt::format("{}: {} baud is not a supported rate (9600, 19200, 38400, 57600 or 115200)",
                                   path, baud));
   int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0 && errno == EBUSY) throw busy(path);  // another process set TIOCEXCL
   if (fd < 0)
     throw robot_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
   if (!isatty(fd)) {
     ::close(fd);
     throw robot_error(fmt::format("{}: not a serial port or terminal", path));
   }
+  // One driver per robot, before the line is touched. Root passes TIOCEXCL, so the lock is what
+  // stops a second `sbs run`; TIOCEXCL stops programs that do not lock.
+  if (!lock_exclusive(fd)) {
+    ::close(fd);
+    throw busy(path);
+  }
+  const bool exclusive = ioctl(fd, TIOCEXCL) == 0;
+  auto fail = [&](const std::string& what) {
+    if (exclusive) ioctl(fd, TIOCNXCL);
+    ::close(fd);
+    throw robot_error(what);
+  };
   if (!make_raw(fd, baud, stop_bits)) {
     int e = errno;
-    ::close(fd);
-    throw robot_error(fmt::format("{}: cannot set raw 8N{} at {} baud: {}", path, stop_bits, baud,
-                                  std::strerror(e)));
+    fail(fmt::format("{}: cannot set raw 8N{} at {} baud: {}", path, stop_bits, baud, std::strerror(e)));
   }
-  ioctl(fd, TIOCEXCL);  // one driver per robot; failure is harmless (a pty may refuse)
   tcflush(fd, TCIOFLUSH);
-  return serial_port(fd, path, baud);
+  serial_port p(fd, path, baud);
+  p.exclusive_ = exclusive;
+  return p;
 }
 
 serial_port::serial_port(int fd, std::string name, int baud)
@@ -93,23 +122,29 @@ serial_port::serial_port(int fd, std::string name, int baud)
 }
 
 serial_port::serial_port(serial_port&& o) noexcept
-    : fd_(o.fd_), name_(std::move(o.name_)), baud_(o.baud_) {
+    : fd_(o.fd_), name_(std::move(o.name_)), baud_(o.baud_), exclusive_(o.exclusive_) {
   o.fd_ = -1;
 }
 
 serial_port& serial_port::operator=(serial_port&& o) noexcept {
   if (this != &o) {
-    if (fd_ >= 0) ::close(fd_);
+    close();
     fd_ = o.fd_;
     name_ = std::move(o.name_);
     baud_ = o.baud_;
+    exclusive_ = o.exclusive_;
     o.fd_ = -1;
   }
   return *this;
 }
 
-serial_port::~serial_port() {
-  if (fd_ >= 0) ::close(fd_);
+serial_port::~serial_port() { close(); }
+
+void serial_port::close() {
+  if (fd_ < 0) return;
+  if (exclusive_) ioctl(fd_, TIOCNXCL);
+  ::close(fd_);
+  fd_ = -1;
 }
 
 serial_port::read_result serial_port::read_some(char* buf, std::size_t cap, double timeout_s) {

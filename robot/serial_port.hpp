@@ -5,7 +5,16 @@
 #include <string>
 #include <string_view>
 
+#include "runtime/robot.hpp"
+
 namespace sbs {
+
+/// The device is held by another process (a second driver, a terminal program): nothing was
+/// sent. what() reads "/dev/pts/3 is in use by another process".
+class port_busy_error : public robot_error {
+ public:
+  using robot_error::robot_error;
+};
 
 /// True for the rates a port can be set to: 9600, 19200, 38400 (the Khepera's), 57600 and
 /// 115200 baud (the e-puck's); which one a robot talks at is its dialect's (serial_dialect.hpp).
@@ -21,7 +30,9 @@ bool make_raw(int fd, int baud, int stop_bits = 2);
 class serial_port {
  public:
   /// Opens `path` (e.g. /dev/ttyUSB0 or a pty's /dev/pts/N) in raw 8N1 or 8N2 (`stop_bits`)
-  /// at `baud`.
+  /// at `baud`, for this process alone: an advisory lock (flock, which binds root too) and
+  /// TIOCEXCL (which refuses other users' opens), both taken before the line is touched.
+  /// Throws port_busy_error when another process holds the device, robot_error otherwise.
   static serial_port open(const std::string& path, int baud, int stop_bits = 2);
   /// Adopts an already open fd (tests); it is made non-blocking, not reconfigured.
   serial_port(int fd, std::string name, int baud);
@@ -29,6 +40,8 @@ class serial_port {
   serial_port& operator=(serial_port&&) noexcept;
   serial_port(const serial_port&) = delete;
   serial_port& operator=(const serial_port&) = delete;
+  /// Clears TIOCEXCL if open() set it (a pty outlives its drivers, and so would the flag),
+  /// then closes, which releases the lock.
   ~serial_port();
 
   /// What a read gave: `n` bytes (0 on a timeout), or a hang-up (the other end is gone).
@@ -51,9 +64,11 @@ class serial_port {
   int baud() const { return baud_; }
 
  private:
+  void close();
   int fd_ = -1;
   std::string name_;
   int baud_ = 0;
+  bool exclusive_ = false;  // open() set TIOCEXCL
 };
 
 }  // namespace sbs

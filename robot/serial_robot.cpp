@@ -186,6 +186,23 @@ T serial_robot::exchange(const std::string& cmd, Parse parse) {
       port_.name(), shown, attempts, timeout_s_ * 1000, printable(received), reason));
 }
 
+void serial_robot::check_dialect(const std::string& cmd, std::string_view line) {
+  const auto ours = options_.model.dialect;
+  const auto d = dialect_of_reply(line);
+  if (!d || *d == ours) return;
+  lines_.clear();
+  try {  // what is left of its answer, so that the D,0,0 that follows reads its own
+    stats_.bytes_in += static_cast<long>(port_.drain(options_.drain_quiet_s, 0.5).size());
+  } catch (const robot_error&) {
+    hung_up_ = true;
+  }
+  throw wrong_dialect_error(
+      fmt::format("{}: {} was answered \"{}\", which only {} sends: this looks like {}, not {}", port_.name(),
+                  printable(cmd.substr(0, cmd.size() - 1)), printable(line), facts(*d).a_robot, facts(*d).a_robot,
+                  facts(ours).a_robot),
+      *d);
+}
+
 void serial_robot::handshake() {
   try {
     port_.write_all("\r\n", timeout_s_);
@@ -196,7 +213,11 @@ void serial_robot::handshake() {
   }
   lines_.clear();
   try {
-    version_ = exchange<version_info>(codec_.version_command, codec_.parse_version);
+    version_ = exchange<version_info>(codec_.version_command, [this](std::string_view l) {
+      auto r = codec_.parse_version(l);
+      if (!r) check_dialect(codec_.version_command, l);
+      return r;
+    });
     if (codec_.drain_after_version) {  // an e-puck's V may add a "HW version" line
       try {
         stats_.bytes_in += static_cast<long>(port_.drain(options_.drain_quiet_s, 0.5).size());
@@ -206,8 +227,26 @@ void serial_robot::handshake() {
       }
       lines_.clear();
     }
+  } catch (const wrong_dialect_error&) {
+    throw;
   } catch (const robot_error& b_error) {
     if (hung_up_) throw;
+    // No answer to our version command: is it the other robot? Its own version command tells
+    // (a real e-puck may answer B with a bare "b", its body light's acknowledgement).
+    const auto other = options_.model.dialect == serial_dialect::epuck ? serial_dialect::khepera : serial_dialect::epuck;
+    const std::string& probe = codec_for(other).version_command;
+    try {
+      exchange<bool>(probe, [&](std::string_view l) {
+        check_dialect(probe, l);
+        parsed<bool> r;
+        r.value = true;  // anything else: not the other robot; E decides below
+        return r;
+      });
+    } catch (const wrong_dialect_error&) {
+      throw;
+    } catch (const robot_error&) {
+      if (hung_up_) throw;
+    }
     try {  // some firmwares are said to answer E but not B
       auto ok = [this](std::string_view l) {
         parsed<bool> r;

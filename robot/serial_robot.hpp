@@ -15,6 +15,19 @@
 
 namespace sbs {
 
+/// The robot on the line speaks the other dialect (a Khepera driver on an e-puck, or the
+/// reverse), as one of its replies in the handshake shows: nothing but D,0,0 (the same in both)
+/// should be sent. what() names the device, the command, the reply and the robot it looks like.
+class wrong_dialect_error : public robot_error {
+ public:
+  wrong_dialect_error(const std::string& what, serial_dialect found) : robot_error(what), found_(found) {}
+  /// The dialect the robot spoke.
+  serial_dialect found() const { return found_; }
+
+ private:
+  serial_dialect found_;
+};
+
 /// How the driver talks to the robot.
 struct serial_robot_options {
   /// Wait for one reply, s; 0 = automatic: 0.1 s plus the line time of the longest exchange
@@ -84,7 +97,9 @@ class serial_robot : public robot {
   ~serial_robot() override;
 
   /// Flushes junk (sends "\r\n", drains the input) and checks the robot answers B (e-puck: V),
-  /// or else E. Throws robot_error if it does not.
+  /// or else E. Throws robot_error if it does not; wrong_dialect_error if a reply is one only
+  /// the other dialect sends (its refusal, its version), or when B (V) went unanswered and the
+  /// other dialect's V (B) is answered as that dialect answers it.
   void handshake();
 
   /// N, O (see light_every) and H (e-puck: Q); the readings in the model's sensor order.
@@ -123,6 +138,8 @@ class serial_robot : public robot {
   template <class T, class Parse>
   T exchange(const std::string& cmd, Parse parse);
   void resync();
+  // Throws wrong_dialect_error when `line`, the reply to `cmd`, is one only the other dialect sends.
+  void check_dialect(const std::string& cmd, std::string_view line);
 
   serial_port port_;
   serial_robot_options options_;

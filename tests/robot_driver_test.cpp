@@ -216,14 +216,64 @@ TEST_CASE("no Khepera on the line: the handshake says so") {
   auto r = connect(k);
   CHECK_THROWS_WITH_AS(r.handshake(), doctest::Contains("no Khepera answers"), robot_error);
   // The give-up is bounded by counts, not by a stopwatch (load-proof): B with its 3 retries,
-  // then E once, each attempt a timeout.
+  // then the e-puck's V once (is it the other robot?), then E once, each attempt a timeout.
   auto cmds = k.commands();
   REQUIRE(!cmds.empty());
   CHECK(cmds.front() == "B");
   CHECK(cmds.back() == "E");
   CHECK(count_of(cmds, "B") == 4);
+  CHECK(count_of(cmds, "V") == 1);
   CHECK(count_of(cmds, "E") == 1);
-  CHECK(r.stats().timeouts == 5);
+  CHECK(r.stats().timeouts == 6);
+}
+
+TEST_CASE("the other robot on the line: the handshake says which it looks like, and D,0,0 still stops it") {
+  const robot_model epuck = sbs::test::shipped_model("e-puck");
+  SUBCASE("a Khepera driver on an e-puck: B is refused as only an e-puck refuses") {
+    scripted_khepera k({}, -1, {}, epuck);
+    auto r = connect(k);
+    std::optional<serial_dialect> found;
+    std::string msg;
+    try {
+      r.handshake();
+    } catch (const wrong_dialect_error& e) {
+      found = e.found();
+      msg = e.what();
+    }
+    CAPTURE(msg);
+    CHECK(found == serial_dialect::epuck);
+    CHECK(msg == k.path() + ": B was answered \"z,Command not found\", which only an e-puck sends: "
+                            "this looks like an e-puck, not a Khepera");
+    CHECK(k.commands() == std::vector<std::string>{"B"});  // at once, no retries, no E
+    CHECK_FALSE(r.stop_checked());  // D,0,0 is the same in both dialects
+    CHECK(k.last_d() == "D,0,0");
+  }
+  SUBCASE("an e-puck driver on a Khepera: V is refused as only a Khepera refuses") {
+    scripted_khepera k;
+    serial_robot_options o;
+    o.model = epuck;
+    serial_robot r(serial_port::open(k.path(), 115200, 1), o);
+    CHECK_THROWS_WITH_AS(r.handshake(),
+                         doctest::Contains("V was answered \"z,Protocol error\", which only a Khepera sends: "
+                                           "this looks like a Khepera, not an e-puck"),
+                         wrong_dialect_error);
+    CHECK(k.commands() == std::vector<std::string>{"V"});
+    CHECK_FALSE(r.stop_checked());
+    CHECK(k.last_d() == "D,0,0");
+  }
+  SUBCASE("an e-puck that answers B with a bare b (its body light's acknowledgement): its V tells") {
+    scripted_khepera k([](const std::string& line, int) -> std::optional<std::string> {
+      if (line == "B") return "b\r\n";
+      return std::nullopt;
+    }, -1, {}, epuck);
+    auto r = connect(k);
+    CHECK_THROWS_WITH_AS(r.handshake(), doctest::Contains("V was answered \"v,Version sbs-emulator e-puck\""),
+                         wrong_dialect_error);
+    auto cmds = k.commands();
+    CHECK(count_of(cmds, "B") == 4);
+    CHECK(cmds.back() == "V");
+    CHECK(count_of(cmds, "E") == 0);  // which e-puck answers too, with speeds a Khepera's codec takes
+  }
 }
 
 TEST_CASE("the destructor stops a moving robot") {

@@ -4,6 +4,8 @@
 // for both dialects. Time: the emulator runs at --clock 10 and the drivers at
 // --time-scale 10, so a 100 ms control cycle takes 10 ms of wall time on both sides.
 #include <doctest/doctest.h>
+#include <fcntl.h>
+#include <sys/ioctl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -347,4 +349,128 @@ TEST_CASE("sbs emulate in the background (stdin = /dev/null) serves until SIGTER
   REQUIRE(WIFEXITED(st));
   CHECK(WEXITSTATUS(st) == 0);
   CHECK(eof.err().find("stopped (end of input)") != std::string::npos);
+}
+
+namespace {
+// Starts `sbs emulate` on `scenario` (extra flags after) and returns it with its first device.
+std::unique_ptr<child> start_emulator(const std::string& scenario, std::string& device,
+                                      std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{sbs_exe, "emulate", "--scenario", scenario, "--clock", "10", "--seed", "1"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  auto emu = std::make_unique<child>(a);
+  auto l = emu->out_line(60);
+  REQUIRE_MESSAGE(l, emu->err());
+  device = *l;
+  return emu;
+}
+void stop_emulator(child& emu) {
+  emu.signal(SIGTERM);
+  int st = emu.wait(60);
+  CAPTURE(emu.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+}
+std::vector<std::string> with_time(std::vector<std::string> a, const char* seconds) {
+  a.insert(a.end(), {"--time", seconds});
+  return a;
+}
+const char* const one_robot = "[[robots]]\nx_mm = 300\ny_mm = 450\nheading_deg = 0\n";
+}  // namespace
+
+TEST_CASE("one robot, one driver: a second sbs run on the same emulated robot exits 2 and the first runs to the end") {
+  std::string dev;
+  auto emu = start_emulator(write_scenario("robot-e2e-two-drivers", one_robot), dev);
+  child first(with_time(run_args(dev), "20"));
+  REQUIRE_MESSAGE(first.wait_err("Ctrl-C stops", 60), first.err());  // it has the port
+  child second(with_time(run_args(dev), "20"));
+  int st = second.wait(60);
+  CAPTURE(second.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 2);
+  CHECK(second.err() == "sbs run: " + dev + " is in use by another process; nothing was sent\n");
+  st = first.wait(60);
+  CAPTURE(first.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+  CHECK(first.err().find(" 0 cycles in") == std::string::npos);
+  CHECK(first.err().find("motors stopped (D,0,0 acknowledged)") != std::string::npos);
+  // Gone, it leaves the robot to the next driver.
+  child third(with_time(run_args(dev), "1"));
+  st = third.wait(60);
+  CAPTURE(third.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
+  stop_emulator(*emu);
+}
+
+TEST_CASE("one robot, one driver: the second driver sends not a byte, for either dialect") {
+  for (std::string model : models) {
+    CAPTURE(model);
+    scripted_khepera k({}, -1, {}, model_of(model));
+    child first(run_args(k.path(), model));
+    REQUIRE(first.wait_err("Ctrl-C stops", 60));
+    child second(run_args(k.path(), model));
+    int st = second.wait(60);
+    CAPTURE(second.err());
+    REQUIRE(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 2);
+    CHECK(second.err().find(k.path() + " is in use by another process") != std::string::npos);
+    first.signal(SIGINT);
+    st = first.wait(60);
+    CAPTURE(first.err());
+    REQUIRE(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 0);
+    CHECK(k.last_d() == "D,0,0");
+    // One handshake: the first driver's (the second would have begun with its own B or V).
+    auto cmds = k.commands();
+    CHECK(std::count(cmds.begin(), cmds.end(), model.empty() ? "B" : "V") == 1);
+  }
+}
+
+TEST_CASE("a driver killed on an emulated robot leaves it free: the emulator clears its exclusive flag") {
+  std::string dev;
+  auto emu = start_emulator(write_scenario("robot-e2e-killed-driver", one_robot), dev);
+  child first(run_args(dev));
+  REQUIRE(first.wait_err("Ctrl-C stops", 60));
+  auto flag = [&] {
+    int fd = ::open(dev.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);  // root may, when it is set
+    REQUIRE(fd >= 0);
+    int x = -1;
+    CHECK(ioctl(fd, TIOCGEXCL, &x) == 0);
+    ::close(fd);
+    return x != 0;
+  };
+  CHECK(flag());  // TIOCEXCL: a user who is not root cannot open it now
+  first.signal(SIGKILL);
+  first.wait(60);
+  // SIGKILL leaves the flag set; the emulator clears it within its check period (0.25 s).
+  bool cleared = false;
+  for (int i = 0; i < 600 && !(cleared = !flag()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  CHECK(cleared);
+  stop_emulator(*emu);
+}
+
+TEST_CASE("the other robot's driver is told which robot it is: try --model, exit 2, motors stopped") {
+  struct pairing {
+    std::string emulated, driver, looks_like, hint;
+  };
+  for (const pairing& p : {pairing{"e-puck", "", "this looks like an e-puck, not a Khepera", "try --model e-puck"},
+                           pairing{"", "e-puck", "this looks like a Khepera, not an e-puck", "try --model khepera"}}) {
+    CAPTURE(p.driver);
+    std::string dev;
+    std::vector<std::string> extra;
+    if (!p.emulated.empty()) extra = {"--model", p.emulated};
+    auto emu = start_emulator(write_scenario("robot-e2e-wrong-dialect", one_robot), dev, extra);
+    child c(with_time(run_args(dev, p.driver), "20"));
+    int st = c.wait(60);
+    CAPTURE(c.err());
+    REQUIRE(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 2);
+    CHECK(c.err().find(p.looks_like + ": " + p.hint + "\n") != std::string::npos);
+    CHECK(c.err().find("motors stopped (D,0,0 acknowledged)") != std::string::npos);
+    CHECK(c.err().find("BIOS ?") == std::string::npos);
+    CHECK(c.err().find("Ctrl-C stops") == std::string::npos);  // no run began
+    stop_emulator(*emu);
+    CHECK(emu->err().find(", wheels 0 0 after ") != std::string::npos);
+  }
 }

@@ -1,6 +1,11 @@
 // The emulator's protocol state machine on a fake robot, then the same over a real pty.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -15,6 +20,16 @@ using namespace sbs;
 using sbs::test::fake_robot;
 
 namespace {
+// The device's TIOCEXCL flag as another open of it sees it (root may open an exclusive tty).
+bool exclusive_flag(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  int flag = -1;
+  CHECK(ioctl(fd, TIOCGEXCL, &flag) == 0);
+  ::close(fd);
+  return flag != 0;
+}
+
 fake_robot make_robot() {
   fake_robot r;
   r.frame.proximity = {0, 10, 20, 30, 1023, 2000, -5, 7};
@@ -188,4 +203,37 @@ TEST_CASE("a closed master is a hang-up on the serial port") {
   char buf[16];
   auto r = port.read_some(buf, sizeof buf, 0.5);
   CHECK(r.hangup);
+}
+
+TEST_CASE("one driver per device: a second open is refused while the first holds it, and not after") {
+  auto p = pty::open();
+  {
+    auto first = serial_port::open(p.slave_path(), 38400);
+    CHECK(exclusive_flag(p.slave_path()));  // TIOCEXCL: other users' opens get EBUSY
+    CHECK_THROWS_WITH_AS(serial_port::open(p.slave_path(), 38400),
+                         (p.slave_path() + " is in use by another process").c_str(), port_busy_error);
+    CHECK_THROWS_AS(serial_port::open(p.slave_path(), 115200, 1), port_busy_error);  // either dialect
+    // The emulator's own slave fd finds a driver there: nothing stale to clear.
+    CHECK_FALSE(p.release_stale_exclusive());
+    CHECK(exclusive_flag(p.slave_path()));
+  }
+  // Closed: the pty lives on (the emulator holds it), so the flag had to be cleared by hand.
+  CHECK_FALSE(exclusive_flag(p.slave_path()));
+  auto second = serial_port::open(p.slave_path(), 38400);
+  CHECK(second.fd() >= 0);
+}
+
+TEST_CASE("the emulator's pty clears the exclusive flag of a driver that died holding it") {
+  auto p = pty::open();
+  // A driver killed before it could clear TIOCEXCL: the flag stays, the lock goes with its fd.
+  int fd = ::open(p.slave_path().c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
+  REQUIRE(ioctl(fd, TIOCEXCL) == 0);
+  CHECK_FALSE(p.release_stale_exclusive());  // still there
+  ::close(fd);
+  CHECK(exclusive_flag(p.slave_path()));
+  CHECK(p.release_stale_exclusive());
+  CHECK_FALSE(exclusive_flag(p.slave_path()));
+  CHECK_FALSE(p.release_stale_exclusive());  // nothing left to clear
 }
