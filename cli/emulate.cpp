@@ -26,6 +26,7 @@
 #include "number_options.hpp"
 #include "robot/pty_server.hpp"
 #include "robot/serial_port.hpp"
+#include "sim/emulation.hpp"
 #include "sim/world.hpp"
 
 namespace {
@@ -39,7 +40,7 @@ struct emulate_args {
   bool seed_given = false;
   double clock = 1;
   int baud = 0;
-  double step_s = 0.01;
+  std::optional<double> step_s;  ///< --step, s; nullopt: sim::default_emulated_step_s
   bool stop_on_eof = false;
   std::string model;  ///< --model NAME|FILE; "" = the scenario's robot (a Khepera)
 };
@@ -58,24 +59,24 @@ int emulate(const emulate_args& a) {
       return sbs::cli::exit_usage;
     }
     auto scen = sbs::sim::load_scenario(path);
-    // A real robot's encoders and sensors change continuously; a world stepped once per
-    // 100 ms control cycle would show a driver, unsynchronised with it, frozen frames (zero
-    // encoder travel: a false stall) and double ones. So the world steps finer, with Box2D
-    // steps of at most the scenario's step_s.
-    auto& ph = scen.physics;
-    if (model) ph.robot = *model;
-    if (!(ph.robot.speed_step_mm_s > 0))
-      throw std::runtime_error(fmt::format("{}: key 'physics.speed_quantum_mm_s': the emulator needs a speed step "
-                                           "(the D command counts in it)", scen.path));
-    if (a.step_s > ph.robot.control_cycle_s + 1e-12) {
-      fmt::print(stderr, "sbs emulate: error: --step {:g} ms is above the scenario's control cycle ({:g} ms)\n",
-                 a.step_s * 1000, ph.robot.control_cycle_s * 1000);
+    if (model) scen.physics.robot = *model;
+    try {
+      sbs::sim::step_for_emulation(scen, a.step_s);  // sim/emulation.hpp: finer than the cycle
+    } catch (const sbs::sim::emulated_step_error& e) {
+      fmt::print(stderr, "sbs emulate: error: --step {}\n", e.what());
       return sbs::cli::exit_usage;
     }
-    if (a.step_s > 0 && a.step_s < ph.robot.control_cycle_s) {
-      // Whole Box2D steps of at most the scenario's length in each emulator step.
-      ph.step_s = a.step_s / std::ceil(a.step_s / ph.step_s - 1e-9);
-      ph.robot.control_cycle_s = a.step_s;
+    // One pty per robot present at the start: room for them first, before the world is built.
+    if (scen.robots.empty()) {
+      fmt::print(stderr, "sbs emulate: {}: no robot at the start, so nothing to serve (robots its events add get "
+                         "no pseudo-terminal)\n", scen.path);
+      return sbs::cli::exit_failure;
+    }
+    try {
+      sbs::reserve_ptys(scen.robots.size());
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "sbs emulate: {}: {}\n", scen.path, e.what());
+      return sbs::cli::exit_failure;
     }
     world = std::make_unique<sbs::sim::world>(scen, a.seed_given ? a.seed : scen.seed);
   } catch (const std::exception& e) {
@@ -90,7 +91,7 @@ int emulate(const emulate_args& a) {
   try {
     for (std::size_t i = 0; i < n; ++i) {
       ports.push_back(sbs::pty::open());
-      const auto& m = world->scene().physics.robot;
+      const auto& m = world->model(i);  // the dialect of robot i's own model
       if (m.dialect == sbs::serial_dialect::epuck) {
         sbs::epuck_emulator::options eo;
         eo.model = m;
@@ -201,7 +202,8 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
       ->check(CLI::IsMember({0, 9600, 19200, 38400, 115200}));
   cmd->add_option_function<std::string>(
          "--step", [args](const std::string& ms) { args->step_s = sbs::cli::parse_positive("--step", ms) / 1000; },
-         "world step, simulated ms (default 10; at most the scenario's control cycle)")
+         "world step, simulated ms (default 10; at most the scenario's control cycle, at least physics.step_s's "
+         "minimum)")
       ->type_name("MS");
   cmd->add_flag("--stop-on-eof", args->stop_on_eof,
                 "also stop at end of input on stdin (default: serve until SIGINT/SIGTERM, so that "

@@ -622,6 +622,14 @@ std::string line_json(const line_spec& l) {
                      l.min_queued, l.side_push_action, l.side_push_within_s);
 }
 
+std::optional<std::pair<double, double>> physics_key_range(std::string_view key) {
+  for (auto& k : physics_keys)
+    if (k.name == key) return std::pair{k.lo, k.hi};
+  for (auto& k : robot_keys)
+    if (k.name == key) return std::pair{k.lo, k.hi};
+  return std::nullopt;
+}
+
 std::string physics_json(const physics_params& p) {
   std::map<std::string, std::string> v;  // sorted by key: the same text for the same physics
   auto num = [](double d) { return fmt::format("{}", d); };

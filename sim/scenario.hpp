@@ -11,6 +11,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "runtime/robot_model.hpp"
@@ -276,6 +278,10 @@ physics_override parse_physics_override(const std::string& text);
 /// table, with the same checks (range, type, the control cycle a whole number of steps);
 /// throws scenario_error naming the flag and the key.
 void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides);
+
+/// The range a numeric [physics] key takes, in its unit (step_s: 1e-05..10 s); nullopt for a
+/// key that is not one.
+std::optional<std::pair<double, double>> physics_key_range(std::string_view key);
 
 /// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
 /// the same physics gives the same text (experiment, compare and improve record it).

@@ -378,6 +378,7 @@ TEST_CASE("emulate: numbers, the step bound, scenarios") {
       {"emulate --scenario S1 --clock -1", 2, "--clock: must be greater than 0"},
       {"emulate --scenario S1 --step 0", 2, "--step: must be greater than 0"},
       {"emulate --scenario S1 --step 1000", 2, "--step 1000 ms is above the scenario's control cycle (100 ms)"},
+      {"emulate --scenario S1 --step 0.001", 2, "--step 0.001 ms is below 0.01 ms, the least physics.step_s"},
       {"emulate --scenario S1 --seed -5", 2, "--seed: must be at least 0"},
       {"emulate --scenario nope", 2, "cannot read `nope`"},
       {"emulate --scenario DIR", 2, "is a directory [file]"},
