@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -139,4 +140,31 @@ TEST_CASE("sbs emulate on an e-puck scenario, with --model or without, speaks th
     REQUIRE(WIFEXITED(st));
     CHECK(WEXITSTATUS(st) == 0);
   }
+}
+
+TEST_CASE("sbs emulate: each pty speaks its own robot's dialect in a scenario of two models") {
+  const auto dir = sbs_test::make_scratch_dir("robot-emulate-mixed");
+  const std::string file = (dir / "mixed.toml").string();
+  std::ofstream(file) << "include = \"" << SBS_SOURCE_DIR << "/sim/scenarios/base.toml\"\n"
+                      << "name = \"mixed\"\n"
+                      << "[[robots]]\nx_mm = 300\ny_mm = 250\n"
+                      << "[[robots]]\nx_mm = 300\ny_mm = 650\nmodel = \"" << SBS_SOURCE_DIR << "/robots/e-puck.toml\"\n";
+  const auto s = sbs::sim::load_scenario(file);
+  REQUIRE(s.robots.size() == 2);
+  REQUIRE(model_of(s, 0).dialect == sbs::serial_dialect::khepera);
+  REQUIRE(model_of(s, 1).dialect == sbs::serial_dialect::epuck);
+  child emu({sbs_exe, "emulate", "--scenario", file});
+  std::vector<std::string> devices;
+  for (int i = 0; i < 2; ++i) {
+    auto l = emu.out_line(60);
+    REQUIRE_MESSAGE(l, emu.err());
+    devices.push_back(*l);
+  }
+  CHECK(handshake(devices[0], model_of(s, 0)) == "");
+  CHECK(handshake(devices[1], model_of(s, 1)) == "");
+  emu.signal(SIGTERM);
+  int st = emu.wait(60);
+  CAPTURE(emu.err());
+  REQUIRE(WIFEXITED(st));
+  CHECK(WEXITSTATUS(st) == 0);
 }

@@ -213,9 +213,6 @@ TEST_CASE("one driver per device: a second open is refused while the first holds
     CHECK_THROWS_WITH_AS(serial_port::open(p.slave_path(), 38400),
                          (p.slave_path() + " is in use by another process").c_str(), port_busy_error);
     CHECK_THROWS_AS(serial_port::open(p.slave_path(), 115200, 1), port_busy_error);  // either dialect
-    // The emulator's own slave fd finds a driver there: nothing stale to clear.
-    CHECK_FALSE(p.release_stale_exclusive());
-    CHECK(exclusive_flag(p.slave_path()));
   }
   // Closed: the pty lives on (the emulator holds it), so the flag had to be cleared by hand.
   CHECK_FALSE(exclusive_flag(p.slave_path()));
@@ -230,7 +227,8 @@ TEST_CASE("the emulator's pty clears the exclusive flag of a driver that died ho
   REQUIRE(fd >= 0);
   REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
   REQUIRE(ioctl(fd, TIOCEXCL) == 0);
-  CHECK_FALSE(p.release_stale_exclusive());  // still there
+  CHECK_FALSE(p.release_stale_exclusive());  // still there: nothing stale to clear
+  CHECK(exclusive_flag(p.slave_path()));
   ::close(fd);
   CHECK(exclusive_flag(p.slave_path()));
   CHECK(p.release_stale_exclusive());
