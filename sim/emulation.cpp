@@ -12,10 +12,10 @@ double step_for_emulation(scenario& s, std::optional<double> world_step_s) {
   std::vector<robot_model*> models{&ph.robot};
   for (auto& [name, m] : s.models) models.push_back(&m);
   const std::string where = s.path.empty() ? s.name : s.path;
-  for (const robot_model* m : models)
-    if (!(m->speed_step_mm_s > 0))
-      throw scenario_error(fmt::format("{}: robot model '{}' has no speed step (key 'physics.speed_quantum_mm_s'): the "
-                                       "emulator needs one (the D command counts in it)", where, m->name));
+  // A model file must give a speed step; a scenario may set its own to 0 (no D command then).
+  if (!(ph.robot.speed_step_mm_s > 0))
+    throw scenario_error(fmt::format("{}: key 'physics.speed_quantum_mm_s': the emulator needs a speed step (the D "
+                                     "command counts in it)", where));
   const double cycle_s = ph.robot.control_cycle_s;
   const auto [lo, hi] = *physics_key_range("step_s");
   const double step = world_step_s.value_or(std::min(default_emulated_step_s, cycle_s));

@@ -2,6 +2,7 @@
 sbs_add_test(sim_physics_test SOURCES sim_physics_test.cpp LIBS sbs_sim TIMEOUT 120)
 sbs_add_test(sim_sensor_test SOURCES sim_sensor_test.cpp LIBS sbs_sim TIMEOUT 60)
 sbs_add_test(sim_scenario_test SOURCES sim_scenario_test.cpp LIBS sbs_sim TIMEOUT 60)
+sbs_add_test(sim_emulation_test SOURCES sim_emulation_test.cpp LIBS sbs_sim TIMEOUT 60)
 sbs_add_test(sim_convergence_test SOURCES sim_convergence_test.cpp LIBS sbs_sim TIMEOUT 300)
 sbs_add_test(sim_wheel_light_test SOURCES sim_wheel_light_test.cpp LIBS sbs_sim TIMEOUT 60)
 sbs_add_test(sim_robot_model_test SOURCES sim_robot_model_test.cpp LIBS sbs_sim TIMEOUT 120)
