@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "lang/file_reader.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
@@ -112,6 +113,15 @@ int run_compare(const compare_options& o) {
   int exit = exit_ok;
   auto text_a = read_side(o.a), text_b = read_side(o.b);  // both judged before any run
   if (!text_a || !text_b) return exit_usage;
+  // --physics is judged on both files' rules before either batch runs (a results JSON ran already).
+  for (const auto& [file, text] : {std::pair{&o.a, &*text_a}, std::pair{&o.b, &*text_b}}) {
+    auto first = text->find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && (*text)[first] == '{') continue;
+    auto out = compile_source(*text, *file);
+    if (out.rules && !physics_fits("compare", batch_scenario_files(c.scenario_dir, c.situations, c.transitions),
+                                   o.physics, *out.rules))
+      return exit_usage;
+  }
   auto a = batch(o.a, *text_a, c, o.jobs, exit);
   if (!a) return exit;
   auto b = batch(o.b, *text_b, c, o.jobs, exit);
@@ -141,19 +151,20 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   cmd->add_option("B", o->b, "the second .sbs file (or its results); differences are B - A")->required();
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
-  cmd->add_option("--trials", o->trials, "random initial positions per situation (default 30)")
-      ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", o->seed, "base seed; trial i of a situation is the same world for A and B");
-  cmd->add_option("--jobs", o->jobs, "parallel runs (default: all cores)")->check(CLI::Range(0u, 1024u));
+  add_trials_option(cmd, o->trials, "random initial positions per situation (default 30)");
+  add_seed_option(cmd, "--seed", o->seed, "base seed; trial i of a situation is the same world for A and B");
+  add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
   add_output_option(cmd, "--json", o->json, "write the comparison as JSON");
   add_output_option(cmd, "--csv", o->csv, "write one row per trial of A and of B as CSV (docs/experiments.md)");
-  cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
-      ->check(CLI::NonNegativeNumber);
+  add_time_option(cmd, o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
-  cmd->callback([&result, o] { result = run_compare(*o); });
+  register_input(cmd, "A", &o->a, "the first file");
+  register_input(cmd, "B", &o->b, "the second file");
+  register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);
+  cmd->callback([&result, o, cmd] { result = refuse_overwriting_inputs(cmd) ? run_compare(*o) : exit_usage; });
 }};
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "lang/file_reader.hpp"
 
 namespace sbs::cli {
@@ -262,8 +263,13 @@ const command_registration docgen_command{"generate-docs", [](CLI::App& app, int
   add_output_option(cmd, "--bash", o->bash, "write the bash completion here");
   add_output_option(cmd, "--zsh", o->zsh, "write the zsh completion here");
   cmd->add_option("--version-text", o->version, "the version the pages carry");
+  register_input(cmd, "--language", &o->language_md, "the language page");
+  register_output_dir(cmd, "--man-dir", &o->man_dir, [](const fs::path& name) {  // man1/sbs*.1, man5/sbs.5
+    const std::string n = name.generic_string();
+    return n == "man5/sbs.5" || (n.starts_with("man1/sbs") && n.ends_with(".1") && n.find('/', 5) == std::string::npos);
+  });
   const CLI::App* root = &app;
-  cmd->callback([&result, o, root] { result = run_docgen(*root, *o); });
+  cmd->callback([&result, o, root, cmd] { result = refuse_overwriting_inputs(cmd) ? run_docgen(*root, *o) : exit_usage; });
 }};
 
 }  // namespace

@@ -200,8 +200,16 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
                   "default 0 = answer at once)")
       ->check(CLI::IsMember({0, 9600, 19200, 38400, 115200}));
   cmd->add_option_function<std::string>(
-         "--step", [args](const std::string& ms) { args->step_s = sbs::cli::parse_positive("--step", ms) / 1000; },
-         "world step, simulated ms (default 10; at most the scenario's control cycle)")
+         "--step",
+         [args](const std::string& ms) {
+           // The world's step is a Box2D step_s too: the key's own range bounds it.
+           const auto [lo, hi] = sbs::sim::physics_key_range("step_s");
+           args->step_s = sbs::cli::parse_positive("--step", ms) / 1000;
+           if (args->step_s < lo || args->step_s > hi)
+             throw CLI::ValidationError("--step", fmt::format("must be from {:g} to {:g} ms (the range of "
+                                                              "physics.step_s), got '{}'", lo * 1000, hi * 1000, ms));
+         },
+         "world step, simulated ms (default 10; from 0.01 ms, at most the scenario's control cycle)")
       ->type_name("MS");
   cmd->add_flag("--stop-on-eof", args->stop_on_eof,
                 "also stop at end of input on stdin (default: serve until SIGINT/SIGTERM, so that "

@@ -17,6 +17,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
 #include "lab/batch_stop.hpp"
@@ -87,6 +88,8 @@ int run_experiment_command(const experiment_options& o) {
       fmt::print(stderr, "sbs experiment: {} declares no situation {}\n", o.rules_file, s);
       return exit_failure;
     }
+  if (!physics_fits("experiment", batch_scenario_files(c.scenario_dir, c.situations, c.transitions), o.physics, *rules))
+    return exit_usage;
 
   // Every output is opened before the batch (lang/output_file.hpp): a bad path is refused
   // before hours of runs; a failed write after them is exit 1. Ctrl-C and SIGTERM stop the
@@ -181,21 +184,29 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
-  add_integer_option(cmd, "--trials", o->trials, 1, 100000, "random initial positions per situation (paper: 30)");
+  add_trials_option(cmd, o->trials, "random initial positions per situation (paper: 30)");
   add_seed_option(cmd, "--seed", o->seed, "base seed; trial i's seed derives from (seed, situation, i)");
-  add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores)");
+  add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N: run only every N-th run starting at K (0 <= K < N)");
   add_output_option(cmd, "--json", o->json, "write the results as JSON (mergeable with sbs merge)");
   add_output_option(cmd, "--csv", o->csv, "write one row per trial as CSV (for pandas, R: docs/experiments.md)");
-  add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
+  add_time_option(cmd, o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--no-coverage", o->no_coverage,
                 "do not count robot-cycles per set and state (the JSON then has no 'coverage')");
   add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");
-  cmd->callback([&result, o] { result = run_experiment_command(*o); });
+  register_input(cmd, "FILE", &o->rules_file, "the rule file");
+  register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);
+  register_output_dir(cmd, "--svg-dir", &o->svg_dir, [o](const fs::path& name) {  // S.svg, S.html
+    for (const char* s : {"S1", "S2", "S3", "S4"})
+      if ((o->situation == "all" || o->situation == s) && (name == std::string(s) + ".svg" || name == std::string(s) + ".html"))
+        return true;
+    return false;
+  });
+  cmd->callback([&result, o, cmd] { result = refuse_overwriting_inputs(cmd) ? run_experiment_command(*o) : exit_usage; });
 }};
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "files.hpp"
 
 #include "data_dir.hpp"
+#include "overwrite_guard.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -108,11 +109,18 @@ bool commit_output(const std::string& cmd, output_file& f) {
 CLI::Option* add_output_option(CLI::App* cmd, const std::string& flag, std::string& target, const std::string& help,
                                const std::string& type_name) {
   const std::string what = type_name == "DIR" ? "a folder name" : "a file name";
+  if (type_name == "DIR") register_output_dir(cmd, flag, &target, [](const fs::path&) { return true; });
+  else register_output(cmd, flag, &target);
   return cmd
       ->add_option_function<std::string>(
           flag,
           [flag, what, &target](const std::string& s) {
             if (s.empty()) throw CLI::ValidationError(flag, "needs " + what + ", got ''");
+            // Every output is a file: `-` is not standard output (give /dev/stdout), nor a
+            // file named `-` written by surprise.
+            if (s == "-")
+              throw CLI::ValidationError(flag, "needs " + what + ", got '-' (outputs are files, not standard "
+                                         "output: give /dev/stdout, or ./- for a file named '-')");
             target = s;
           },
           help)

@@ -39,7 +39,8 @@ bool commit_output(const std::string& cmd, output_file& f);
 
 /// An output flag (a file or a folder to write) into `target`. An empty name is a usage error
 /// naming the flag ("--json: needs a file name, got ''"): unchecked, it would write nothing
-/// and exit 0.
+/// and exit 0; so is `-` (outputs are files; /dev/stdout is standard output). The flag is
+/// registered for refuse_overwriting_inputs() (overwrite_guard.hpp).
 CLI::Option* add_output_option(CLI::App* cmd, const std::string& flag, std::string& target, const std::string& help,
                                const std::string& type_name = "FILE");
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -20,6 +21,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "lang/file_reader.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
@@ -162,13 +164,6 @@ int run_improve_command(const improve_options& o) {
     return exit_usage;
   }
   if (!check_input_file(o.file)) return exit_usage;
-  if (!o.out.empty()) {
-    std::error_code ec;
-    if (fs::equivalent(o.out, o.file, ec)) {
-      fmt::print(stderr, "sbs improve: error: --out `{}` is FILE itself: write the new file beside it\n", o.out);
-      return exit_usage;
-    }
-  }
   int code = exit_failure;
   auto compiled = compile_and_report(o.file, &code);
   if (!compiled) return code;
@@ -182,6 +177,9 @@ int run_improve_command(const improve_options& o) {
       fmt::print(stderr, "sbs improve: {} declares no situation {}\n", o.file, s);
       return exit_failure;
     }
+  if (!physics_fits("improve", batch_scenario_files(find_scenario_dir(o.scenarios), c.situations, false), o.physics,
+                    *compiled))
+    return exit_usage;
   c.budget = o.budget;
   c.seed = o.seed;
   c.keep_conditions = o.keep_conditions;
@@ -250,13 +248,13 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   add_integer_option(cmd, "--budget", o->budget, 1, 100000000, "simulated runs the search may use (default 2000; the held-out test comes on top)");
   add_seed_option(cmd, "--seed", o->seed, "base seed of the search's trials, its mutations and the held-out trials");
-  add_integer_option(cmd, "--jobs", o->jobs, 0, 1024, "parallel runs (default 0: all cores); the result is the same for any");
+  add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores); the result is the same for any");
   add_output_option(cmd, "--out", o->out, "write the new file here (FILE's comments kept, each edit marked)");
   add_output_option(cmd, "--json", o->json, "write the report as JSON");
   cmd->add_flag("--keep-conditions", o->keep_conditions, "change numbers only: how far FILE's own IF parts go");
   cmd->add_flag("--own-set", o->own_set, "edit only the sets the searched situations activate (add behaviors, change their actions; no numbers)");
   add_integer_option(cmd, "--held-out", o->held_out, 1, 100000, "trials per situation of the held-out comparison (default 100)");
-  add_positive_option(cmd, "--time", o->time_s, "time limit per trial, simulated s (default: the scenario's)");
+  add_time_option(cmd, o->time_s, "time limit per trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
       ->check(CLI::ExistingDirectory);
@@ -272,7 +270,14 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
       ->check(CLI::ExistingFile);
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N, with --run-batch: run only the batch's tasks j with j % N == K", &o->shard_given);
-  cmd->callback([&result, o] { result = run_improve_command(*o); });
+  register_input(cmd, "FILE", &o->file, "the rule file");
+  register_input(cmd, "--run-batch", &o->run_batch, "the batch");
+  register_input(cmd, "--scenarios", &o->scenarios, "the search", input_kind::scenario_dir);
+  register_output_dir(cmd, "--work-dir", &o->work_dir, [](const fs::path& name) {  // batch-NNNNN[.K].json
+    static const std::regex written(R"(batch-[0-9]{5,}(\.[0-9]+)?\.json)");
+    return std::regex_match(name.string(), written);
+  });
+  cmd->callback([&result, o, cmd] { result = refuse_overwriting_inputs(cmd) ? run_improve_command(*o) : exit_usage; });
 }};
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "lang/file_reader.hpp"
 #include "lab/experiment_report.hpp"
 
@@ -80,7 +81,8 @@ const command_registration merge_command{"merge", [](CLI::App& app, int& result)
   cmd->add_option("PART", o->parts, "JSON files written by sbs experiment --shard K/N --json")
       ->required();
   add_output_option(cmd, "--json", o->json, "write the merged results as JSON");
-  cmd->callback([&result, o] { result = run_merge(*o); });
+  register_input(cmd, "PART", &o->parts, "the part");
+  cmd->callback([&result, o, cmd] { result = refuse_overwriting_inputs(cmd) ? run_merge(*o) : exit_usage; });
 }};
 
 }  // namespace

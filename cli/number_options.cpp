@@ -2,8 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 #include <fmt/core.h>
+
+#include "sim/scenario.hpp"
 
 namespace sbs::cli {
 
@@ -63,18 +66,53 @@ CLI::Option* add_positive_option(CLI::App* cmd, const std::string& flag, double&
       ->type_name(type_name);
 }
 
+CLI::Option* add_seed_option(CLI::App* cmd, const std::string& flag, std::optional<std::uint64_t>& target,
+                             const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          flag, [flag, &target](const std::string& s) { target = parse_seed(flag, s); }, help)
+      ->type_name("N");
+}
+
+CLI::Option* add_time_option(CLI::App* cmd, double& target, const std::string& help) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--time", [&target](const std::string& s) { target = parse_positive("--time", s, sim::max_time_limit_s); },
+          help)
+      ->type_name("SECONDS");
+}
+
+CLI::Option* add_trials_option(CLI::App* cmd, int& target, const std::string& help) {
+  return add_integer_option(cmd, "--trials", target, 1, 100000, help);
+}
+
+CLI::Option* add_jobs_option(CLI::App* cmd, unsigned& target, const std::string& help) {
+  return add_integer_option(cmd, "--jobs", target, 0, 1024, help);
+}
+
 CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::string& help, bool* given) {
   return cmd
       ->add_option_function<std::string>(
           "--shard",
           [&index, &count, given](const std::string& s) {
-            auto slash = s.find('/');
-            if (slash == std::string::npos)
-              throw CLI::ValidationError("--shard", fmt::format("want K/N with 0 <= K < N (K counts from 0), got '{}'", s));
-            count = static_cast<int>(parse_integer("--shard", s.substr(slash + 1), 1, 1000000));
-            index = static_cast<int>(parse_integer("--shard", s.substr(0, slash), 0, 1000000));
-            if (index >= count)
-              throw CLI::ValidationError("--shard", fmt::format("K must be less than N (K counts from 0), got '{}'", s));
+            // Judged whole: a message about the `b` of `a/b` would not say what was wrong.
+            const auto refuse_shard = [&s](const std::string& why) {
+              throw CLI::ValidationError("--shard", fmt::format("{}, got '{}'", why, s));
+            };
+            const auto slash = s.find('/');
+            long long k = 0, n = 0;
+            const auto whole = [](std::string_view t, long long& v) {
+              auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+              return !t.empty() && ec == std::errc{} && end == t.data() + t.size();
+            };
+            if (slash == std::string::npos || !whole(std::string_view(s).substr(0, slash), k) ||
+                !whole(std::string_view(s).substr(slash + 1), n))
+              refuse_shard("want K/N, two whole numbers with 0 <= K < N (K counts from 0)");
+            if (n < 1 || n > 1000000) refuse_shard("N of K/N must be from 1 to 1000000");
+            if (k < 0) refuse_shard("K of K/N must be at least 0");
+            if (k >= n) refuse_shard("K must be less than N (K counts from 0)");
+            index = static_cast<int>(k);
+            count = static_cast<int>(n);
             if (given) *given = true;
           },
           help)

@@ -3,6 +3,7 @@
 // is a usage error (exit 2) whose message names the flag and says the bound in words
 // ("--time: must be greater than 0, got -5"), never CLI11's DBL_MAX digits or a bare "stoi".
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -29,7 +30,21 @@ CLI::Option* add_integer_option(CLI::App* cmd, const std::string& flag, Int& tar
           help)
       ->type_name("N");
 }
+/// The flags several commands share, one parser and one range each, so that every command
+/// takes and refuses the same values.
+/// --time SECONDS: a run's or a trial's length, simulated s, > 0 and at most a scenario's
+/// longest time_limit_s (sim::max_time_limit_s).
+CLI::Option* add_time_option(CLI::App* cmd, double& target, const std::string& help);
+/// --trials N: trials per situation, 1 to 100000.
+CLI::Option* add_trials_option(CLI::App* cmd, int& target, const std::string& help);
+/// --jobs N: threads or parallel runs, 0 (all cores) to 1024.
+CLI::Option* add_jobs_option(CLI::App* cmd, unsigned& target, const std::string& help);
+/// --seed N for a command whose default is the scenario's: nullopt when not given.
+CLI::Option* add_seed_option(CLI::App* cmd, const std::string& flag, std::optional<std::uint64_t>& target,
+                             const std::string& help);
+
 /// --shard K/N (0 <= K < N, K counts from 0) into `index` and `count`; `given` set when present.
+/// A wrong value is refused whole ("--shard: want K/N ..., got 'a/b'").
 CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::string& help,
                               bool* given = nullptr);
 /// A flag that must be a finite number > 0 (seconds, a clock factor, ms) into `target`.

@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "files.hpp"
+#include "overwrite_guard.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
 #include "lang/compile.hpp"
@@ -49,6 +50,7 @@ int run_on_simulator(const run_options& o) {
     fmt::print(stderr, "{}", scenario_search_note(o.scenario));
     return exit_usage;
   }
+  if (!physics_fits("run", {scenario_path}, o.physics, *rules)) return exit_usage;
   sim::scenario scen;
   try {
     scen = sim::load_scenario(scenario_path);
@@ -172,13 +174,13 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, ...)");
   auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck");
+  register_input(cmd, "FILE", &o->rules_file, "the rule file");
+  register_input(cmd, "--scenario", &o->scenario, "the scenario", input_kind::scenario);
+  register_input(cmd, "--model", &o->model, "the robot model", input_kind::robot_model);
   scen->excludes(robot);
-  cmd->add_option_function<std::string>(
-         "--seed", [o](const std::string& s) { o->seed = parse_seed("--seed", s); },
-         "random seed, 0 to 2^64-1 (default: the scenario's)")
-      ->type_name("N");
-  add_positive_option(cmd, "--time", o->time_s,
-                      "run length, s, greater than 0 (default: the scenario's limit; on a robot until Ctrl-C)");
+  add_seed_option(cmd, "--seed", o->seed, "random seed, 0 to 2^64-1 (default: the scenario's)");
+  add_time_option(cmd, o->time_s,
+                  "run length, s, greater than 0 (default: the scenario's limit; on a robot until Ctrl-C)");
   add_output_option(cmd, "--trace", o->trace, "write a CSV trace, one row per robot per cycle");
   add_output_option(cmd, "--svg", o->svg, "write a trajectory plot")->needs(scen);
   add_output_option(cmd, "--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
@@ -190,14 +192,18 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
       ->type_name("NAME|FILE")
       ->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
-  add_integer_option(cmd, "--jobs", o->jobs, 0, 1024,
-                     "threads for the robots' sensors and controllers (default 0: all cores; the same run for any N)")
+  add_jobs_option(cmd, o->jobs,
+                  "threads for the robots' sensors and controllers (default 0: all cores; the same run for any N)")
       ->needs(scen);
   add_physics_option(cmd, o->physics)->needs(scen);
   add_positive_option(cmd, "--time-scale", o->time_scale,
                       "robot time runs this many times faster than the wall clock (emulated robots)", "X")
       ->needs(robot);
-  cmd->callback([&result, o] {
+  cmd->callback([&result, o, cmd] {
+    if (!refuse_overwriting_inputs(cmd)) {
+      result = exit_usage;
+      return;
+    }
     if (!o->robot.empty()) {
       result = run_on_robot(*o);
       return;

@@ -16,6 +16,7 @@
 #include "files.hpp"
 #include "number_options.hpp"
 #include "physics_option.hpp"
+#include "lang/compile.hpp"
 #include "studio/save_watcher.hpp"
 #include "studio/server.hpp"
 #include "studio/session.hpp"
@@ -62,6 +63,8 @@ int run(const studio_args& a) {
                scenario_search_note(a.scenario));
     return exit_usage;
   }
+  if (auto quiet = compile_file(a.file); quiet.rules && !physics_fits("studio", {so.scenario}, a.physics, *quiet.rules))
+    return exit_usage;  // the session reports the file's own errors
   so.seed = a.seed;
   so.speed = a.speed;
   so.physics = a.physics;
@@ -112,10 +115,7 @@ const command_registration studio_command{"studio", [](CLI::App& app, int& resul
   auto a = std::make_shared<studio_args>();
   cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required();
   cmd->add_option("--scenario", a->scenario, "scenario TOML file or shipped name (default s3)");
-  cmd->add_option_function<std::string>(
-         "--seed", [a](const std::string& s) { a->seed = parse_seed("--seed", s); },
-         "random seed, 0 to 2^64-1 (default: the scenario's)")
-      ->type_name("N");
+  add_seed_option(cmd, "--seed", a->seed, "random seed, 0 to 2^64-1 (default: the scenario's)");
   add_physics_option(cmd, a->physics);
   cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)")
       ->check([](const std::string& h) { return h.empty() ? std::string("must name an address, e.g. 127.0.0.1") : std::string(); });

@@ -258,6 +258,7 @@ class reader {
     }
     try {
       s_.models[out] = load_robot_model(file.string());
+      s_.files.push_back(file.string());
     } catch (const robot_model_error& e) {
       fail(n, key, e.what());
     }
@@ -433,6 +434,7 @@ void reader::read(const toml::table& root, int depth, const fs::path& dir) {
     } catch (const scenario_error&) {
       fail(root.get("include"), "include", fmt::format("cannot open '{}'", p.string()));
     }
+    s_.files.push_back(p.string());
     apply(text, p.string(), p.parent_path(), s_, depth + 1);
   }
   std::string own;
@@ -582,6 +584,7 @@ scenario load_scenario(const std::string& path) {
   std::string text = read_text(path);
   scenario s = parse_scenario(text, path, fs::path(path).parent_path().string());
   s.path = path;
+  s.files.insert(s.files.begin(), path);
   return s;
 }
 
@@ -612,6 +615,14 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
   std::string flags;
   for (const auto& o : overrides) flags += fmt::format("{}--physics {}={}", flags.empty() ? "" : " ", o.key, o.value);
   check_step(s.physics, overrides.empty() ? s.path : flags);
+}
+
+std::pair<double, double> physics_key_range(std::string_view key) {
+  for (const auto& k : physics_keys)
+    if (k.name == key) return {k.lo, k.hi};
+  for (const auto& k : robot_keys)
+    if (k.name == key) return {k.lo, k.hi};
+  throw scenario_error(fmt::format("'{}' is not a numeric [physics] key", key));
 }
 
 std::string line_json(const line_spec& l) {

@@ -11,6 +11,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "runtime/robot_model.hpp"
@@ -250,6 +252,9 @@ struct scenario {
   /// and the body's [physics] keys (mass, wheel force, curves) start from it.
   std::map<std::string, robot_model> models;
   std::string model;  ///< the top-level `model` as written; empty: the Khepera defaults
+  /// Every file read for it, in order: the file itself (load_scenario), its includes and the
+  /// robot model files (what a tool's outputs must not overwrite).
+  std::vector<std::string> files;
 };
 
 /// Reads and checks a scenario file. A key `include = "base.toml"` (path relative to the
@@ -276,6 +281,11 @@ physics_override parse_physics_override(const std::string& text);
 /// table, with the same checks (range, type, the control cycle a whole number of steps);
 /// throws scenario_error naming the flag and the key.
 void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides);
+
+/// The range [lo, hi] of a numeric [physics] key ("step_s": [1e-5, 10] s), the one a file
+/// and --physics are checked against, for a flag that sets the same quantity another way
+/// (`sbs emulate --step`). Throws scenario_error for a key that is not a numeric one.
+std::pair<double, double> physics_key_range(std::string_view key);
 
 /// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
 /// the same physics gives the same text (experiment, compare and improve record it).

@@ -341,11 +341,11 @@ TEST_CASE("experiment and compare find a file's situations by their (M, T) condi
 
 TEST_CASE("experiment: shard, numbers, inputs, outputs, a full disk") {
   check_rows({
-      {"experiment PAPER --shard 99999999999/2", 2, "--shard: must be at most"},
+      {"experiment PAPER --shard 99999999999/2", 2, "--shard: K must be less than N"},
       {"experiment PAPER --shard 2/2", 2, "--shard: K must be less than N"},
-      {"experiment PAPER --shard 1/0", 2, "--shard: must be at least 1"},
+      {"experiment PAPER --shard 1/0", 2, "--shard: N of K/N must be from 1 to 1000000"},
       {"experiment PAPER --shard x", 2, "--shard: want K/N"},
-      {"experiment PAPER --shard -1/2", 2, "--shard: must be at least 0"},
+      {"experiment PAPER --shard -1/2", 2, "--shard: K of K/N must be at least 0"},
       {"experiment PAPER --time -5", 2, "--time: must be greater than 0, got '-5'"},
       {"experiment PAPER --time 0", 2, "--time: must be greater than 0"},
       {"experiment PAPER --seed -5", 2, "--seed: must be at least 0"},
@@ -359,6 +359,87 @@ TEST_CASE("experiment: shard, numbers, inputs, outputs, a full disk") {
       {"experiment PAPER --svg-dir /proc/x", 2, "/proc/x"},
       {"experiment PAPER --situation S1 --trials 1 --time 0.5 --json /dev/full", 1,
        "cannot write `/dev/full`: No space left on device"},
+  });
+}
+
+TEST_CASE("the flags several commands share: one parser each, the same answer in every command") {
+  // Each command with each flag it takes; the row is the command, the flag's value, the exit
+  // code and a piece of the message.
+  const std::vector<std::string> timed{"run PAPER --scenario S1", "experiment PAPER", "compare PAPER PAPER", "improve PAPER"};
+  const std::vector<std::string> seeded{"run PAPER --scenario S1", "experiment PAPER", "compare PAPER PAPER", "improve PAPER",
+                                        "studio PAPER --port 0", "emulate --scenario S1"};
+  const std::vector<std::string> trialled{"experiment PAPER", "compare PAPER PAPER"};
+  const std::vector<std::string> parallel{"run PAPER --scenario S1", "experiment PAPER", "compare PAPER PAPER", "improve PAPER"};
+  const std::vector<std::string> sharded{"experiment PAPER", "compare PAPER PAPER", "improve --run-batch PAPER"};
+  const std::vector<std::string> physical{"run PAPER --scenario S1", "experiment PAPER", "compare PAPER PAPER", "improve PAPER",
+                                          "studio PAPER --port 0"};
+  struct value {
+    std::string flag;
+    int code;
+    std::string err;
+  };
+  const std::vector<std::pair<const std::vector<std::string>*, std::vector<value>>> table{
+      {&timed,
+       {{"--time nan", 2, "--time: must be a number, got 'nan'"},
+        {"--time 0", 2, "--time: must be greater than 0, got '0'"},
+        {"--time -5", 2, "--time: must be greater than 0, got '-5'"},
+        {"--time inf", 2, "--time: must be at most 1e+09, got 'inf'"},
+        {"--time 1e10", 2, "--time: must be at most 1e+09, got '1e10'"}}},
+      {&seeded,
+       {{"--seed -1", 2, "--seed: must be at least 0, got '-1'"},
+        {"--seed 18446744073709551616", 2, "--seed: must be at most 18446744073709551615, got '18446744073709551616'"},
+        {"--seed abc", 2, "--seed: must be a whole number, got 'abc'"}}},
+      {&trialled,
+       {{"--trials 0", 2, "--trials: must be at least 1, got '0'"},
+        {"--trials -1", 2, "--trials: must be at least 1, got '-1'"},
+        {"--trials 1.5", 2, "--trials: must be a whole number, got '1.5'"}}},
+      {&parallel,
+       {{"--jobs -1", 2, "--jobs: must be at least 0, got '-1'"},
+        {"--jobs 1025", 2, "--jobs: must be at most 1024, got '1025'"},
+        {"--jobs x", 2, "--jobs: must be a whole number, got 'x'"}}},
+      {&sharded,
+       {{"--shard a/b", 2, "--shard: want K/N, two whole numbers with 0 <= K < N (K counts from 0), got 'a/b'"},
+        {"--shard 1/b", 2, "--shard: want K/N, two whole numbers with 0 <= K < N (K counts from 0), got '1/b'"},
+        {"--shard 3", 2, "--shard: want K/N, two whole numbers with 0 <= K < N (K counts from 0), got '3'"},
+        {"--shard 2/2", 2, "--shard: K must be less than N (K counts from 0), got '2/2'"},
+        {"--shard 1/0", 2, "--shard: N of K/N must be from 1 to 1000000, got '1/0'"},
+        {"--shard -1/2", 2, "--shard: K of K/N must be at least 0, got '-1/2'"}}},
+      {&physical,
+       {{"--physics nope=1", 2, "--physics nope=1: unknown key 'nope'"},
+        {"--physics step_s=abc", 2, "--physics step_s=abc: 'abc' is not a number"},
+        {"--physics step_s=0", 2, "--physics step_s=0: key 'physics.step_s': 0 is out of range"},
+        // A value the default physics take but the rules do not: their cycle is 100 ms.
+        {"--physics control_cycle_s=0.2", 2, "--physics control_cycle_s=0.2: key 'physics.control_cycle_s': the rules' "
+                                             "recognizer cycle = 100 ms"}}},
+  };
+  std::vector<std::string> args, errs;
+  std::vector<int> codes;
+  for (const auto& [commands, values] : table)
+    for (const auto& c : *commands)
+      for (const auto& v : values) {
+        if (c.rfind("improve --run-batch", 0) == 0 && v.flag.rfind("--shard", 0) != 0) continue;
+        args.push_back(c + " " + v.flag);
+        codes.push_back(v.code);
+        errs.push_back(v.err);
+      }
+  std::vector<row> rows;
+  for (std::size_t i = 0; i < args.size(); ++i) rows.push_back({args[i].c_str(), codes[i], errs[i].c_str()});
+  check_rows(rows);
+  // --jobs 0 is all cores, and taken by every command that has it.
+  for (const std::string c : {"run PAPER --scenario S1 --time 0.2", "experiment PAPER --situation S1 --trials 1 --time 0.2",
+                              "compare PAPER PAPER --situation S1 --trials 1 --time 0.2"}) {
+    auto got = sbs(c + " --jobs 0");
+    CAPTURE(c);
+    CAPTURE(got.err);
+    CHECK(got.code == (c.rfind("run", 0) == 0 ? 1 : 0));  // a run of 0.2 s does not do its task
+  }
+}
+
+TEST_CASE("emulate --step: within step_s's own range") {
+  check_rows({
+      {"emulate --scenario S1 --step 0.001", 2, "--step: must be from 0.01 to 10000 ms (the range of physics.step_s), got '0.001'"},
+      {"emulate --scenario S1 --step 0.009", 2, "--step: must be from 0.01 to 10000 ms"},
+      {"emulate --scenario S1 --step nan", 2, "--step: must be a number, got 'nan'"},
   });
 }
 

@@ -142,6 +142,8 @@ TEST_CASE("the rows cover every output flag of every command, and nothing writes
     CHECK_FALSE(std::regex_search(text, plain_write_re));  // an output flag without the empty-name check
     std::smatch cmd;
     if (!std::regex_search(text, cmd, command_re)) continue;
+    // A command with outputs compares them with its inputs before any work (cli/overwrite_guard.hpp).
+    if (std::regex_search(text, output_re)) CHECK(text.find("refuse_overwriting_inputs(cmd)") != std::string::npos);
     for (std::sregex_iterator it(text.begin(), text.end(), output_re), end; it != end; ++it, ++flags) {
       CAPTURE((*it)[1].str());
       CHECK(covered.count({cmd[1].str(), (*it)[1].str()}) == 1);
@@ -169,6 +171,223 @@ TEST_CASE("every output flag: an empty name is a usage error that names the flag
     CHECK(got.code == 2);
     CHECK(got.err.find(r.flag + ": needs a ") != std::string::npos);
   }
+}
+
+TEST_CASE("every output flag: `-` is refused, not a file named '-' written by surprise") {
+  std::vector<row> rows = output_rows();
+  rows.insert(rows.end(), folder_rows().begin(), folder_rows().end());
+  for (auto& r : rows) {
+    fs::remove(scratch() / "-");
+    auto got = sbs(with_out(r.args, "-"));
+    CAPTURE(r.args);
+    CAPTURE(got.err);
+    CHECK(got.code == 2);
+    CHECK(got.err.find(r.flag + ": needs a ") != std::string::npos);
+    CHECK(got.err.find("got '-' (outputs are files") != std::string::npos);
+    CHECK_FALSE(fs::exists(scratch() / "-"));
+    CHECK_FALSE(fs::exists("-"));
+  }
+}
+
+namespace {
+
+// The inputs of the overwrite rows, in TMP/io: a rule file, a scenario that includes a file and
+// names a robot model file, a scenario folder, a results part, a racing batch, a language page.
+void make_inputs() {
+  static bool done = false;
+  if (done) return;
+  make_fixtures();
+  const fs::path io = scratch() / "io";
+  fs::create_directories(io / "scen");
+  fs::create_directories(io / "d");
+  const std::string paper = slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  std::ofstream(io / "r.sbs") << paper;
+  std::ofstream(io / "d/S1.svg") << paper;  // a rule file where --svg-dir d writes its S1 plot
+  std::ofstream(io / "d/keep.sbs") << paper;  // a rule file in that folder under a name it never writes
+  std::ofstream(io / "inc.toml") << slurp(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/base.toml");
+  std::ofstream(io / "m.toml") << slurp(std::string(SBS_SOURCE_DIR) + "/robots/khepera.toml");
+  std::ofstream(io / "sc.toml") << "include = \"inc.toml\"\nmodel = \"m.toml\"\n[[robots]]\nx_mm = 380\ny_mm = 450\n"
+                                   "heading_deg = 0\n[[boxes]]\nkind = \"light\"\nx_mm = 500\ny_mm = 450\n";
+  for (auto& e : fs::directory_iterator(fs::path(SBS_SOURCE_DIR) / "sim/scenarios"))
+    if (e.is_regular_file()) fs::copy_file(e.path(), io / "scen" / e.path().filename(), fs::copy_options::overwrite_existing);
+  fs::copy_file(scratch() / "part.json", io / "part.json", fs::copy_options::overwrite_existing);
+  fs::copy_file(scratch() / "wd/batch-00001.json", io / "batch.json", fs::copy_options::overwrite_existing);
+  std::ofstream(io / "language.md") << slurp(std::string(SBS_SOURCE_DIR) + "/rules/README.md");
+  fs::create_directories(io / "man/man5");
+  std::ofstream(io / "man/man5/sbs.5") << "the language page, kept where --man-dir would write sbs.5\n";
+  fs::create_directories(io / "wd");
+  fs::copy_file(scratch() / "wd/batch-00001.json", io / "wd/batch-00001.json", fs::copy_options::overwrite_existing);
+  done = true;
+}
+
+// A row: a command whose output flag (OUT) names the input IN (a file in TMP/io), the input's
+// name in the message ("the rule file FILE").
+struct overwrite_row {
+  std::string args, flag, input, named;
+};
+
+const std::vector<overwrite_row>& overwrite_rows() {
+  static const std::vector<overwrite_row> rows{
+      {"run TMP/io/r.sbs --scenario S1 --time 3 --trace OUT", "--trace", "r.sbs", "the rule file FILE"},
+      {"run PAPER --scenario TMP/io/sc.toml --time 3 --svg OUT", "--svg", "sc.toml", "the scenario --scenario"},
+      {"run PAPER --scenario TMP/io/sc.toml --time 3 --html OUT", "--html", "inc.toml", "a file the scenario --scenario reads"},
+      {"run PAPER --scenario TMP/io/sc.toml --time 3 --trace OUT", "--trace", "m.toml", "a file the scenario --scenario reads"},
+      {"run TMP/io/r.sbs --robot /dev/does-not-exist --trace OUT", "--trace", "r.sbs", "the rule file FILE"},
+      {"run PAPER --robot /dev/does-not-exist --model TMP/io/m.toml --trace OUT", "--trace", "m.toml", "the robot model --model"},
+      {"experiment TMP/io/r.sbs --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", "r.sbs", "the rule file FILE"},
+      {"experiment TMP/io/r.sbs --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", "r.sbs", "the rule file FILE"},
+      {"experiment PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --scenarios TMP/io/scen --csv OUT", "--csv",
+       "scen/s1.toml", "a file the batch reads from --scenarios"},
+      {"experiment PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --scenarios TMP/io/scen --json OUT", "--json",
+       "scen/base.toml", "a file the batch reads from --scenarios"},
+      {"compare TMP/io/r.sbs PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", "r.sbs", "the first file A"},
+      {"compare PAPER TMP/io/r.sbs --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", "r.sbs", "the second file B"},
+      {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --scenarios TMP/io/scen --csv OUT", "--csv",
+       "scen/s1.toml", "a file the batch reads from --scenarios"},
+      {"merge TMP/part.json TMP/io/part.json --json OUT", "--json", "part.json", "the part PART"},
+      {"improve TMP/io/r.sbs --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --out OUT", "--out", "r.sbs",
+       "the rule file FILE"},
+      {"improve TMP/io/r.sbs --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --json OUT", "--json", "r.sbs",
+       "the rule file FILE"},
+      {"improve PAPER --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --scenarios TMP/io/scen --json OUT",
+       "--json", "scen/s1.toml", "a file the search reads from --scenarios"},
+      {"improve --run-batch TMP/io/batch.json --jobs 1 --out OUT", "--out", "batch.json", "the batch --run-batch"},
+      {"generate-docs --language TMP/io/language.md --bash OUT", "--bash", "language.md",
+       "the language page --language"},
+      {"generate-docs --language TMP/io/language.md --zsh OUT", "--zsh", "language.md",
+       "the language page --language"},
+  };
+  return rows;
+}
+
+// Two output flags of one command on one file (OUT twice): the command and the two flags.
+struct twice_row {
+  std::string args, first, second;
+};
+
+const std::vector<twice_row>& twice_rows() {
+  static const std::vector<twice_row> rows{
+      {"run PAPER --scenario S1 --time 3 --trace OUT --svg OUT", "--trace", "--svg"},
+      {"run PAPER --scenario S1 --time 3 --html OUT --trace OUT", "--html", "--trace"},
+      {"run PAPER --scenario S1 --time 3 --svg OUT --html OUT", "--svg", "--html"},
+      {"experiment PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT --csv OUT", "--json", "--csv"},
+      {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT --json OUT", "--csv", "--json"},
+      {"improve PAPER --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --out OUT --json OUT", "--out", "--json"},
+      {"generate-docs --bash OUT --zsh OUT", "--bash", "--zsh"},
+  };
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("every output flag: the same file as an input is refused before any work, exit 2, the input kept") {
+  make_inputs();
+  const fs::path io = scratch() / "io";
+  for (auto& r : overwrite_rows()) {
+    const fs::path in = io / r.input;
+    const std::string before = slurp(in);
+    REQUIRE(!before.empty());
+    // The input by its name, through `./` and `..`, a symlink, a hard link.
+    fs::remove(io / "link");
+    fs::remove(io / "hard");
+    fs::create_symlink(fs::absolute(in), io / "link");
+    fs::create_hard_link(in, io / "hard");
+    for (const std::string out : {in.string(), (io / "." / r.input).string(), (io / "scen/.." / r.input).string(),
+                                  (io / "link").string(), (io / "hard").string()}) {
+      auto got = sbs(with_out(r.args, out));
+      CAPTURE(r.args);
+      CAPTURE(out);
+      CAPTURE(got.err);
+      CHECK(got.code == 2);
+      CHECK(got.err.find(r.flag + ": `" + out + "` is " + r.named) != std::string::npos);
+      CHECK(got.err.find("refusing to overwrite an input\n") != std::string::npos);
+      CHECK(got.out.empty());  // before any work: no table, no summary
+      CHECK(slurp(in) == before);
+      CHECK(fs::is_symlink(fs::symlink_status(io / "link")));
+    }
+  }
+  CHECK_FALSE(temporaries_left());
+}
+
+TEST_CASE("two output flags on one file: refused before any work, exit 2, naming both") {
+  make_inputs();
+  const fs::path io = scratch() / "io";
+  for (auto& r : twice_rows()) {
+    std::ofstream(io / "both.out") << "old\n";
+    fs::remove(io / "both-link");
+    fs::create_symlink("both.out", io / "both-link");
+    fs::remove(io / "new.out");
+    // The same name twice; by name and through a symlink; a file not there yet, by two spellings.
+    for (const auto& [one, two] : std::vector<std::pair<fs::path, fs::path>>{
+             {io / "both.out", io / "both.out"}, {io / "both.out", io / "both-link"}, {io / "new.out", io / "d/../new.out"}}) {
+      std::string args = r.args;
+      args.replace(args.find("OUT"), 3, one.string());
+      args.replace(args.find("OUT"), 3, two.string());
+      auto got = sbs(args);
+      CAPTURE(args);
+      CAPTURE(got.err);
+      CHECK(got.code == 2);
+      CHECK(got.err.find("is also the output ") != std::string::npos);
+      CHECK(got.err.find(r.first) != std::string::npos);
+      CHECK(got.err.find(r.second) != std::string::npos);
+      CHECK(got.err.find("refusing to write two outputs to one file\n") != std::string::npos);
+      CHECK(got.out.empty());
+      CHECK(slurp(io / "both.out") == "old\n");
+      CHECK_FALSE(fs::exists(io / "new.out"));
+    }
+  }
+  CHECK_FALSE(temporaries_left());
+}
+
+TEST_CASE("a folder output: refused only where it would write over an input or another output") {
+  make_inputs();
+  const fs::path io = scratch() / "io";
+  const std::string paper = slurp(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  struct folder_case {
+    std::string args;
+    int code;
+    std::string err;  ///< a piece of stderr; "" for a command that must run
+  };
+  // d/S1.svg holds rules; d/keep.sbs too; man/man5/sbs.5 is the language page.
+  fs::remove(io / "d/S1-link.svg");
+  const std::vector<folder_case> cases{
+      {"experiment TMP/io/d/S1.svg --situation S1 --trials 1 --time 0.5 --jobs 1 --svg-dir TMP/io/d", 2,
+       "--svg-dir: `TMP/io/d/S1.svg` is the rule file FILE; refusing to overwrite an input"},
+      {"experiment TMP/io/d/./S1.svg --situation S1 --trials 1 --time 0.5 --jobs 1 --svg-dir TMP/io/d/../d", 2,
+       "is the rule file FILE; refusing to overwrite an input"},
+      {"experiment TMP/io/d/keep.sbs --situation S1 --trials 1 --time 0.5 --jobs 1 --json TMP/io/d/S1.html --svg-dir TMP/io/d",
+       2, "--svg-dir: `TMP/io/d/S1.html` is also the output --json; refusing to write two outputs to one file"},
+      // Files it does not write (S1.svg in a batch of S2, keep.sbs) are no conflict: the batch runs.
+      {"experiment TMP/io/d/keep.sbs --situation S2 --trials 1 --time 0.5 --jobs 1 --json TMP/io/d/S3.svg --svg-dir TMP/io/d",
+       0, ""},
+      {"generate-docs --language TMP/io/man/man5/sbs.5 --man-dir TMP/io/man", 2,
+       "--man-dir: `TMP/io/man/man5/sbs.5` is the language page --language; refusing to overwrite an input"},
+      {"improve TMP/io/wd/batch-00001.json --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --dispatch true "
+       "--shards 1 --work-dir TMP/io/wd",
+       2, "--work-dir: `TMP/io/wd/batch-00001.json` is the rule file FILE; refusing to overwrite an input"},
+  };
+  for (auto& c : cases) {
+    const std::string s1 = slurp(io / "d/S1.svg"), man = slurp(io / "man/man5/sbs.5"), batch = slurp(io / "wd/batch-00001.json");
+    auto got = sbs(c.args);
+    CAPTURE(c.args);
+    CAPTURE(got.err);
+    CHECK(got.code == c.code);
+    if (!c.err.empty()) CHECK(got.err.find(expand(c.err)) != std::string::npos);
+    CHECK(slurp(io / "d/S1.svg") == s1);
+    CHECK(slurp(io / "d/keep.sbs") == paper);
+    CHECK(slurp(io / "man/man5/sbs.5") == man);
+    CHECK(slurp(io / "wd/batch-00001.json") == batch);
+  }
+  // Through a symlink in the folder: d/S1.svg -> the rule file elsewhere.
+  fs::create_directories(io / "d2");
+  fs::remove(io / "d2/S1.svg");
+  fs::create_symlink(fs::absolute(io / "r.sbs"), io / "d2/S1.svg");
+  auto got = sbs("experiment TMP/io/r.sbs --situation S1 --trials 1 --time 0.5 --jobs 1 --svg-dir TMP/io/d2");
+  CAPTURE(got.err);
+  CHECK(got.code == 2);
+  CHECK(got.err.find("--svg-dir: `" + (io / "d2/S1.svg").string() + "` is the rule file FILE") != std::string::npos);
+  CHECK(slurp(io / "r.sbs") == paper);
+  CHECK_FALSE(temporaries_left());
 }
 
 TEST_CASE("every output flag: a full disk is exit 1 with the OS reason") {

@@ -362,7 +362,7 @@ TEST_CASE("bad input: messages and exit codes") {
       {"improve " + paper_path() + " --situation S9", 2, "--situation"},
       {"improve " + paper_path() + " --jobs -1", 2, "--jobs"},
       {"improve " + paper_path() + " --held-out 0", 2, "--held-out"},
-      {"improve " + paper_path() + " --out " + paper_path(), 2, "is FILE itself"},
+      {"improve " + paper_path() + " --out " + paper_path(), 2, "is the rule file FILE; refusing to overwrite an input"},
       {"improve " + paper_path() + " --keep-conditions --own-set", 2, "leave nothing to edit"},
       {"improve " + paper_path() + " --shard 0/2", 2, "--shard K/N goes with --run-batch"},
       {"improve " + paper_path() + " --shard 2/2 --run-batch " + d + "/not-a-batch.json", 2, "K must be less than N"},
