@@ -115,13 +115,12 @@ const sbs::cli::command_registration lint_command{"lint", [](CLI::App& app, int&
   cmd->add_option("--runs", args->runs,
                   "rank coverage gaps by the robot-time of these runs: sbs experiment --json "
                   "results or sbs run --trace CSVs; notes on behaviors that never won a cycle");
-  cmd->add_option("--budget", args->budget,
+  sbs::cli::add_number_option(cmd, "--budget", args->budget, 0.001, 86400,
                   "work the analyses of one file may do, in seconds of the reference machine "
                   "(default 8): 1.5M BDD steps and 500000 nodes (at most 8M) a second, counted, so "
                   "the output never depends on the machine; past it, findings say they are not "
                   "exact and coverage is estimated by sampling (a wall-clock safety net stops at "
-                  "4 x SECONDS + 2 s and says so)")
-      ->check(CLI::Range(0.001, 86400.0));
+                  "4 x SECONDS + 2 s and says so)");
   cmd->add_option("--model", args->model,
                   "robot model (robots/NAME.toml or a .toml file) whose top speed and proximity "
                   "curve the file must fit (default: the Khepera)");

@@ -50,6 +50,23 @@ double parse_positive(const std::string& flag, const std::string& text, double h
   return v;
 }
 
+double parse_number(const std::string& flag, const std::string& text, double lo, double hi) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty() || std::isnan(v))
+    refuse(flag, text, "must be a number");
+  if (!(v >= lo && v <= hi)) refuse(flag, text, fmt::format("must be from {:g} to {:g}", lo, hi));
+  return v;
+}
+
+CLI::Option* add_number_option(CLI::App* cmd, const std::string& flag, double& target, double lo, double hi,
+                               const std::string& help, const std::string& type_name) {
+  return cmd
+      ->add_option_function<std::string>(
+          flag, [flag, &target, lo, hi](const std::string& s) { target = parse_number(flag, s, lo, hi); }, help)
+      ->type_name(type_name);
+}
+
 CLI::Option* add_seed_option(CLI::App* cmd, const std::string& flag, std::uint64_t& target,
                              const std::string& help) {
   return cmd

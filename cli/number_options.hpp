@@ -17,6 +17,9 @@ std::uint64_t parse_seed(const std::string& flag, const std::string& text);
 /// Parses a finite number greater than 0 (and at most `hi`); nan, inf, 0 and negatives refused.
 double parse_positive(const std::string& flag, const std::string& text, double hi = 1e12);
 
+/// Parses a finite number in [lo, hi]; nan, inf and values outside refused.
+double parse_number(const std::string& flag, const std::string& text, double lo, double hi);
+
 /// --seed N into `target`.
 CLI::Option* add_seed_option(CLI::App* cmd, const std::string& flag, std::uint64_t& target,
                              const std::string& help);
@@ -47,6 +50,9 @@ CLI::Option* add_seed_option(CLI::App* cmd, const std::string& flag, std::option
 /// A wrong value is refused whole ("--shard: want K/N ..., got 'a/b'").
 CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::string& help,
                               bool* given = nullptr);
+/// A flag that must be a finite number in [lo, hi] into `target`.
+CLI::Option* add_number_option(CLI::App* cmd, const std::string& flag, double& target, double lo, double hi,
+                               const std::string& help, const std::string& type_name = "SECONDS");
 /// A flag that must be a finite number > 0 (seconds, a clock factor, ms) into `target`.
 CLI::Option* add_positive_option(CLI::App* cmd, const std::string& flag, double& target,
                                  const std::string& help, const std::string& type_name = "SECONDS");
