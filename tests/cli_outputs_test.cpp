@@ -178,6 +178,7 @@ TEST_CASE("every output flag: `-` is refused, not a file named '-' written by su
   rows.insert(rows.end(), folder_rows().begin(), folder_rows().end());
   for (auto& r : rows) {
     fs::remove(scratch() / "-");
+    fs::remove("-");  // where run_cli runs sbs
     auto got = sbs(with_out(r.args, "-"));
     CAPTURE(r.args);
     CAPTURE(got.err);
