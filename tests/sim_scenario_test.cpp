@@ -49,6 +49,22 @@ TEST_CASE("every shipped scenario loads and builds a world") {
   CHECK(n == 25);  // s1..s4, the 12 changes, swarm-400, -10k and -100k, eight-robots/s2 and s3, e-puck/s1..s4
 }
 
+TEST_CASE("a scenario lists the files it read: itself, its includes, its robot models") {
+  namespace fs = std::filesystem;
+  const std::string file = SBS_SOURCE_DIR + "/tests/scenarios/two-models.toml";
+  scenario s = load_scenario(file);
+  auto has = [&](const fs::path& p) {
+    for (const auto& f : s.files)
+      if (fs::equivalent(f, p)) return true;
+    return false;
+  };
+  REQUIRE(!s.files.empty());
+  CHECK(s.files.front() == file);
+  CHECK(has(SBS_SOURCE_DIR + "/sim/scenarios/base.toml"));
+  CHECK(has(SBS_SOURCE_DIR + "/robots/e-puck.toml"));  // the one robot that names a model
+  CHECK(s.files.size() == 3);
+}
+
 TEST_CASE("the paper's situations have the paper's robots and boxes") {
   auto s3 = load_scenario(SBS_SOURCE_DIR + "/sim/scenarios/s3.toml");
   CHECK(s3.robots.size() == 4);
