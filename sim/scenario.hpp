@@ -252,6 +252,9 @@ struct scenario {
   /// and the body's [physics] keys (mass, wheel force, curves) start from it.
   std::map<std::string, robot_model> models;
   std::string model;  ///< the top-level `model` as written; empty: the Khepera defaults
+  /// Every file read for it, in order: the file itself (load_scenario), its includes and the
+  /// robot model files (what a tool's outputs must not overwrite).
+  std::vector<std::string> files;
 };
 
 /// Reads and checks a scenario file. A key `include = "base.toml"` (path relative to the
