@@ -1,6 +1,7 @@
 #include "experiment_report.hpp"
 
 #include "part_records.hpp"
+#include "trial_json.hpp"
 
 #include <algorithm>
 #include <set>
@@ -31,13 +32,7 @@ json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); 
 
 template <class T>
 T get(const json& j, const char* key, const std::string& file) {
-  if (!j.is_object() || !j.contains(key))
-    throw experiment_error(fmt::format("{}: missing key '{}'", file, key));
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw experiment_error(fmt::format("{}: key '{}' has the wrong type", file, key));
-  }
+  return json_key<T>(j, key, file);
 }
 
 }  // namespace
@@ -237,20 +232,7 @@ std::string to_json_text(const experiment_data& d) {
                   {"world", t.world}});
   j["transitions"] = tr;
   json trials = json::array();
-  for (const auto& t : d.trials) {
-    trials.push_back({{"situation", t.situation},
-                      {"index", t.index},
-                      {"seed", t.seed},
-                      {"success", t.success},
-                      {"success_s", t.success_s},
-                      {"end_s", t.end_s},
-                      {"robot_s", t.robot_s},
-                      {"true_s", t.true_s},
-                      {"fired", t.fired},
-                      {"world", t.world}});
-    if (d.lines_counted)
-      trials.back().update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", t.line_s}});
-  }
+  for (const auto& t : d.trials) trials.push_back(trial_to_json(t, d.lines_counted));
   j["trial_results"] = trials;
   if (d.lines_counted) j["lines_counted"] = true;
   if (c.coverage) j["coverage"] = coverage_to_json(d.coverage);
@@ -326,25 +308,7 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
   }
   // Results written before lines were counted have no `lines_counted`: they read as such.
   d.lines_counted = j.contains("lines_counted") && get<bool>(j, "lines_counted", file);
-  for (const auto& t : get<json>(j, "trial_results", file)) {
-    trial_result r;
-    r.situation = get<std::string>(t, "situation", file);
-    r.index = get<int>(t, "index", file);
-    r.seed = get<std::uint64_t>(t, "seed", file);
-    r.success = get<bool>(t, "success", file);
-    r.success_s = get<double>(t, "success_s", file);
-    r.end_s = get<double>(t, "end_s", file);
-    r.robot_s = get<double>(t, "robot_s", file);
-    r.true_s = get<double>(t, "true_s", file);
-    r.fired = get<std::map<std::string, long>>(t, "fired", file);
-    if (t.contains("world")) r.world = get<std::uint64_t>(t, "world", file);
-    if (d.lines_counted) {
-      r.line_events = get<long>(t, "line_events", file);
-      r.line_side_push = get<long>(t, "line_side_push", file);
-      r.line_s = get<double>(t, "line_s", file);
-    }
-    d.trials.push_back(std::move(r));
-  }
+  for (const auto& t : get<json>(j, "trial_results", file)) d.trials.push_back(trial_from_json(t, file, d.lines_counted));
   for (const auto& t : get<json>(j, "transitions", file)) {
     transition_result r;
     r.from = get<std::string>(t, "from", file);

@@ -22,6 +22,24 @@ bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >=
 
 }  // namespace
 
+std::string trial_record_problem(const trial_result& t, double time_limit_s, bool lines_counted) {
+  const double limit = (time_limit_s > 0 ? time_limit_s : max_limit_s) + last_step_slack_s;
+  if (!finite_in(t.end_s, 0, limit)) return fmt::format("end_s {} is not a time between 0 and the limit", t.end_s);
+  if (t.success && !finite_in(t.success_s, 0, t.end_s))
+    return fmt::format("success_s {} is not a time between 0 and end_s ({})", t.success_s, t.end_s);
+  if (!t.success && t.success_s != -1) return fmt::format("success_s {} without success (want -1)", t.success_s);
+  if (!finite_in(t.robot_s, 0, max_limit_s)) return fmt::format("robot_s {} is not a time", t.robot_s);
+  if (!finite_in(t.true_s, 0, t.robot_s)) return fmt::format("true_s {} is not between 0 and robot_s ({})", t.true_s, t.robot_s);
+  if (!lines_counted) return "";
+  if (t.line_events < 0) return fmt::format("line_events {} is negative", t.line_events);
+  if (t.line_side_push < 0 || t.line_side_push > t.line_events)
+    return fmt::format("line_side_push {} is not between 0 and line_events ({})", t.line_side_push, t.line_events);
+  // Lines at several boxes may hold at once; each holds within the run.
+  if (!finite_in(t.line_s, 0, static_cast<double>(t.line_events) * t.end_s))
+    return fmt::format("line_s {} is not between 0 and line_events x end_s ({} x {})", t.line_s, t.line_events, t.end_s);
+  return "";
+}
+
 void check_part_records(const experiment_data& d, const std::string& name) {
   const auto& c = d.config;
   const std::set<int> held(d.shards.begin(), d.shards.end());
@@ -45,20 +63,8 @@ void check_part_records(const experiment_data& d, const std::string& name) {
   for (const auto& t : d.trials) {
     const std::string key = fmt::format("{} trial {}", t.situation, t.index);
     place(key);
-    auto bad = [&](const std::string& why) { return experiment_error(fmt::format("{}: {}: {}", name, key, why)); };
-    if (!finite_in(t.end_s, 0, limit)) throw bad(fmt::format("end_s {} is not a time between 0 and the limit", t.end_s));
-    if (t.success && !finite_in(t.success_s, 0, t.end_s))
-      throw bad(fmt::format("success_s {} is not a time between 0 and end_s ({})", t.success_s, t.end_s));
-    if (!t.success && t.success_s != -1) throw bad(fmt::format("success_s {} without success (want -1)", t.success_s));
-    if (!finite_in(t.robot_s, 0, max_limit_s)) throw bad(fmt::format("robot_s {} is not a time", t.robot_s));
-    if (!finite_in(t.true_s, 0, t.robot_s)) throw bad(fmt::format("true_s {} is not between 0 and robot_s ({})", t.true_s, t.robot_s));
-    if (!d.lines_counted) continue;
-    if (t.line_events < 0) throw bad(fmt::format("line_events {} is negative", t.line_events));
-    if (t.line_side_push < 0 || t.line_side_push > t.line_events)
-      throw bad(fmt::format("line_side_push {} is not between 0 and line_events ({})", t.line_side_push, t.line_events));
-    // Lines at several boxes may hold at once; each holds within the run.
-    if (!finite_in(t.line_s, 0, static_cast<double>(t.line_events) * t.end_s))
-      throw bad(fmt::format("line_s {} is not between 0 and line_events x end_s ({} x {})", t.line_s, t.line_events, t.end_s));
+    if (const auto why = trial_record_problem(t, c.time_limit_s, d.lines_counted); !why.empty())
+      throw experiment_error(fmt::format("{}: {}: {}", name, key, why));
   }
   for (const auto& t : d.transitions) {
     const std::string key = t.from + "-to-" + t.to;

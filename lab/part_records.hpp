@@ -15,4 +15,8 @@ namespace sbs::sim {
 /// counts lines 0 <= line_side_push <= line_events and 0 <= line_s <= line_events x end_s.
 void check_part_records(const experiment_data& d, const std::string& name);
 
+/// Why a static trial's record cannot be a run's, as above (times, line counts), with the
+/// batch's time limit (0: the scenario's); "" when it can.
+std::string trial_record_problem(const trial_result& t, double time_limit_s, bool lines_counted);
+
 }  // namespace sbs::sim
