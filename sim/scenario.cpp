@@ -3,6 +3,7 @@
 // read into one struct in order (toml++ does not keep source regions on copied nodes, so the
 // trees are never merged).
 #include "sim/scenario.hpp"
+#include "sim/physics_keys.hpp"
 
 #include <fmt/format.h>
 
@@ -576,6 +577,28 @@ scenario parse_scenario(const std::string& text, const std::string& name, const 
   if (s.name.empty()) s.name = fs::path(name).stem().string();
   check(s, name);
   return s;
+}
+
+std::vector<std::string> physics_key_list() {
+  const auto& names = physics_key_names();
+  return {names.begin(), names.end()};
+}
+
+bool physics_key_is_list(const std::string& key) {
+  for (auto& k : physics_curve_keys)
+    if (key == k.x || key == k.y) return true;
+  return false;
+}
+
+std::string physics_key_unit(const std::string& key) {
+  if (!physics_key_names().count(key)) return "";
+  // Longest suffix first: "_mm_s" before "_s", "_mm_per_pulse" before anything.
+  static const std::pair<std::string_view, const char*> by_suffix[] = {
+      {"_mm_per_pulse", "mm/pulse"}, {"_mm_s", "mm/s"}, {"_m_s2", "m/s^2"}, {"_mm", "mm"},
+      {"_deg", "deg"},               {"_s", "s"},       {"_g", "g"},         {"_n", "N"}};
+  for (auto& [suffix, unit] : by_suffix)
+    if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0) return unit;
+  return "";
 }
 
 scenario load_scenario(const std::string& path) {
