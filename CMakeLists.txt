@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(sbs LANGUAGES CXX VERSION 0.1.0)
 
 # One project, seven libraries, one executable:
-#   sbs_lang <- sbs_runtime <- sbs_sim, sbs_robot; sbs_sim <- sbs_lab, sbs_view;
+#   sbs_lang <- sbs_runtime <- sbs_sim, sbs_robot; sbs_sim <- sbs_lab <- sbs_view;
 #   sbs_view <- sbs_studio; all <- sbs (cli)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

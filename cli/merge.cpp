@@ -1,5 +1,6 @@
-// `sbs merge PART.json... [--json OUT]`: joins the JSON parts of a sharded `sbs experiment`
-// into the table (and JSON) that one unsharded run gives.
+// `sbs merge PART.json... [--json OUT] [--svg OUT]`: joins the JSON parts of a sharded `sbs
+// experiment` (or `sbs sweep`) into the table (and JSON; a sweep's figure) that one unsharded
+// run gives.
 #include <algorithm>
 #include <fstream>
 #include <memory>
@@ -11,22 +12,23 @@
 #include "files.hpp"
 #include "lang/file_reader.hpp"
 #include "lab/experiment_report.hpp"
+#include "lab/sweep_report.hpp"
+#include "view/sweep_svg.hpp"
 
 namespace sbs::cli {
 namespace {
 
 struct merge_options {
   std::vector<std::string> parts;
-  std::string json;
+  std::string json, svg;
 };
 
 /// "missing shards 1/4 and 2/4 (...)": the shards that no part holds, by K/N, and how to
 /// run only them (the parts carry N and the K they hold).
-std::string missing_shards_message(const sim::experiment_data& merged) {
-  const int n = merged.config.shard_count;
+std::string missing_shards_message(int n, const std::vector<int>& held, const std::string& command = "experiment") {
   std::vector<int> missing;
   for (int k = 0; k < n; ++k)
-    if (std::find(merged.shards.begin(), merged.shards.end(), k) == merged.shards.end())
+    if (std::find(held.begin(), held.end(), k) == held.end())
       missing.push_back(k);
   std::string list, ids;
   for (std::size_t i = 0; i < missing.size(); ++i) {
@@ -35,10 +37,42 @@ std::string missing_shards_message(const sim::experiment_data& merged) {
     ids += fmt::format("{}{}", i ? "," : "", missing[i]);
   }
   return fmt::format("missing shard{} {} of the batch ({} of {} given): run only {} again "
-                     "(sbs experiment ... --shard K/{}; a Slurm array: sbatch --array={} with the "
+                     "(sbs {} ... --shard K/{}; a Slurm array: sbatch --array={} with the "
                      "same script) and merge all parts",
-                     missing.size() == 1 ? "" : "s", list, merged.shards.size(), n,
-                     missing.size() == 1 ? "it" : "them", n, ids);
+                     missing.size() == 1 ? "" : "s", list, held.size(), n,
+                     missing.size() == 1 ? "it" : "them", command, n, ids);
+}
+
+/// The parts of a sharded `sbs sweep` (lab/sweep.hpp): the same shape of work as below.
+int merge_sweep_parts(const merge_options& o, const std::vector<std::string>& texts, output_file* json_out,
+                      output_file* svg_out) {
+  std::vector<sim::sweep_data> parts;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (!sim::is_sweep_json(texts[i]))
+      throw sim::experiment_error(fmt::format("{}: not a sweep's part, but {} is: parts of one sweep only", o.parts[i],
+                                              o.parts[0]));
+    parts.push_back(sim::parse_sweep_json(texts[i], o.parts[i]));
+  }
+  auto merged = sim::merge_sweeps(parts, o.parts);
+  if (svg_out)
+    if (const auto why = sim::sweep_svg_problem(merged.config); !why.empty()) {
+      fmt::print(stderr, "sbs merge: error: --svg: {}\n", why);
+      return exit_usage;
+    }
+  fmt::print("{}", sim::format_sweep(merged));
+  if (json_out) {
+    json_out->stream() << sim::sweep_json(merged);
+    if (!commit_output("merge", *json_out)) return exit_failure;
+  }
+  if (svg_out) {
+    sim::write_sweep_svg(svg_out->stream(), merged);
+    if (!commit_output("merge", *svg_out)) return exit_failure;
+  }
+  if (!merged.shards.empty()) {
+    fmt::print(stderr, "sbs merge: {}\n", missing_shards_message(merged.config.shard_count, merged.shards, "sweep"));
+    return exit_failure;
+  }
+  return exit_ok;
 }
 
 int run_merge(const merge_options& o) {
@@ -47,7 +81,10 @@ int run_merge(const merge_options& o) {
     if (!check_input_file(p)) return exit_usage;
   std::unique_ptr<output_file> json_out;
   if (!o.json.empty() && !(json_out = open_output("merge", o.json))) return exit_usage;
+  std::unique_ptr<output_file> svg_out;
+  if (!o.svg.empty() && !(svg_out = open_output("merge", o.svg))) return exit_usage;
   try {
+    std::vector<std::string> texts;
     for (const auto& p : o.parts) {
       std::string why;
       auto text = read_whole_file(p, why, max_results_bytes);
@@ -55,8 +92,14 @@ int run_merge(const merge_options& o) {
         fmt::print(stderr, "sbs merge: cannot read '{}': {}\n", p, why);
         return exit_usage;
       }
-      parts.push_back(sim::parse_json_text(*text, p));
+      texts.push_back(std::move(*text));
     }
+    if (sim::is_sweep_json(texts.front())) return merge_sweep_parts(o, texts, json_out.get(), svg_out.get());
+    if (svg_out) {
+      fmt::print(stderr, "sbs merge: error: --svg draws a sweep's figure; {} is an experiment's part\n", o.parts.front());
+      return exit_usage;
+    }
+    for (std::size_t i = 0; i < texts.size(); ++i) parts.push_back(sim::parse_json_text(texts[i], o.parts[i]));
     auto merged = sim::merge(parts, o.parts);
     fmt::print("{}", sim::format_table(merged));
     if (json_out) {
@@ -64,7 +107,7 @@ int run_merge(const merge_options& o) {
       if (!commit_output("merge", *json_out)) return exit_failure;
     }
     if (!merged.shards.empty()) {
-      fmt::print(stderr, "sbs merge: {}\n", missing_shards_message(merged));
+      fmt::print(stderr, "sbs merge: {}\n", missing_shards_message(merged.config.shard_count, merged.shards));
       return exit_failure;
     }
   } catch (const sim::experiment_error& e) {
@@ -75,11 +118,12 @@ int run_merge(const merge_options& o) {
 }
 
 const command_registration merge_command{"merge", [](CLI::App& app, int& result) {
-  auto* cmd = app.add_subcommand("merge", "join the JSON parts of a sharded experiment into one table");
+  auto* cmd = app.add_subcommand("merge", "join the JSON parts of a sharded experiment (or sweep) into one table");
   auto o = std::make_shared<merge_options>();
-  cmd->add_option("PART", o->parts, "JSON files written by sbs experiment --shard K/N --json")
+  cmd->add_option("PART", o->parts, "JSON files written by sbs experiment (or sbs sweep) --shard K/N --json")
       ->required();
   add_output_option(cmd, "--json", o->json, "write the merged results as JSON");
+  add_output_option(cmd, "--svg", o->svg, "draw a sweep's figure, as sbs sweep --svg does (a sweep's parts only)");
   cmd->callback([&result, o] { result = run_merge(*o); });
 }};
 
