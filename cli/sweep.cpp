@@ -142,7 +142,8 @@ int run_sweep_command(const sweep_options& o) {
     fmt::print(stderr, "sbs sweep: {}\n", e.what());
     return exit_failure;
   }
-  fmt::print(stderr, "sbs sweep: {} runs at {} points in {:.1f} s wall\n", d.trials.size(), sim::point_count(c), wall);
+  fmt::print(stderr, "sbs sweep: {} runs at {} point{} in {:.1f} s wall\n", d.trials.size(), sim::point_count(c),
+             sim::point_count(c) == 1 ? "" : "s", wall);
   return exit_ok;
 }
 

@@ -82,6 +82,7 @@ void make_fixtures() {
   static bool done = false;
   if (done) return;
   REQUIRE(sbs("experiment PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --json TMP/part.json").code == 0);
+  REQUIRE(sbs("sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 1 --time 0.5 --jobs 1 --json TMP/sweep.json").code == 0);
   // A dispatch that runs nothing leaves its batch in the work folder (and fails: no outcomes).
   REQUIRE(sbs("improve PAPER --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --dispatch true --shards 1 "
               "--work-dir TMP/wd").code == 1);
@@ -99,6 +100,10 @@ const std::vector<row>& output_rows() {
       {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", 0},
       {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", 0},
       {"merge TMP/part.json --json OUT", "--json", 0},
+      {"merge TMP/sweep.json --svg OUT", "--svg", 0},
+      {"sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", 0},
+      {"sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", 0},
+      {"sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 1 --time 0.5 --jobs 1 --svg OUT", "--svg", 0},
       {"improve PAPER --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --out OUT", "--out", 0},
       {"improve PAPER --situation S1 --budget 14 --held-out 1 --time 0.5 --jobs 1 --json OUT", "--json", 0},
       {"improve --run-batch TMP/wd/batch-00001.json --jobs 1 --out OUT", "--out", 0},
@@ -290,6 +295,8 @@ TEST_CASE("Ctrl-C or SIGTERM during a batch: its temporaries dropped, the old fi
       {"experiment PAPER --situation S1 --trials 100000 --jobs 1 --json TMP/sig/e.json", {"e.json"}, SIGINT},
       {"experiment PAPER --situation S1 --trials 100000 --jobs 1 --json TMP/sig/e.json", {"e.json"}, SIGTERM},
       {"compare PAPER PAPER --situation S1 --trials 100000 --jobs 1 --json TMP/sig/c.json", {"c.json"}, SIGINT},
+      {"sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 100000 --jobs 1 --json TMP/sig/s.json --svg TMP/sig/s.svg",
+       {"s.json", "s.svg"}, SIGINT},
       {"improve PAPER --situation S1 --budget 10000000 --jobs 1 --out TMP/sig/n.sbs --json TMP/sig/r.json",
        {"n.sbs", "r.json"}, SIGINT},
       {"improve PAPER --situation S1 --budget 10000000 --jobs 1 --out TMP/sig/n.sbs --json TMP/sig/r.json",
