@@ -195,7 +195,7 @@ void heat_figure(canvas& k, const sweep_data& d) {
   for (int i = 0; i < 10; ++i)
     k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"20\" height=\"12\" fill=\"{}\" stroke=\"#888\" stroke-width=\"0.5\"/>\n",
           110 + i * 20.0, top - 34, rate_colour((i + 0.5) / 10));
-  k.text(20, top - 24, "success rate");
+  k.text(20, top - 24, "success rate (%)");
   k.text(110, top - 8, "0%", "middle");
   k.text(210, top - 8, "50%", "middle");
   k.text(310, top - 8, "100%", "middle");
