@@ -168,7 +168,7 @@ void line_figure(canvas& k, const sweep_data& d) {
   }
 }
 
-/// Two keys: per file (rows) and situation (columns) a heat map of the success rate.
+/// Two keys: per situation (rows) and file (side by side) a heat map of the success rate.
 void heat_figure(canvas& k, const sweep_data& d) {
   const auto& c = d.config;
   const auto &ax = c.axes[0], &ay = c.axes[1];
@@ -185,26 +185,30 @@ void heat_figure(canvas& k, const sweep_data& d) {
   };
   const auto rx = order(ax), ry = order(ay);
   const std::size_t nx = ax.values.size(), ny = ay.values.size();
-  const double cw = std::clamp(360.0 / nx, 6.0, 56.0), chh = std::clamp(260.0 / ny, 6.0, 40.0);
+  const double cw = std::clamp(300.0 / nx, 6.0, 48.0), chh = std::clamp(200.0 / ny, 6.0, 36.0);
   const double pw = cw * nx, ph = chh * ny, ml = 70, mr = 24, mt = 34, mb = 52;
   const std::size_t files = c.rules_files.size(), sits = c.situations.size();
+  // A row per situation, the files side by side (three to a row): the paired view.
+  const std::size_t cols = std::min<std::size_t>(files, 3), rows_per_situation = (files + cols - 1) / cols;
   const double top = title_height(title) + 40;  // the colour bar below the title
-  const double width = std::max(sits * (ml + pw + mr) + 20, 720.0), height = top + files * (mt + ph + mb) + 10;
+  const double width = std::max(cols * (ml + pw + mr) + 20, 720.0),
+               height = top + sits * rows_per_situation * (mt + ph + mb) + 10;
   header(k, width, height, title);
   // The colour bar: 0% .. 100% in ten steps.
   for (int i = 0; i < 10; ++i)
     k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"20\" height=\"12\" fill=\"{}\" stroke=\"#888\" stroke-width=\"0.5\"/>\n",
-          110 + i * 20.0, top - 34, rate_colour((i + 0.5) / 10));
+          140 + i * 20.0, top - 34, rate_colour((i + 0.5) / 10));
   k.text(20, top - 24, "success rate (%)");
-  k.text(110, top - 8, "0%", "middle");
-  k.text(210, top - 8, "50%", "middle");
-  k.text(310, top - 8, "100%", "middle");
-  k.put("<rect x=\"340\" y=\"{:.1f}\" width=\"20\" height=\"12\" fill=\"#bbbbbb\" stroke=\"#888\" stroke-width=\"0.5\"/>\n", top - 34);
-  k.text(366, top - 24, "no trials");
-  for (std::size_t f = 0; f < files; ++f)
-    for (std::size_t si = 0; si < sits; ++si) {
+  k.text(140, top - 8, "0%", "middle");
+  k.text(240, top - 8, "50%", "middle");
+  k.text(340, top - 8, "100%", "middle");
+  k.put("<rect x=\"370\" y=\"{:.1f}\" width=\"20\" height=\"12\" fill=\"#bbbbbb\" stroke=\"#888\" stroke-width=\"0.5\"/>\n", top - 34);
+  k.text(396, top - 24, "no trials");
+  for (std::size_t si = 0; si < sits; ++si)
+    for (std::size_t f = 0; f < files; ++f) {
       const auto& s = c.situations[si];
-      const double ox = 20 + si * (ml + pw + mr) + ml, oy = top + f * (mt + ph + mb) + mt;
+      const std::size_t row = si * rows_per_situation + f / cols;
+      const double ox = 20 + (f % cols) * (ml + pw + mr) + ml, oy = top + row * (mt + ph + mb) + mt;
       k.put("<g class=\"panel\" data-situation=\"{}\" data-file=\"{}\">\n", xml_escape(s), file_label(f));
       k.text(ox, oy - 12, fmt::format("{}  file {}", s, file_label(f)), "start", " font-size=\"14\" font-weight=\"bold\"");
       k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#bbbbbb\"/>\n", ox, oy, pw, ph);
