@@ -15,6 +15,7 @@
 
 #include "lab/sweep.hpp"
 #include "lab/sweep_report.hpp"
+#include "sim/physics_keys.hpp"
 #include "view/sweep_svg.hpp"
 
 using namespace sbs::sim;
@@ -121,6 +122,33 @@ TEST_CASE("--vary: a list, a range with both ends, and what each refuses") {
   CHECK(refusal("step_s=a:2:3").find("range start 'a' is not a number") != std::string::npos);
   CHECK(refusal("step_s=1:1:3").find("the range's ends are equal") != std::string::npos);
   CHECK(refusal("step_s=0.01,0.02,0.01").find("the value 0.01 comes twice") != std::string::npos);
+}
+
+TEST_CASE("every [physics] key that takes a number can be varied; each key's unit is its name's") {
+  const auto keys = physics_key_list();
+  CHECK(keys.size() > 30);
+  int curves = 0;
+  for (const auto& k : keys) {
+    CAPTURE(k);
+    if (physics_key_is_list(k)) {
+      ++curves;
+      CHECK_THROWS_AS(parse_vary(k + "=1,2"), sweep_usage_error);
+    } else {
+      CHECK(parse_vary(k + "=1,2").key == k);
+    }
+  }
+  CHECK(curves == 4);  // the proximity and light curves' distances and readings
+  CHECK(physics_key_unit("max_wheel_speed_mm_s") == "mm/s");
+  CHECK(physics_key_unit("gravity_m_s2") == "m/s^2");
+  CHECK(physics_key_unit("encoder_mm_per_pulse") == "mm/pulse");
+  CHECK(physics_key_unit("wheel_force_max_n") == "N");
+  CHECK(physics_key_unit("control_cycle_s") == "s");
+  CHECK(physics_key_unit("heavy_box_size_y_mm") == "mm");
+  CHECK(physics_key_unit("light_box_mass_g") == "g");
+  CHECK(physics_key_unit("proximity_ray_half_angle_deg") == "deg");
+  CHECK(physics_key_unit("tyre_friction") == "");
+  CHECK(physics_key_unit("velocity_iterations") == "");
+  CHECK(physics_key_unit("not_a_key_s") == "");
 }
 
 TEST_CASE("the grid: the product of the axes, the last varying fastest, --physics first, limits") {
