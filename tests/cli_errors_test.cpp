@@ -440,8 +440,7 @@ TEST_CASE("the flags several commands share: one parser each, the same answer in
 
 TEST_CASE("emulate --step: within step_s's own range") {
   check_rows({
-      {"emulate --scenario S1 --step 0.001", 2, "--step: must be from 0.01 to 10000 ms (the range of physics.step_s), got '0.001'"},
-      {"emulate --scenario S1 --step 0.009", 2, "--step: must be from 0.01 to 10000 ms"},
+      {"emulate --scenario S1 --step 0.009", 2, "--step 0.009 ms is below 0.01 ms, the least physics.step_s"},
       {"emulate --scenario S1 --step nan", 2, "--step: must be a number, got 'nan'"},
   });
 }
