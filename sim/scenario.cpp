@@ -220,6 +220,17 @@ class reader {
     return *t;
   }
 
+  /// A robot's or box's name: printable, so that every message, trace and table shows it
+  /// on one line (CSV writers quote the commas and quotes it may hold, lang/csv.hpp).
+  bool name(const toml::table& t, const std::string& prefix, std::string_view k, std::string& out) const {
+    if (!str(t, prefix, k, out)) return false;
+    for (unsigned char c : out)
+      if (c < 0x20 || c == 0x7f)
+        fail(t.get(k), toml_key(prefix, k),
+             fmt::format("a name must not hold a control character (found {:#04x}): names print on one line", c));
+    return true;
+  }
+
   box_kind kind(const toml::table& t, const std::string& prefix) const {
     std::string k = "light";
     str(t, prefix, "kind", k);
@@ -276,7 +287,8 @@ class reader {
       robot_spec r;
       model(t, prefix, r.model);
       r.line = static_cast<int>(t.source().begin.line);
-      str(t, prefix, "name", r.name);
+      r.file = file_, r.key = prefix;
+      name(t, prefix, "name", r.name);
       place(t, prefix, r, r.heading_deg, "heading_deg");
       if (count > 1 && (r.x_mm || r.y_mm || !r.name.empty()))
         fail(t.get("count"), prefix + ".count", "a group (count > 1) takes no name or position");
@@ -295,7 +307,8 @@ class reader {
       integer(t, prefix, "count", count, 1, 100000);
       box_spec b;
       b.line = static_cast<int>(t.source().begin.line);
-      str(t, prefix, "name", b.name);
+      b.file = file_, b.key = prefix;
+      name(t, prefix, "name", b.name);
       b.kind = kind(t, prefix);
       place(t, prefix, b, b.angle_deg, "angle_deg");
       if (count > 1 && (b.x_mm || b.y_mm || !b.name.empty()))
@@ -312,6 +325,7 @@ class reader {
       auto& t = table((*a)[i], prefix);
       event_spec e;
       e.line = static_cast<int>(t.source().begin.line);
+      e.file = file_, e.key = prefix;
       if (!num(t, prefix, "time_s", e.time_s, 0, 1e9)) fail(&t, prefix + ".time_s", "missing");
       std::string act;
       if (!str(t, prefix, "action", act)) fail(&t, prefix + ".action", "missing");
@@ -327,9 +341,9 @@ class reader {
       switch (e.action) {
         case event_action::add_robot:
           only(t, prefix, {"time_s", "action", "robot", "x_mm", "y_mm", "heading_deg", "model"});
-          str(t, prefix, "robot", e.target);
+          name(t, prefix, "robot", e.target);
           model(t, prefix, e.robot.model);
-          e.robot.line = e.line;
+          e.robot.line = e.line, e.robot.file = file_, e.robot.key = prefix;
           place(t, prefix, e.robot, e.robot.heading_deg, "heading_deg");
           break;
         case event_action::remove_robot:
@@ -339,8 +353,8 @@ class reader {
           break;
         case event_action::add_box:
           only(t, prefix, {"time_s", "action", "box", "kind", "x_mm", "y_mm", "angle_deg"});
-          str(t, prefix, "box", e.target);
-          e.box.line = e.line;
+          name(t, prefix, "box", e.target);
+          e.box.line = e.line, e.box.file = file_, e.box.key = prefix;
           e.box.kind = kind(t, prefix);
           place(t, prefix, e.box, e.box.angle_deg, "angle_deg");
           break;
@@ -363,9 +377,19 @@ class reader {
     for (auto& k : robot_keys) num(t, pre, k.name, p.robot.*(k.m), k.lo, k.hi);
     for (auto& k : physics_int_keys) integer(t, pre, k.name, p.*(k.m), k.lo, k.hi);
     for (auto& k : physics_curve_keys) curve(t, k.x, k.y, (p.robot.*(k.curve)).distance_mm, (p.robot.*(k.curve)).reading);
-    if (p.robot.wheel_base_mm > p.robot.body_diameter_mm)
-      fail(t.get("wheel_base_mm") ? t.get("wheel_base_mm") : &t, "physics.wheel_base_mm",
-           "wider than the robot");
+    // Name the key this table wrote: the other figure may be the robot model's (robots/NAME.toml).
+    if (p.robot.wheel_base_mm > p.robot.body_diameter_mm) {
+      auto source = [&](const char* model_key) {
+        return s_.model.empty() ? std::string("the Khepera's") : fmt::format("{} of robot model '{}'", model_key, s_.model);
+      };
+      if (auto* n = t.get("wheel_base_mm"))
+        fail(n, "physics.wheel_base_mm",
+             fmt::format("{:g} mm is wider than the robot, {:g} mm across{}", p.robot.wheel_base_mm,
+                         p.robot.body_diameter_mm, t.get("robot_diameter_mm") ? "" : " (" + source("body.diameter_mm") + ")"));
+      fail(t.get("robot_diameter_mm") ? t.get("robot_diameter_mm") : &t, "physics.robot_diameter_mm",
+           fmt::format("{:g} mm is narrower than the wheel base, {:g} mm ({})", p.robot.body_diameter_mm,
+                       p.robot.wheel_base_mm, source("wheels.base_mm")));
+    }
   }
 
   void line(const toml::table& t) {
@@ -495,20 +519,24 @@ void apply(const std::string& text, const std::string& file, const fs::path& dir
 /// Checks that cut across keys: names unique, events name bodies that exist then, fixed
 /// poses inside the table. Done once all files are read, on the final scenario.
 void check(scenario& s, const std::string& file) {
-  auto where = [&](int line) { return line > 0 ? fmt::format("{}:{}", file, line) : file; };
+  // The table's own file (an included one's) and line.
+  auto where = [&](const auto& spec) {
+    const std::string& f = spec.file.empty() ? file : spec.file;
+    return spec.line > 0 ? fmt::format("{}:{}", f, spec.line) : f;
+  };
   int rn = 0, bn = 0;
   std::set<std::string> robots, boxes;
   for (auto& r : s.robots) {
     ++rn;
     if (r.name.empty()) r.name = fmt::format("r{}", rn);
     if (!robots.insert(r.name).second)
-      throw scenario_error(fmt::format("{}: key 'robots': duplicate robot name '{}'", where(r.line), r.name));
+      throw scenario_error(fmt::format("{}: key '{}.name': duplicate robot name '{}'", where(r), r.key, r.name));
   }
   for (auto& b : s.boxes) {
     ++bn;
     if (b.name.empty()) b.name = fmt::format("b{}", bn);
     if (!boxes.insert(b.name).second)
-      throw scenario_error(fmt::format("{}: key 'boxes': duplicate box name '{}'", where(b.line), b.name));
+      throw scenario_error(fmt::format("{}: key '{}.name': duplicate box name '{}'", where(b), b.key, b.name));
   }
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const event_spec& a, const event_spec& b) { return a.time_s < b.time_s; });
@@ -519,27 +547,27 @@ void check(scenario& s, const std::string& file) {
         if (e.target.empty()) e.target = fmt::format("r{}", ++rn);
         e.robot.name = e.target;
         if (!robots.insert(e.target).second)
-          throw scenario_error(fmt::format("{}: key 'events.robot': robot '{}' already exists", where(e.line), e.target));
+          throw scenario_error(fmt::format("{}: key '{}.robot': robot '{}' already exists", where(e), e.key, e.target));
         live_r.insert(e.target);
         break;
       case event_action::add_box:
         if (e.target.empty()) e.target = fmt::format("b{}", ++bn);
         e.box.name = e.target;
         if (!boxes.insert(e.target).second)
-          throw scenario_error(fmt::format("{}: key 'events.box': box '{}' already exists", where(e.line), e.target));
+          throw scenario_error(fmt::format("{}: key '{}.box': box '{}' already exists", where(e), e.key, e.target));
         live_b.insert(e.target);
         break;
       case event_action::remove_robot:
       case event_action::break_robot:
         if (!live_r.count(e.target))
-          throw scenario_error(fmt::format("{}: key 'events.robot': no robot '{}' on the table at {} s",
-                                           where(e.line), e.target, e.time_s));
+          throw scenario_error(fmt::format("{}: key '{}.robot': no robot '{}' on the table at {} s",
+                                           where(e), e.key, e.target, e.time_s));
         if (e.action == event_action::remove_robot) live_r.erase(e.target);
         break;
       case event_action::remove_box:
         if (!live_b.count(e.target))
-          throw scenario_error(fmt::format("{}: key 'events.box': no box '{}' on the table at {} s",
-                                           where(e.line), e.target, e.time_s));
+          throw scenario_error(fmt::format("{}: key '{}.box': no box '{}' on the table at {} s",
+                                           where(e), e.key, e.target, e.time_s));
         live_b.erase(e.target);
         break;
     }
@@ -550,18 +578,7 @@ void check(scenario& s, const std::string& file) {
   for (auto& e : s.events) robot_added |= e.action == event_action::add_robot;
   if (s.robots.empty() && !robot_added)
     throw scenario_error(fmt::format("{}: key 'robots': scenario has no robots (add a [[robots]] table)", file));
-  const double r = s.physics.robot.body_radius_mm();
-  auto inside = [&](const std::optional<double>& x, const std::optional<double>& y, double margin,
-                    int line, const std::string& what) {
-    if ((x && (*x < margin || *x > s.arena.width_mm - margin)) ||
-        (y && (*y < margin || *y > s.arena.height_mm - margin)))
-      throw scenario_error(fmt::format("{}: key '{}': position outside the {} x {} mm table",
-                                       where(line), what, s.arena.width_mm, s.arena.height_mm));
-  };
-  for (auto& rb : s.robots) inside(rb.x_mm, rb.y_mm, r, rb.line, "robots." + rb.name);
-  for (auto& e : s.events)
-    if (e.action == event_action::add_robot) inside(e.robot.x_mm, e.robot.y_mm, r, e.line, "events.x_mm");
-  for (auto& b : s.boxes) inside(b.x_mm, b.y_mm, 1, b.line, "boxes." + b.name);
+  check_bodies(s);
   if (s.time_limit_s < s.physics.robot.control_cycle_s)
     throw scenario_error(fmt::format("{}: key 'time_limit_s': shorter than one control cycle", file));
   check_step(s.physics, file);
@@ -612,6 +629,7 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
   std::string flags;
   for (const auto& o : overrides) flags += fmt::format("{}--physics {}={}", flags.empty() ? "" : " ", o.key, o.value);
   check_step(s.physics, overrides.empty() ? s.path : flags);
+  if (!overrides.empty()) check_bodies(s, flags);  // sizes may have changed
 }
 
 std::string line_json(const line_spec& l) {

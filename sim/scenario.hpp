@@ -154,6 +154,8 @@ struct robot_spec {
   std::string model;
   std::optional<double> x_mm, y_mm, heading_deg;
   int line = 0;      ///< where it was declared (for messages)
+  std::string file;  ///< the file that declared it (an included one's own path)
+  std::string key;   ///< its table as messages name it: "robots[2]", "events[0]"
 };
 
 /// A box to place. Any coordinate left out is drawn at random (seeded) with clearances.
@@ -162,6 +164,8 @@ struct box_spec {
   box_kind kind = box_kind::light;
   std::optional<double> x_mm, y_mm, angle_deg;
   int line = 0;
+  std::string file;  ///< the file that declared it (an included one's own path)
+  std::string key;   ///< its table as messages name it: "boxes[1]", "events[3]"
 };
 
 /// What a timed event does.
@@ -176,6 +180,8 @@ struct event_spec {
   robot_spec robot;    ///< add_robot
   box_spec box;        ///< add_box
   int line = 0;
+  std::string file;    ///< the file that declared it
+  std::string key;     ///< "events[2]"
 };
 
 /// Random placement rules.
@@ -276,6 +282,19 @@ physics_override parse_physics_override(const std::string& text);
 /// table, with the same checks (range, type, the control cycle a whole number of steps);
 /// throws scenario_error naming the flag and the key.
 void apply_physics_overrides(scenario& s, const std::vector<physics_override>& overrides);
+
+/// The x, mm, at or past which a box's rightmost point touches the goal (the right wall):
+/// goal_tolerance_mm from it, less the skin Box2D keeps between bodies (0.15 mm).
+double goal_line_mm(const scenario& s);
+
+/// The bodies the scenario places itself (a fixed x_mm or y_mm, in [[robots]], [[boxes]] and
+/// add events) lie wholly on the table (a box by its rotated footprint, a robot by its own
+/// model's body), no two fixed ones overlap (by more than 1 mm: touching is allowed), and in a
+/// static trial (no placement.replace_boxes_at_goal) no box starts at the goal. Throws
+/// scenario_error naming the file, the table's line and its key ("boxes[0].x_mm"); `flags`,
+/// when not empty, is added as what changed the sizes ("with --physics ..."). The lamp is a
+/// point, not a body: it may stand anywhere. load_scenario and apply_physics_overrides call it.
+void check_bodies(const scenario& s, const std::string& flags = "");
 
 /// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
 /// the same physics gives the same text (experiment, compare and improve record it).

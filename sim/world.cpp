@@ -99,14 +99,17 @@ void world::impl::build_table() {
 }
 
 void world::impl::place(double half_extent_mm, bool is_box, std::optional<double>& x,
-                        std::optional<double>& y, const std::string& what, int line) {
+                        std::optional<double>& y, const std::string& what, const std::string& where) {
   if (x && y) return;
   const auto& pl = sc.placement;
   const double lo = pl.wall_clearance_mm + half_extent_mm;
-  const double xhi = sc.arena.width_mm - lo - (is_box ? std::max(0.0, pl.box_goal_clearance_mm - pl.wall_clearance_mm) : 0);
+  double xhi = sc.arena.width_mm - lo - (is_box ? std::max(0.0, pl.box_goal_clearance_mm - pl.wall_clearance_mm) : 0);
+  // A box never starts at the goal, whatever the clearances (a wide goal_tolerance_mm): its
+  // rightmost point (within its half-diagonal) stays 0.5 mm short of the goal line.
+  if (is_box) xhi = std::min(xhi, sim::goal_line_mm(sc) - half_extent_mm - 0.5);
   const double yhi = sc.arena.height_mm - lo;
   if (xhi < lo || yhi < lo)
-    throw scenario_error(fmt::format("{}:{}: no room on the table for {}", sc.path.empty() ? sc.name : sc.path, line, what));
+    throw scenario_error(fmt::format("{}: no room on the table for {}", where, what));
   for (int attempt = 0; attempt < pl.max_attempts; ++attempt) {
     const double cx = x ? *x : placement_rng.uniform(lo, xhi);
     const double cy = y ? *y : placement_rng.uniform(lo, yhi);
@@ -152,8 +155,8 @@ void world::impl::place(double half_extent_mm, bool is_box, std::optional<double
       return;
     }
   }
-  throw scenario_error(fmt::format("{}:{}: could not place {} with the clearances after {} tries",
-                                   sc.path.empty() ? sc.name : sc.path, line, what, pl.max_attempts));
+  throw scenario_error(fmt::format("{}: could not place {} with the clearances after {} tries", where, what,
+                                   pl.max_attempts));
 }
 
 void world::impl::note_placed(b2Body* b, double half_mm) {
@@ -212,7 +215,7 @@ void world::impl::add_box(const box_spec& spec) {
   b.size_x_mm = spec.kind == box_kind::heavy ? p.heavy_box_size_x_mm : p.light_box_size_x_mm;
   b.size_y_mm = spec.kind == box_kind::heavy ? p.heavy_box_size_y_mm : p.light_box_size_y_mm;
   std::optional<double> x = spec.x_mm, y = spec.y_mm;
-  place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + spec.name + "'", spec.line);
+  place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + spec.name + "'", where(spec));
   b.body = make_box_body(b, *x, *y, spec.angle_deg.value_or(0));
   note_placed(b.body, 0.5 * std::hypot(b.size_x_mm, b.size_y_mm));
   box_index[b.name] = boxes.size();
@@ -224,7 +227,7 @@ void world::impl::replace_boxes_at_goal() {
     if (!b.body || !at_goal(b)) continue;
     std::optional<double> x, y;
     try {
-      place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + b.name + "'", 0);
+      place(0.5 * std::hypot(b.size_x_mm, b.size_y_mm), true, x, y, "box '" + b.name + "'", sc.path.empty() ? sc.name : sc.path);
     } catch (const scenario_error&) {
       continue;  // no room now (robots crowd the table): it stays at the goal, tried next cycle
     }
@@ -237,7 +240,7 @@ void world::impl::replace_boxes_at_goal() {
 void world::impl::add_robot(const robot_spec& spec) {
   const sim_model& model = *model_by_name.at(spec.model);
   std::optional<double> x = spec.x_mm, y = spec.y_mm;
-  place(model.m.body_radius_mm(), false, x, y, "robot '" + spec.name + "'", spec.line);
+  place(model.m.body_radius_mm(), false, x, y, "robot '" + spec.name + "'", where(spec));
   const double heading = spec.heading_deg ? *spec.heading_deg : placement_rng.uniform(-180, 180);
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
@@ -258,61 +261,6 @@ void world::impl::add_robot(const robot_spec& spec) {
   std::uint64_t sub = seed ^ (0xa5a5a5a5ULL + i * fnv_prime);
   robots.push_back(std::make_unique<simulated_khepera>(*this, model, i, spec.name, body, splitmix64(sub)));
   robot_index[spec.name] = i;
-}
-
-// Two bodies given fixed poses must not overlap: Box2D would push them apart at the first step
-// (a robot thrown 38 mm in one cycle). Touching is allowed: each shape is shrunk by 0.5 mm, so
-// only an overlap deeper than 1 mm is refused. Sweep over x, so 10,000 fixed poses stay cheap.
-void world::impl::refuse_overlapping_fixed_poses() const {
-  struct fixed {
-    b2PolygonShape box;
-    b2CircleShape disc;
-    bool is_box;
-    b2Transform at;
-    double lo, hi;  // x extent, mm
-    std::string what;
-    int line;
-    const b2Shape& shape() const { return is_box ? static_cast<const b2Shape&>(box) : disc; }
-  };
-  const float shrink = static_cast<float>(units::len(0.5));
-  std::vector<fixed> all;
-  for (std::size_t i = 0; i < sc.boxes.size() && i < boxes.size(); ++i) {
-    if (!(sc.boxes[i].x_mm && sc.boxes[i].y_mm)) continue;
-    const auto& b = boxes[i];
-    fixed f;
-    f.is_box = true;
-    f.box.SetAsBox(static_cast<float>(units::len(b.size_x_mm / 2)) - shrink, static_cast<float>(units::len(b.size_y_mm / 2)) - shrink);
-    f.at = b.body->GetTransform();
-    const double half = 0.5 * std::hypot(b.size_x_mm, b.size_y_mm);
-    f.lo = *sc.boxes[i].x_mm - half;
-    f.hi = *sc.boxes[i].x_mm + half;
-    f.what = "box '" + b.name + "'";
-    f.line = sc.boxes[i].line;
-    all.push_back(std::move(f));
-  }
-  for (std::size_t i = 0; i < sc.robots.size() && i < robots.size(); ++i) {
-    if (!(sc.robots[i].x_mm && sc.robots[i].y_mm)) continue;
-    fixed f;
-    f.is_box = false;
-    const double r_mm = robots[i]->model().m.body_radius_mm();
-    f.disc.m_radius = static_cast<float>(units::len(r_mm)) - shrink;
-    f.at = robots[i]->body()->GetTransform();
-    f.lo = *sc.robots[i].x_mm - r_mm;
-    f.hi = *sc.robots[i].x_mm + r_mm;
-    f.what = "robot '" + sc.robots[i].name + "'";
-    f.line = sc.robots[i].line;
-    all.push_back(std::move(f));
-  }
-  std::sort(all.begin(), all.end(), [](const fixed& a, const fixed& b) { return a.lo < b.lo || (a.lo == b.lo && a.line < b.line); });
-  for (std::size_t i = 0; i < all.size(); ++i)
-    for (std::size_t j = i + 1; j < all.size() && all[j].lo <= all[i].hi; ++j)
-      if (b2TestOverlap(&all[i].shape(), 0, &all[j].shape(), 0, all[i].at, all[j].at)) {
-        const fixed& first = all[i].line <= all[j].line ? all[i] : all[j];
-        const fixed& second = &first == &all[i] ? all[j] : all[i];
-        throw scenario_error(fmt::format("{}:{}: {} overlaps {} (line {}) at their fixed poses: move one of them",
-                                         sc.path.empty() ? sc.name : sc.path, second.line, second.what, first.what,
-                                         first.line));
-      }
 }
 
 void world::impl::fire(const event_spec& e) {
@@ -414,7 +362,6 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.placed_cell_mm = 2 * m.placed_half_max + m.sc.placement.clearance_mm;
   for (auto& b : m.sc.boxes) m.add_box(b);
   for (auto& r : m.sc.robots) m.add_robot(r);
-  m.refuse_overlapping_fixed_poses();
   m.reserved.clear();
   m.placing_grid = false;
   m.placed_cells.clear();

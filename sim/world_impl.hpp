@@ -233,9 +233,7 @@ struct world::impl {
   void add_box(const box_spec& spec);
   /// A box whose rightmost point is at or past this x, mm, touches the goal: within
   /// goal_tolerance_mm, plus the polygon radius and slop Box2D keeps between bodies.
-  double goal_line_mm() const {
-    return sc.arena.width_mm - p.goal_tolerance_mm - units::mm(b2_polygonRadius + b2_linearSlop);
-  }
+  double goal_line_mm() const { return sim::goal_line_mm(sc); }
   /// The (present) box touches the goal: its rightmost corner is at or past goal_line_mm().
   bool at_goal(const sim_box& b) const {
     const auto* s = static_cast<const b2PolygonShape*>(b.body->GetFixtureList()->GetShape());
@@ -247,11 +245,16 @@ struct world::impl {
   /// placement.replace_boxes_at_goal: boxes at the goal go back to random poses.
   void replace_boxes_at_goal();
   void add_robot(const robot_spec& spec);
-  /// Throws scenario_error naming both tables' lines when two bodies of fixed pose overlap.
-  void refuse_overlapping_fixed_poses() const;
   void fire(const event_spec& e);
   void place(double half_extent_mm, bool is_box, std::optional<double>& x, std::optional<double>& y,
-             const std::string& what, int line);
+             const std::string& what, const std::string& where);
+  /// "FILE:LINE: key 'boxes[0]'" of a spec's table, for place()'s messages.
+  template <class Spec>
+  std::string where(const Spec& spec) const {
+    const std::string& f = !spec.file.empty() ? spec.file : (sc.path.empty() ? sc.name : sc.path);
+    std::string out = spec.line > 0 ? fmt::format("{}:{}", f, spec.line) : f;
+    return spec.key.empty() ? out : fmt::format("{}: key '{}'", out, spec.key);
+  }
   void build_bearings();
 };
 

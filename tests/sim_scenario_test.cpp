@@ -79,7 +79,8 @@ TEST_CASE("random placement is seeded and keeps its clearances") {
     }
   // Too many bodies for the table: a message, not a hang or a crash.
   auto crowded = parse_scenario("[[robots]]\ncount = 500\n", "crowded.toml");
-  CHECK_THROWS_WITH_AS(world(crowded, 1), doctest::Contains("could not place"), scenario_error);
+  CHECK_THROWS_WITH_AS(world(crowded, 1), doctest::Contains("crowded.toml:1: key 'robots[0]': could not place robot 'r"),
+                       scenario_error);
 }
 
 TEST_CASE("bad scenario files: an error naming file, line and key") {
@@ -100,7 +101,7 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
   CHECK(error_of("[physics]\nstep_s = 0\n") == "bad.toml:2:10: key 'physics.step_s': 0 is out of range [1e-05, 10]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
-        "bad.toml:1: key 'events.robot': no robot 'ghost' on the table at 3 s");
+        "bad.toml:1: key 'events[0].robot': no robot 'ghost' on the table at 3 s");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"explode\"\n").find("bad.toml:3:10: key 'events[0].action'") == 0);
   CHECK(error_of("[arena\nwidth_mm = 3\n").find("bad.toml:1:") == 0);  // TOML syntax, toml++'s message
   CHECK(error_of("[physics]\nproximity_distance_mm = [0, 10, 5]\nproximity_reading = [1023, 500, 0]\n")
@@ -116,10 +117,8 @@ TEST_CASE("with replace_boxes_at_goal a box at the goal goes back onto the table
   const std::string text =
       "[[robots]]\nx_mm = 200\ny_mm = 450\nheading_deg = 0\n"
       "[[boxes]]\nkind = \"light\"\nx_mm = 1065\ny_mm = 450\n";
-  world kept(parse_scenario(text, "t.toml"), 3);
-  kept.step();
-  CHECK(kept.box_at_goal(0));
-  CHECK(kept.boxes_replaced() == 0);
+  // A static trial refuses it (it would be done at once: "What a careful new user broke").
+  CHECK(error_of(text).find("bad.toml:5: key 'boxes[0].x_mm': box 'b1' (light, 70 x 70 mm at 0 deg) starts at the goal") == 0);
 
   world put_back(parse_scenario(text + "[placement]\nreplace_boxes_at_goal = true\n", "t.toml"), 3);
   put_back.step();
@@ -253,4 +252,151 @@ TEST_CASE("the body's [physics] keys set the scenario's robot model, whose defau
   const std::string json = physics_json(s.physics);
   CHECK(json.find("\"robot_mass_g\": 90") != std::string::npos);
   CHECK(json.find("\"proximity_reading\": [1000, 0]") != std::string::npos);
+}
+
+TEST_CASE("a fixed box lies wholly on the table by its turned footprint") {
+  const std::string robot = "[[robots]]\nx_mm = 200\ny_mm = 450\n";
+  // Through the top-right corner at 45 deg: its centre is on the table, its corners are not.
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 1099\ny_mm = 899\nangle_deg = 45\n") ==
+        "bad.toml:4: key 'boxes[0].x_mm': position outside the 1100 x 900 mm table: box 'b1' (light, 70 x 70 mm at "
+        "45 deg) spans x = 1049.5 to 1148.5 mm");
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 10\ny_mm = 10\n").find("key 'boxes[0].x_mm': position outside") !=
+        std::string::npos);
+  // 40 mm from the left wall: square it fits (35 mm half-width), at 45 deg it does not (49.5).
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 40\ny_mm = 700\n") == "(no error)");
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 40\ny_mm = 700\nangle_deg = 45\n").find("key 'boxes[0].x_mm'") !=
+        std::string::npos);
+  // Only y given (x drawn at random): y is checked by itself; the heavy box by its own size.
+  CHECK(error_of(robot + "[[boxes]]\nkind = \"heavy\"\ny_mm = 60\n") ==
+        "bad.toml:4: key 'boxes[0].y_mm': position outside the 1100 x 900 mm table: box 'b1' (heavy, 90 x 170 mm at "
+        "0 deg) spans y = -25 to 145 mm");
+  // An added box too, named by its event.
+  CHECK(error_of(robot + "[[events]]\ntime_s = 5\naction = \"add_box\"\nx_mm = 5\ny_mm = 450\n")
+            .find("bad.toml:4: key 'events[0].x_mm': position outside") == 0);
+}
+
+TEST_CASE("a robot lies wholly on the table by its own model's body") {
+  const std::string dir = SBS_SOURCE_DIR + "/sim/scenarios";
+  // 30 mm from the wall: a Khepera (27.5 mm radius) fits, an e-puck (35 mm) does not.
+  CHECK_NOTHROW(parse_scenario("[[robots]]\nx_mm = 30\ny_mm = 450\n", "ok.toml", dir));
+  try {
+    parse_scenario("[[robots]]\nmodel = \"e-puck\"\nx_mm = 30\ny_mm = 450\n", "bad.toml", dir);
+    FAIL("an e-puck through the wall loaded");
+  } catch (const scenario_error& e) {
+    CHECK(std::string(e.what()) == "bad.toml:1: key 'robots[0].x_mm': position outside the 1100 x 900 mm table: "
+                                   "robot 'r1' (70 mm across) spans x = -5 to 65 mm");
+  }
+}
+
+TEST_CASE("a box that starts at the goal is an error for a static trial only") {
+  const std::string robot = "[[robots]]\nx_mm = 200\ny_mm = 450\n";
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 1060\ny_mm = 450\n") == "(no error)");  // 5 mm short
+  CHECK(error_of(robot + "[physics]\ngoal_tolerance_mm = 10\n[[boxes]]\nx_mm = 1060\ny_mm = 450\n")
+            .find("bad.toml:6: key 'boxes[0].x_mm': box 'b1' (light, 70 x 70 mm at 0 deg) starts at the goal: its "
+                  "right edge at x = 1095 mm is within goal_tolerance_mm = 10 mm") == 0);
+  // Turned, its corner reaches the goal.
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 1051.5\ny_mm = 450\nangle_deg = 30\n").find("starts at the goal") !=
+        std::string::npos);
+  CHECK(error_of(robot + "[placement]\nreplace_boxes_at_goal = true\n[[boxes]]\nx_mm = 1065\ny_mm = 450\n") ==
+        "(no error)");
+}
+
+TEST_CASE("bodies of fixed pose must not overlap: the message names both tables") {
+  const std::string robot = "[[robots]]\nx_mm = 500\ny_mm = 450\n";
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 540\ny_mm = 450\n") ==
+        "bad.toml:4: key 'boxes[0]': box 'b1' overlaps robot 'r1' (robots[0], line 1) at their fixed poses: move one of "
+        "them");
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 563\ny_mm = 450\n") == "(no error)");  // 0.5 mm apart
+  CHECK(error_of(robot + "[[boxes]]\nx_mm = 700\ny_mm = 450\n[[boxes]]\nx_mm = 750\ny_mm = 470\nangle_deg = 30\n")
+            .find("bad.toml:7: key 'boxes[1]': box 'b2' overlaps box 'b1' (boxes[0], line 4)") == 0);
+}
+
+TEST_CASE("the body checks name an included file's own place, and run again after --physics") {
+  const auto dir = sbs_test::make_scratch_dir("sbs-sim-bodies");
+  std::ofstream(dir / "inc.toml") << "[[robots]]\nx_mm = 200\ny_mm = 450\n[[boxes]]\nx_mm = 1000\ny_mm = 450\n";
+  std::ofstream(dir / "main.toml") << "include = \"inc.toml\"\n[[boxes]]\nx_mm = 1099\ny_mm = 100\n";
+  try {
+    load_scenario((dir / "main.toml").string());
+    FAIL("a box through the goal wall loaded");
+  } catch (const scenario_error& e) {
+    CHECK(std::string(e.what()).find((dir / "main.toml").string() + ":2: key 'boxes[0].x_mm'") == 0);
+  }
+  std::ofstream(dir / "main.toml") << "include = \"inc.toml\"\n";
+  scenario s = load_scenario((dir / "main.toml").string());
+  // A wider light box now reaches the goal wall from its place in inc.toml.
+  try {
+    apply_physics_overrides(s, {parse_physics_override("light_box_size_x_mm=300")});
+    FAIL("a box grown through the wall loaded");
+  } catch (const scenario_error& e) {
+    CHECK(std::string(e.what()) ==
+          (dir / "inc.toml").string() + ":4: key 'boxes[0].x_mm': position outside the 1100 x 900 mm table (with "
+          "--physics light_box_size_x_mm=300): box 'b1' (light, 300 x 70 mm at 0 deg) spans x = 850 to 1150 mm");
+  }
+}
+
+TEST_CASE("random placement puts no box in a wall or at the goal, whatever the clearances") {
+  // No clearance from the walls or the goal, a wide goal tolerance, boxes turned 45 deg.
+  const auto s = parse_scenario(
+      "[[robots]]\ncount = 2\n[[boxes]]\ncount = 12\nangle_deg = 45\n[[boxes]]\ncount = 3\nkind = \"heavy\"\n"
+      "[placement]\nwall_clearance_mm = 0\nbox_goal_clearance_mm = 0\nclearance_mm = 0\n"
+      "[physics]\ngoal_tolerance_mm = 100\n",
+      "t.toml");
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    world w(s, seed);
+    for (std::size_t j = 0; j < w.box_count(); ++j) {
+      CAPTURE(seed);
+      CAPTURE(j);
+      const pose b = w.box_pose(j);
+      const auto size = w.box_size_mm(j);
+      const double a = b.heading_deg * 3.141592653589793 / 180;
+      const double ex = 0.5 * (size[0] * std::abs(std::cos(a)) + size[1] * std::abs(std::sin(a)));
+      const double ey = 0.5 * (size[0] * std::abs(std::sin(a)) + size[1] * std::abs(std::cos(a)));
+      CHECK(b.x_mm - ex >= -1e-3);
+      CHECK(b.y_mm - ey >= -1e-3);
+      CHECK(b.y_mm + ey <= 900 + 1e-3);
+      CHECK_FALSE(w.box_at_goal(j));
+    }
+  }
+}
+
+TEST_CASE("names print on one line: a control character is refused at its key") {
+  CHECK(error_of("[[robots]]\nname = \"r\\n1\"\n") ==
+        "bad.toml:2:8: key 'robots[0].name': a name must not hold a control character (found 0x0a): names print on "
+        "one line");
+  CHECK(error_of("[[robots]]\n[[boxes]]\nname = \"b\\t\"\n").find("key 'boxes[0].name'") != std::string::npos);
+  CHECK(error_of("[[robots]]\n[[events]]\ntime_s = 1\naction = \"add_robot\"\nrobot = \"x\\u007f\"\n")
+            .find("key 'events[0].robot'") != std::string::npos);
+  // Commas and quotes are fine: CSV writers quote them.
+  CHECK(error_of("[[robots]]\nname = 'r,1 \"q\"'\n") == "(no error)");
+}
+
+TEST_CASE("a body narrower than its wheel base names the key the file wrote") {
+  const std::string dir = SBS_SOURCE_DIR + "/sim/scenarios";
+  auto error_in = [&](const std::string& text) {
+    try {
+      parse_scenario(text, "bad.toml", dir);
+    } catch (const scenario_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  // The e-puck's 53 mm wheel base comes from its model file: the diameter is what was written.
+  CHECK(error_in("model = \"e-puck\"\n[physics]\nrobot_diameter_mm = 40\n[[robots]]\n") ==
+        "bad.toml:3:21: key 'physics.robot_diameter_mm': 40 mm is narrower than the wheel base, 53 mm (wheels.base_mm "
+        "of robot model 'e-puck')");
+  CHECK(error_in("[physics]\nrobot_diameter_mm = 50\n[[robots]]\n") ==
+        "bad.toml:2:21: key 'physics.robot_diameter_mm': 50 mm is narrower than the wheel base, 53 mm (the Khepera's)");
+  CHECK(error_in("[physics]\nwheel_base_mm = 60\n[[robots]]\n") ==
+        "bad.toml:2:17: key 'physics.wheel_base_mm': 60 mm is wider than the robot, 55 mm across (the Khepera's)");
+  CHECK(error_in("[physics]\nwheel_base_mm = 60\nrobot_diameter_mm = 58\n[[robots]]\n") ==
+        "bad.toml:2:17: key 'physics.wheel_base_mm': 60 mm is wider than the robot, 58 mm across");
+  // A flag is named as the flag.
+  scenario s = parse_scenario("model = \"e-puck\"\n[[robots]]\n", "ok.toml", dir);
+  try {
+    apply_physics_overrides(s, {parse_physics_override("robot_diameter_mm=40")});
+    FAIL("a 40 mm e-puck was accepted");
+  } catch (const scenario_error& e) {
+    CHECK(std::string(e.what()) == "--physics robot_diameter_mm=40: key 'physics.robot_diameter_mm': 40 mm is narrower "
+                                   "than the wheel base, 53 mm (wheels.base_mm of robot model 'e-puck')");
+  }
 }
