@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "model_option.hpp"
+#include "lang/csv.hpp"
 #include "lang/disassembly.hpp"
 #include "lang/suggest.hpp"
 #include "runtime/proximity_levels.hpp"
@@ -22,12 +23,6 @@ using namespace sbs;
 
 std::string action_name(const model& m, int a) {
   return a >= 0 ? m.actions[static_cast<size_t>(a)].name : "?";
-}
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string r = "\"";
-  for (char c : s) r += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return r + "\"";
 }
 
 void print_text(const compiled_rules& r, int set) {
@@ -77,7 +72,7 @@ void print_csv_rows(const compiled_rules& r, int set) {
       auto lits = cube_literals(c, names);
       int a = rg.behavior < 0 ? m.default_action : m.behaviors[static_cast<size_t>(rg.behavior)].action;
       fmt::print("{},{},{},{}\n", csv_field(m.sets[static_cast<size_t>(set)].name),
-                 rg.behavior < 0 ? "default" : m.behaviors[static_cast<size_t>(rg.behavior)].id,
+                 csv_field(rg.behavior < 0 ? "default" : m.behaviors[static_cast<size_t>(rg.behavior)].id),
                  csv_field(action_name(m, a)), csv_field(fmt::format("{}", fmt::join(lits, " and "))));
     }
 }

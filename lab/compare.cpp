@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "lang/seconds.hpp"
 #include "lab/experiment_report.hpp"
 
 namespace sbs::sim {
@@ -150,7 +151,7 @@ std::string comparison_json(const comparison& c) {
   auto side = [](int successes, int n, const std::optional<double>& m) {
     return json{{"successes", successes},
                 {"success_rate", n ? double(successes) / n : 0.0},
-                {"median_time_to_success_s", m ? json(*m) : json(nullptr)}};
+                {"median_time_to_success_s", m ? json(exact_seconds(*m)) : json(nullptr)}};
   };
   json sits = json::array();
   for (const auto& s : c.situations)
@@ -170,8 +171,8 @@ std::string comparison_json(const comparison& c) {
   for (const auto& ch : c.changes)
     changes.push_back({{"from", ch.from},
                        {"to", ch.to},
-                       {"a", {{"recognized", ch.a}, {"seconds", ch.a ? json(ch.a_s) : json(nullptr)}}},
-                       {"b", {{"recognized", ch.b}, {"seconds", ch.b ? json(ch.b_s) : json(nullptr)}}}});
+                       {"a", {{"recognized", ch.a}, {"seconds", ch.a ? json(exact_seconds(ch.a_s)) : json(nullptr)}}},
+                       {"b", {{"recognized", ch.b}, {"seconds", ch.b ? json(exact_seconds(ch.b_s)) : json(nullptr)}}}});
   const auto& k = c.change_counts;
   json j = {{"a_rules", c.a_file},
             {"b_rules", c.b_file},

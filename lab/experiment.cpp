@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "batch_stop.hpp"
+#include "lang/seconds.hpp"
 #include "sim/rng.hpp"
 
 namespace sbs::sim {
@@ -146,8 +147,10 @@ trial_result summarize_trial(const run_result& r, const std::string& situation, 
   t.index = index;
   t.seed = seed;
   t.success = r.success;
-  t.success_s = r.success && r.success_s ? *r.success_s : -1;
-  t.end_s = r.end_s;
+  // Times as written (lang/seconds.hpp): a sum of cycles is the decimal it means, here and in
+  // a merge that reads them back, so both compute the same shares and medians.
+  t.success_s = r.success && r.success_s ? exact_seconds(*r.success_s) : -1;
+  t.end_s = exact_seconds(r.end_s);
   for (const auto& rb : r.robots) {
     t.robot_s += rb.active_s;
     auto it = rb.situation_s.find(rule_situation.empty() ? situation : rule_situation);
@@ -159,6 +162,7 @@ trial_result summarize_trial(const run_result& r, const std::string& situation, 
     t.line_side_push += e.side_push;
     t.line_s += e.end_s - e.start_s;
   }
+  t.robot_s = exact_seconds(t.robot_s), t.true_s = exact_seconds(t.true_s), t.line_s = exact_seconds(t.line_s);
   return t;
 }
 
@@ -259,6 +263,7 @@ transition_result run_transition(const compiled_rules& rules, const scenario& sc
   for (std::size_t i = 0; i < present.size(); ++i) {
     if (!present[i]) continue;
     any = true;
+    if (when[i] >= 0) when[i] = exact_seconds(when[i]);
     t.robot_seconds[names[i]] = when[i];
     if (was_already[i]) t.already.push_back(names[i]);
     if (when[i] < 0) all = false;

@@ -8,6 +8,9 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "lang/csv.hpp"
+#include "lang/seconds.hpp"
+
 namespace sbs::sim {
 namespace {
 
@@ -27,7 +30,8 @@ int transition_rank(const transition_result& t) {
   return 1 << 20;
 }
 
-json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+/// A time as every file writes it (lang/seconds.hpp), or null.
+json opt_seconds(const std::optional<double>& v) { return v ? json(exact_seconds(*v)) : json(nullptr); }
 
 template <class T>
 T get(const json& j, const char* key, const std::string& file) {
@@ -199,7 +203,7 @@ std::string to_json_text(const experiment_data& d) {
   if (!d.line.empty()) j["line"] = json::parse(d.line);
   j["seed"] = c.seed;
   j["trials_per_situation"] = c.trials;
-  j["time_limit_s"] = c.time_limit_s;
+  j["time_limit_s"] = exact_seconds(c.time_limit_s);
   j["situation_list"] = c.situations;
   j["with_transitions"] = c.transitions;
   json sits = json::array();
@@ -212,7 +216,7 @@ std::string to_json_text(const experiment_data& d) {
                     {"success_rate", s.success_rate},
                     {"success_interval_95", {s.ci_low, s.ci_high}},
                     {"time_to_success_s",
-                     {{"median", opt(s.median_s)}, {"min", opt(s.min_s)}, {"max", opt(s.max_s)}}},
+                     {{"median", opt_seconds(s.median_s)}, {"min", opt_seconds(s.min_s)}, {"max", opt_seconds(s.max_s)}}},
                     {"true_situation_share", s.true_share},
                     {"behaviors_fired", s.fired},
                     {"never_fired", never}});
@@ -220,7 +224,7 @@ std::string to_json_text(const experiment_data& d) {
       sits.back().update({{"line_events", s.line_events},
                           {"trials_with_line", s.trials_with_line},
                           {"line_side_push", s.line_side_push},
-                          {"line_s", s.line_s}});
+                          {"line_s", exact_seconds(s.line_s)}});
   }
   j["situations"] = sits;
   json tr = json::array();
@@ -228,10 +232,10 @@ std::string to_json_text(const experiment_data& d) {
     tr.push_back({{"from", t.from},
                   {"to", t.to},
                   {"recognized", t.recognized},
-                  {"seconds", t.recognized ? json(t.seconds) : json(nullptr)},
+                  {"seconds", t.recognized ? json(exact_seconds(t.seconds)) : json(nullptr)},
                   {"scenario", t.scenario},
                   {"seed", t.seed},
-                  {"change_s", t.change_s},
+                  {"change_s", exact_seconds(t.change_s)},
                   {"robot_seconds", t.robot_seconds},
                   {"already_in_target", t.already},
                   {"world", t.world}});
@@ -242,14 +246,14 @@ std::string to_json_text(const experiment_data& d) {
                       {"index", t.index},
                       {"seed", t.seed},
                       {"success", t.success},
-                      {"success_s", t.success_s},
-                      {"end_s", t.end_s},
-                      {"robot_s", t.robot_s},
-                      {"true_s", t.true_s},
+                      {"success_s", t.success_s < 0 ? t.success_s : exact_seconds(t.success_s)},
+                      {"end_s", exact_seconds(t.end_s)},
+                      {"robot_s", exact_seconds(t.robot_s)},
+                      {"true_s", exact_seconds(t.true_s)},
                       {"fired", t.fired},
                       {"world", t.world}});
     if (d.lines_counted)
-      trials.back().update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", t.line_s}});
+      trials.back().update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", exact_seconds(t.line_s)}});
   }
   j["trial_results"] = trials;
   if (d.lines_counted) j["lines_counted"] = true;
@@ -272,12 +276,7 @@ std::string trials_csv(const experiment_data& d, const std::string& label, bool 
   for (const auto& [k, v] : in_effect.items())
     if (v.is_number() || v.is_boolean()) physics.emplace_back(k, v.dump());
   // A field with a comma, a quote or a line break is quoted, its quotes doubled (RFC 4180).
-  const auto field = [](const std::string& s) {
-    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
+  const auto field = [](const std::string& s) { return csv_field(s); };
   std::string o;
   if (header) {
     if (!label.empty()) o += "file,";
@@ -290,9 +289,10 @@ std::string trials_csv(const experiment_data& d, const std::string& label, bool 
     if (!label.empty()) o += field(label) + ",";
     o += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", field(d.config.rules_hash), field(t.situation), t.index,
                      t.seed, t.world, t.success ? "true" : "false",
-                     t.success ? fmt::format("{}", t.success_s) : std::string(), t.end_s, t.robot_s, t.true_s,
+                     t.success ? seconds_text(t.success_s) : std::string(), seconds_text(t.end_s),
+                     seconds_text(t.robot_s), seconds_text(t.true_s),
                      t.robot_s > 0 ? fmt::format("{}", t.true_s / t.robot_s) : std::string());
-    if (d.lines_counted) o += fmt::format(",{},{},{}", t.line_events, t.line_side_push, t.line_s);
+    if (d.lines_counted) o += fmt::format(",{},{},{}", t.line_events, t.line_side_push, seconds_text(t.line_s));
     for (const auto& [k, v] : physics) o += "," + v;
     o += "\n";
   }

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "lang/csv.hpp"
+
 namespace sbs {
 
 void run_coverage::add(const run_coverage& o) {
@@ -120,40 +122,27 @@ run_coverage coverage_from_json(const nlohmann::json& j, const std::string& file
   return out;
 }
 
-namespace {
-
-std::vector<std::string_view> split_csv_line(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  for (;;) {
-    auto p = line.find(',', start);
-    out.push_back(line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start));
-    if (p == std::string_view::npos) return out;
-    start = p + 1;
-  }
-}
-
-}  // namespace
-
 run_coverage coverage_from_trace(std::string_view csv, const compiled_rules& rules,
                                  const std::string& file) {
   const auto& m = rules.model;
   coverage_counter counter;
-  std::size_t pos = 0;
   int line_no = 0;
   int col_situation = -1;
   std::vector<std::pair<int, int>> state_cols;  // column -> state index
   std::size_t columns = 0;
   long rows = 0;
-  while (pos < csv.size()) {
-    auto end = csv.find('\n', pos);
-    std::string_view line = csv.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
-    pos = end == std::string_view::npos ? csv.size() : end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty()) continue;
-    auto cells = split_csv_line(line);
-    if (line_no == 1) {
+  csv_reader reader(csv);
+  std::vector<std::string> cells;
+  bool header = true;
+  for (;;) {
+    try {
+      if (!reader.next(cells)) break;
+    } catch (const csv_error& e) {
+      throw coverage_error(fmt::format("{}:{}: not CSV: {}", file, e.line, e.what()));
+    }
+    line_no = reader.line();
+    if (header) {
+      header = false;
       columns = cells.size();
       for (std::size_t c = 0; c < cells.size(); ++c) {
         if (cells[c] == "situation") col_situation = static_cast<int>(c);

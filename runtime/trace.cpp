@@ -1,5 +1,7 @@
 #include "trace.hpp"
 
+#include "lang/csv.hpp"
+#include "lang/seconds.hpp"
 #include "runtime/angles.hpp"
 
 #include <fmt/format.h>
@@ -30,7 +32,7 @@ trace_writer::trace_writer(std::ostream& out, const compiled_rules& rules) : out
   out_ << "time,robot,x,y,heading,situation,behavior,action,M,T";
   for (auto& s : rules.model.states) {
     states_.push_back(s.name);
-    out_ << ',' << s.name;
+    out_ << ',' << csv_field(s.name);
   }
   out_ << ",selected,pause,command_left_mm_s,command_right_mm_s\n";
 }
@@ -49,13 +51,13 @@ void trace_writer::write(const std::string& robot, const cycle_record& rec,
   }
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
-  fmt::format_to(it, "{:.3f},{},", rec.time_s, robot);
+  fmt::format_to(it, "{},{},", seconds_text(rec.time_s), csv_field(robot));
   if (pose)
     fmt::format_to(it, "{:.1f},{:.1f},{:.1f},", pose->x_mm, pose->y_mm, normalize_deg_rounded(pose->heading_deg, 1));
   else
     fmt::format_to(it, ",,,");
-  fmt::format_to(it, "{},{},{},{:d},{:d}", situation_name(rules, rec), behavior_name(rules, rec),
-                 action_name(rules, rec), rec.M ? 1 : 0, rec.T ? 1 : 0);
+  fmt::format_to(it, "{},{},{},{:d},{:d}", csv_field(situation_name(rules, rec)), csv_field(behavior_name(rules, rec)),
+                 csv_field(action_name(rules, rec)), rec.M ? 1 : 0, rec.T ? 1 : 0);
   for (int i : index_) {
     if (i < 0 || i >= 64)
       fmt::format_to(it, ",");

@@ -15,6 +15,7 @@
 
 #include "lang/behavior_runs.hpp"
 #include "lang/compile.hpp"
+#include "lang/csv.hpp"
 #include "lang/lint.hpp"
 #include "lang/lint_runs.hpp"
 #include "lang/reference.hpp"
@@ -62,21 +63,10 @@ struct trace_count {
 // the state columns, the winner from the reference interpreter (not the compiled tables).
 trace_count count_trace(const std::string& csv, const compiled_rules& r) {
   trace_count t;
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  csv_reader in(csv);
+  std::vector<std::string> header, cells;
+  in.next(header);
+  while (in.next(cells)) {
     cells.resize(header.size());
     std::string situation;
     std::vector<std::string> on;

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "lang/compile.hpp"
+#include "lang/csv.hpp"
+#include "lang/seconds.hpp"
 #include "lab/compare.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
@@ -88,6 +90,53 @@ TEST_CASE("the CSV: a header, one row per trial with as many fields, the physics
   const std::string ab = trials_csv(d, "A") + trials_csv(d, "B", false);
   CHECK(ab.rfind("file,rules_hash,", 0) == 0);
   CHECK(std::count(ab.begin(), ab.end(), '\n') == static_cast<long>(2 * d.trials.size() + 1));
+  // A label or situation name with commas, quotes and a line break stays one field.
+  auto hostile = d;
+  for (auto& t : hostile.trials) t.situation = "S1, \"the\"\nfirst";
+  const std::string h = trials_csv(hostile, "A,\"x\"");
+  csv_reader r(h);
+  std::vector<std::string> header, row;
+  REQUIRE(r.next(header));
+  for (std::size_t k = 0; k < hostile.trials.size(); ++k) {
+    REQUIRE(r.next(row));
+    CHECK(row.size() == header.size());
+    CHECK(row[0] == "A,\"x\"");
+    CHECK(row[2] == "S1, \"the\"\nfirst");
+  }
+  CHECK_FALSE(r.next(row));
+}
+
+TEST_CASE("times in the CSV and the JSON are the decimals of their cycles") {
+  auto c = quick();
+  c.situations = {"S1"};
+  c.time_limit_s = 2;
+  auto d = run_experiment(paper_rules(), c, 1);
+  REQUIRE(!d.trials.empty());
+  // Times summed from cycles in floating point, as a run adds them up.
+  double drift = 0;
+  for (int i = 0; i < 597; ++i) drift += 0.1;
+  REQUIRE(drift != 59.7);
+  d.trials[0].end_s = d.trials[0].robot_s = d.trials[0].true_s = drift;
+  d.trials[0].success = true;
+  d.trials[0].success_s = drift;
+  const std::string csv = trials_csv(d);
+  csv_reader r(csv);
+  std::vector<std::string> header, row;
+  REQUIRE(r.next(header));
+  REQUIRE(r.next(row));
+  for (const char* col : {"success_s", "end_s", "robot_s", "true_s"}) {
+    CAPTURE(col);
+    const auto at = std::find(header.begin(), header.end(), col) - header.begin();
+    REQUIRE(at < static_cast<long>(header.size()));
+    CHECK(row[static_cast<std::size_t>(at)] == "59.7");
+  }
+  const std::string json = to_json_text(d);
+  CHECK(json.find("59.7000") == std::string::npos);
+  CHECK(json.find("\"end_s\": 59.7,") != std::string::npos);
+  CHECK(json.find("\"success_s\": 59.7,") != std::string::npos);
+  // The runs' own times are exact already: every trial's, as written, reads back equal.
+  auto fresh = run_experiment(paper_rules(), c, 1);
+  for (const auto& t : fresh.trials) CHECK(exact_seconds(t.end_s) == t.end_s);
 }
 
 TEST_CASE("a batch records the physics in effect; --physics sets it; parts of other physics do not merge") {

@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "lang/compile.hpp"
+#include "lang/csv.hpp"
+#include "lang/run_coverage.hpp"
 #include "runtime/angles.hpp"
 #include "runtime/percepts.hpp"
 #include "runtime/robot_model.hpp"
@@ -73,18 +75,46 @@ TEST_CASE("headings are normalized to (-180, 180]") {
   trace_writer w(csv, *out.rules);
   cycle_record rec;
   for (double h : {1724.0, -179.97, 359.0, -720.0}) w.write("r1", rec, *out.rules, trace_pose{1, 2, h});
-  std::istringstream lines(csv.str());
-  std::string line;
-  std::getline(lines, line);  // header
+  const std::string text = csv.str();
+  csv_reader lines(text);
+  std::vector<std::string> f;
+  REQUIRE(lines.next(f));  // header
   std::vector<std::string> headings;
-  while (std::getline(lines, line)) {
-    // time,robot,x,y,heading,...
-    std::size_t p = 0;
-    for (int i = 0; i < 4; ++i) p = line.find(',', p) + 1;
-    headings.push_back(line.substr(p, line.find(',', p) - p));
-  }
-  CAPTURE(csv.str());
+  while (lines.next(f)) headings.push_back(f.at(4));  // time,robot,x,y,heading,...
+  CAPTURE(text);
   CHECK(headings == std::vector<std::string>{"-76.0", "180.0", "-1.0", "0.0"});
+}
+
+TEST_CASE("a trace of robots with hostile names reads back: one field a name, times exact") {
+  auto out = compile_file(turn_rules);
+  REQUIRE(out.rules);
+  std::ostringstream csv;
+  trace_writer w(csv, *out.rules);
+  const std::vector<std::string> names = {"r,1 \"q\"\n", "\"", "plain"};
+  cycle_record rec;
+  rec.situation = 0;
+  double t = 0;
+  for (int i = 0; i < 597; ++i) t += 0.1;  // 59.70000000000058
+  rec.time_s = t;
+  for (const auto& n : names) w.write(n, rec, *out.rules, trace_pose{1, 2, 3});
+  const std::string text = csv.str();
+  CAPTURE(text);
+  csv_reader r(text);
+  std::vector<std::string> header, f;
+  REQUIRE(r.next(header));
+  CHECK(header.size() == 14 + out.rules->model.states.size());
+  for (const auto& n : names) {
+    REQUIRE(r.next(f));
+    CHECK(f.size() == header.size());
+    CHECK(f[1] == n);
+    CHECK(f[0] == "59.7");
+  }
+  CHECK_FALSE(r.next(f));
+  // What sbs lint --runs and sbs explain --runs read: every row counted, none refused.
+  const auto c = coverage_from_trace(text, *out.rules, "t.csv");
+  long cycles = 0;
+  for (const auto& [set, states] : c.sets) cycles += c.set_cycles(set);
+  CHECK(cycles == 3);
 }
 
 TEST_CASE("the rule watcher sees an atomic rename-save that keeps size and mtime") {

@@ -15,6 +15,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "lang/csv.hpp"
 #include "runtime/controller.hpp"
 #include "runtime/rule_watcher.hpp"
 #include "runtime/trace.hpp"
@@ -99,16 +100,6 @@ TEST_CASE("rewriting the file mid-run swaps the tables at a cycle boundary; erro
 }
 
 namespace {
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::string f;
-  for (char ch : line) {
-    if (ch == ',') out.push_back(f), f.clear();
-    else f += ch;
-  }
-  out.push_back(f);
-  return out;
-}
 std::string without_line(std::string text, const std::string& line) {
   auto at = text.find(line);
   REQUIRE(at != std::string::npos);
@@ -152,10 +143,10 @@ TEST_CASE("a reload that drops a state and the running behavior, through the tra
   CHECK(c.rules().model.find_state("no-light") < 0);
   CHECK(c.rules().model.find_behavior("B-4") < 0);
 
-  std::istringstream in(csv.str());
-  std::string line;
-  std::getline(in, line);
-  auto header = csv_fields(line);
+  const std::string text = csv.str();
+  csv_reader in(text);
+  std::vector<std::string> header, row;
+  REQUIRE(in.next(header));
   auto col = [&](const std::string& name) {
     auto it = std::find(header.begin(), header.end(), name);
     REQUIRE(it != header.end());
@@ -165,7 +156,7 @@ TEST_CASE("a reload that drops a state and the running behavior, through the tra
   const auto no_light = col("no-light"), behavior = col("behavior"), action = col("action");
   CHECK(header.back() == "command_right_mm_s");
   std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) rows.push_back(csv_fields(line));
+  while (in.next(row)) rows.push_back(row);
   REQUIRE(rows.size() == 40);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     CAPTURE(k);
