@@ -7,24 +7,11 @@
 namespace sbs {
 
 const dialect_facts& facts(serial_dialect d) {
-  // The Khepera: RS-232 8N2 at 9600-38400 (khepera.md). The e-puck: 8N1, its Bluetooth link at
-  // 115200 (robots/e-puck.toml says where each figure comes from).
-  static const dialect_facts khepera{"Khepera", {9600, 19200, 38400}, 2, 11};
-  static const dialect_facts epuck{"e-puck", {115200}, 1, 10};
+  // The Khepera: RS-232 8N2. The e-puck: 8N1. Their rates: runtime/serial_rates.cpp.
+  auto rates = [](serial_dialect of) { return std::vector<int>(dialect_bauds(of).begin(), dialect_bauds(of).end()); };
+  static const dialect_facts khepera{"Khepera", rates(serial_dialect::khepera), 2, 11};
+  static const dialect_facts epuck{"e-puck", rates(serial_dialect::epuck), 1, 10};
   return d == serial_dialect::epuck ? epuck : khepera;
-}
-
-bool dialect_baud(serial_dialect d, int baud) {
-  const auto& b = facts(d).bauds;
-  return std::find(b.begin(), b.end(), baud) != b.end();
-}
-
-std::string dialect_bauds_text(serial_dialect d) {
-  const auto& b = facts(d).bauds;
-  std::string out;
-  for (std::size_t i = 0; i < b.size(); ++i)
-    out += fmt::format("{}{}", i == 0 ? "" : i + 1 == b.size() ? " or " : ", ", b[i]);
-  return out;
 }
 
 double line_time_s(serial_dialect d, std::size_t chars, int baud) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "runtime/robot_model.hpp"
+#include "runtime/serial_rates.hpp"  // dialect_baud, dialect_bauds_text
 
 namespace sbs {
 
@@ -18,10 +19,6 @@ struct dialect_facts {
 
 /// The facts of `d`.
 const dialect_facts& facts(serial_dialect d);
-/// `baud` is one of d's rates.
-bool dialect_baud(serial_dialect d, int baud);
-/// d's rates for a message: "9600, 19200 or 38400".
-std::string dialect_bauds_text(serial_dialect d);
 /// Seconds `chars` characters take on a line of dialect d at `baud`.
 double line_time_s(serial_dialect d, std::size_t chars, int baud);
 

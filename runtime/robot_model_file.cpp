@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "lang/file_reader.hpp"
+#include "runtime/serial_rates.hpp"
 #include "runtime/toml_keys.hpp"
 
 namespace sbs {
@@ -127,7 +128,10 @@ class reader {
     m.wheel_base_mm = num(wheels, "wheels", "base_mm", 1, 1000);
     m.wheel_diameter_mm = num(wheels, "wheels", "diameter_mm", 1, 1000);
     m.wheel_force_max_n = num(wheels, "wheels", "force_max_n", 0, 1000);
-    if (m.wheel_base_mm > m.body_diameter_mm) fail(wheels.get("base_mm"), "wheels.base_mm", "wider than the body");
+    if (m.wheel_base_mm > m.body_diameter_mm)
+      fail(wheels.get("base_mm"), "wheels.base_mm",
+           fmt::format("{:g} mm is wider than the body, {:g} mm across (body.diameter_mm)", m.wheel_base_mm,
+                       m.body_diameter_mm));
 
     auto& speed = sub(root, "", "speed");
     only(speed, "speed", {"step_mm_s", "limit_steps"});
@@ -163,6 +167,12 @@ class reader {
     else if (dialect == "e-puck") m.dialect = serial_dialect::epuck;
     else fail(serial.get("dialect"), "serial.dialect", fmt::format("'{}' is not 'khepera' or 'e-puck'", dialect));
     m.default_baud = integer(need(serial, "serial", "baud"), "serial.baud", 300, 4000000);
+    // A rate the dialect does not talk at would pass here and fail only at `sbs run --robot`,
+    // blaming a --baud the user never gave.
+    if (!dialect_baud(m.dialect, m.default_baud))
+      fail(serial.get("baud"), "serial.baud",
+           fmt::format("{} is not a rate {} talks at ({})", m.default_baud,
+                       m.dialect == serial_dialect::epuck ? "an e-puck" : "a Khepera", dialect_bauds_text(m.dialect)));
 
     auto& ir = sub(root, "", "ir");
     only(ir, "ir", {"max_reading", "mounts", "proximity", "light"});

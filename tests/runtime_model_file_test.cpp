@@ -209,7 +209,15 @@ TEST_CASE("bad robot files: the place and the key") {
           "bad.toml:16:11: key 'serial.dialect': 'rs485' is not 'khepera' or 'e-puck'");
   }
   SUBCASE("a wheel base wider than the body") {
-    CHECK(error_of(with("base_mm", "base_mm = 200")) == "bad.toml:7:11: key 'wheels.base_mm': wider than the body");
+    CHECK(error_of(with("base_mm", "base_mm = 200")) ==
+          "bad.toml:7:11: key 'wheels.base_mm': 200 mm is wider than the body, 110 mm across (body.diameter_mm)");
+  }
+  SUBCASE("a rate the dialect does not talk at") {
+    // Refused where it is read, not later by `sbs run --robot` as if a --baud had been given.
+    CHECK(error_of(with("baud = 115200", "baud = 12345")) ==
+          "bad.toml:17:8: key 'serial.baud': 12345 is not a rate an e-puck talks at (115200)");
+    CHECK(error_of(with("dialect = \"e-puck\"", "dialect = \"khepera\"")) ==
+          "bad.toml:17:8: key 'serial.baud': 115200 is not a rate a Khepera talks at (9600, 19200 or 38400)");
   }
   SUBCASE("seven mounts") {
     std::string s = third_robot;
