@@ -49,6 +49,8 @@ const sbs::cli::command_registration check_command{"check", [](CLI::App& app, in
       }
       for (auto& robot : robots) {
         auto ds = sbs::threshold_diagnostics(rules->model, robot, true, beyond);
+        auto readings = sbs::reading_diagnostics(rules->model, robot, text);  // levels no reading reaches
+        ds.insert(ds.end(), readings.begin(), readings.end());
         sbs::cli::report(ds, text);
         if (sbs::has_errors(ds)) result = std::max<int>(result, sbs::cli::exit_failure);
       }

@@ -53,10 +53,13 @@ int run_lint(const lint_args& a) {
   // gets a valid one (SARIF: the invocation's notifications, executionSuccessful false).
   sbs::diagnostics unreadable;
   opt.budget_seconds = a.budget;
-  opt.extra_checks = [&robot](const sbs::model& m) {
+  const std::string* text_now = nullptr;  // the file being linted (reading_diagnostics' places)
+  opt.extra_checks = [&robot, &text_now](const sbs::model& m) {
     auto ds = sbs::threshold_diagnostics(m, robot, false, sbs::severity::error);
     auto speeds = sbs::speed_diagnostics(m, robot);
     ds.insert(ds.end(), speeds.begin(), speeds.end());
+    auto readings = sbs::reading_diagnostics(m, robot, text_now ? std::string_view(*text_now) : std::string_view());
+    ds.insert(ds.end(), readings.begin(), readings.end());
     return ds;
   };
   for (auto& file : a.files) {
@@ -72,6 +75,7 @@ int run_lint(const lint_args& a) {
       continue;
     }
     std::string text = std::move(*read);
+    text_now = &text;
     auto r = sbs::lint_source(text, file, opt);
     std::vector<sbs::gap_time> times;
     if (!a.runs.empty()) {

@@ -27,6 +27,7 @@ constexpr rule_info rules[] = {
     {"tie", "note", "Two behaviors with the same number of propositions can both apply; the smaller ID wins."},
     {"never-fired", "note", "With --runs: a behavior that never won a cycle in the runs given."},
     {"speed-limit", "warning", "An action's wheel speed exceeds the robot model's top speed (--model)."},
+    {"sensor-range", "warning", "A raw threshold no reading of the robot model reaches, or every reading does (--model)."},
     {"proximity-range", "error", "A threshold in mm lies where the robot model's proximity curve reads 0 (--model)."},
 };
 

@@ -141,6 +141,49 @@ TEST_CASE("sbs lint --model: speeds above the robot's top speed, in text, JSON a
   CHECK(in_sarif == speeds);
 }
 
+TEST_CASE("sbs lint and check: a raw threshold no reading reaches, with its place, in text, JSON and SARIF") {
+  const auto f = write("unreachable.sbs",
+                       "sensors { forward = 1 2 3 4 }\n"
+                       "states { a = object(forward) }\n"
+                       "recognizer {\n"
+                       "  object-threshold = 99999\n"
+                       "}\n"
+                       "actions { go = drive(100 mm/s, 100 mm/s) }\n"
+                       "situations { S1 = M -> A-1  S2 = not M -> A-1 }\n"
+                       "sbs A-1 { B-1: if a then go }\n"
+                       "default go\n");
+  auto t = sbs_run("lint " + f);
+  CHECK(t.code == 0);  // a warning
+  CHECK(has(t.err, f + ":4:22: warning: `object-threshold = 99999` is above the khepera's largest reading, 1023"));
+  CHECK(has(t.err, "[sensor-range]"));
+  CHECK(sbs_run("lint " + f + " --werror").code == 1);
+  auto j = nlohmann::json::parse(sbs_run("lint " + f + " --format json").out);
+  int found = 0;
+  for (auto& d : j["diagnostics"])
+    if (d["code"] == "sensor-range") {
+      ++found;
+      CHECK(d["line"] == 4);
+      CHECK(d["column"] == 22);
+      CHECK(d["subject"] == "object-threshold");
+    }
+  CHECK(found == 1);
+  auto sarif = nlohmann::json::parse(sbs_run("lint " + f + " --format sarif").out);
+  auto& run = sarif["runs"][0];
+  found = 0;
+  for (auto& r : run["results"])
+    if (r["ruleId"] == "sensor-range") {
+      ++found;
+      CHECK(run["tool"]["driver"]["rules"][r["ruleIndex"].get<std::size_t>()]["id"] == "sensor-range");
+      CHECK(r["locations"][0]["physicalLocation"]["region"]["startLine"] == 4);
+    }
+  CHECK(found == 1);
+  // The e-puck's 4095 is no nearer; check says it for each shipped model.
+  CHECK(has(sbs_run("lint " + f + " --model e-puck").err, "above the e-puck's largest reading, 4095"));
+  auto c = sbs_run("check " + f);
+  CHECK(has(c.err, "khepera's largest reading, 1023"));
+  CHECK(has(c.err, "e-puck's largest reading, 4095"));
+}
+
 TEST_CASE("sbs table: thresholds in mm, with --model their raw values; raw files as before") {
   const auto f = mm_file();
   auto t = sbs_run("table " + f);

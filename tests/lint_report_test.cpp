@@ -126,10 +126,11 @@ TEST_CASE("json and sarif shapes") {
   std::vector<std::string> ids;
   for (auto& rule : run["tool"]["driver"]["rules"]) ids.push_back(rule["id"]);
   // language.md's 12 codes, never-fired (sbs lint --runs, evidence.md) and the robot model's
-  // speed-limit and proximity-range (sbs lint --model, docs/lint.md)
-  CHECK(ids.size() == 15);
+  // speed-limit, sensor-range and proximity-range (sbs lint --model, docs/lint.md)
+  CHECK(ids.size() == 16);
   CHECK(ids[12] == "never-fired");
   CHECK(ids[13] == "speed-limit");
+  CHECK(ids[14] == "sensor-range");
   CHECK(ids.back() == "proximity-range");
   CHECK(ids[8] == "dead-rule");
   REQUIRE(run["results"].size() == r.diagnostics.size());

@@ -143,6 +143,50 @@ TEST_CASE("speed_diagnostics: a warning per step above the top speed, naming bot
   CHECK(speed_diagnostics(out.rules->model, shipped("khepera")).empty());  // 1016 mm/s
 }
 
+TEST_CASE("reading_diagnostics: raw levels no reading reaches (or every reading does), at the value") {
+  const std::string head = "sensors { forward = 1 2 3 4 }\nstates {\n  a = object(forward)\n  r = robot(forward)\n}\n"
+                           "actions { go = drive(100 mm/s, 100 mm/s) }\n";
+  const std::string tail = "situations { S1 = M -> A-1  S2 = not M -> A-1 }\nsbs A-1 { B-1: if a and r then go }\ndefault go\n";
+  const std::string text = head + "recognizer {\n  object-threshold = 99999\n  presence-threshold = 5000\n}\n" + tail;
+  auto out = compile_source(text, "t.sbs");
+  REQUIRE(out.rules);
+  auto k = reading_diagnostics(out.rules->model, shipped("khepera"), text);
+  REQUIRE(k.size() == 2);
+  CHECK(k[0].code == "sensor-range");
+  CHECK(k[0].severity == severity::warning);
+  CHECK(k[0].subject == "object-threshold");
+  CHECK(k[0].pos.line == 8);
+  CHECK(k[0].pos.column == 22);
+  CHECK(k[0].message == "`object-threshold = 99999` is above the khepera's largest reading, 1023: no reading reaches it, "
+                        "so `a` never holds (and no push is ever felt: T never holds)");
+  CHECK(k[1].subject == "presence-threshold");
+  CHECK(k[1].pos.line == 9);
+  CHECK(k[1].message.find("above the khepera's largest reading, 1023") != std::string::npos);
+  CHECK(k[1].message.find("`r` never holds") != std::string::npos);
+  // 5000 is above the e-puck's 4095 too; 99999 of course.
+  CHECK(reading_diagnostics(out.rules->model, shipped("e-puck"), text).size() == 2);
+  // 2000 fits the e-puck's 12 bits, not the Khepera's 10.
+  auto mid = compile_source(head + "recognizer {\n  presence-threshold = 2000\n}\n" + tail, "t.sbs");
+  REQUIRE(mid.rules);
+  CHECK(reading_diagnostics(mid.rules->model, shipped("khepera"), "").size() == 1);
+  CHECK(reading_diagnostics(mid.rules->model, shipped("e-puck"), "").empty());
+  // Always: a level of 0 is reached by every reading.
+  auto zero = compile_source(head + "recognizer {\n  object-threshold = 0\n}\n" + tail, "t.sbs");
+  REQUIRE(zero.rules);
+  auto z = reading_diagnostics(zero.rules->model, shipped("khepera"), "");
+  REQUIRE(z.size() == 1);
+  CHECK(z[0].message.find("is reached by every reading of the khepera (0..1023)") != std::string::npos);
+  CHECK(z[0].message.find("`a` always holds") != std::string::npos);
+  // Change levels, and the paper's own values: nothing to say.
+  auto change = compile_source(head + "recognizer {\n  change-threshold = 1024\n  light-change-threshold = 2000\n}\n" + tail, "t.sbs");
+  REQUIRE(change.rules);
+  CHECK(reading_diagnostics(change.rules->model, shipped("khepera"), "").size() == 2);
+  auto paper = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
+  REQUIRE(paper.rules);
+  CHECK(reading_diagnostics(paper.rules->model, shipped("khepera"), "").empty());
+  CHECK(reading_diagnostics(paper.rules->model, shipped("e-puck"), "").empty());
+}
+
 TEST_CASE("the paper's file: the same raw parameters on the Khepera, no mm anywhere") {
   auto out = compile_file(std::string(SBS_SOURCE_DIR) + "/rules/yamada-saito.sbs");
   REQUIRE(out.rules);
