@@ -37,6 +37,8 @@ const fs::path& scratch() {
     std::ofstream(d / "not-json.json") << "this is not JSON\n";
     std::ofstream(d / "overlap.toml") << "[[robots]]\nx_mm = 500\ny_mm = 450\n[[robots]]\nx_mm = 520\ny_mm = 450\n"
                                          "[[boxes]]\nkind = \"light\"\nx_mm = 800\ny_mm = 450\n";
+    // A box through the corner's walls: it was run, and "done" at 0.1 s.
+    std::ofstream(d / "wall-box.toml") << "[[robots]]\n[[boxes]]\nx_mm = 1099\ny_mm = 899\nangle_deg = 45\n";
     return d;
   }();
   return dir;
@@ -255,6 +257,7 @@ TEST_CASE("run: numbers, inputs, scenarios, outputs checked before the run, a fu
       {"run PAPER", 2, "give --scenario SCEN or --robot DEVICE"},
       {"run PAPER --scenario S1 --frobnicate", 2, "--frobnicate"},
       {"run PAPER --scenario S9", 2, "note: `S9` is not a file, nor a shipped scenario; looked for `s9.toml` in "},
+      {"run PAPER --scenario TMP/wall-box.toml --time 1", 1, "wall-box.toml:2: key 'boxes[0].x_mm': position outside the 1100 x 900 mm table"},
       {"run PAPER --scenario TMP/overlap.toml --time 1", 1, "overlap.toml:4: key 'robots[1]': robot 'r2' overlaps robot 'r1' (robots[0], line 1) at their fixed poses"},
       {"run MISSING --scenario S1", 2, "cannot read `MISSING`: No such file or directory [file]"},
       {"run PAPER --scenario TMP/nope.toml", 2, "cannot read `TMP/nope.toml`: No such file or directory [file]"},
