@@ -1,5 +1,7 @@
 #include "trial_json.hpp"
 
+#include "lang/seconds.hpp"
+
 namespace sbs::sim {
 
 using nlohmann::json;
@@ -9,13 +11,13 @@ json trial_to_json(const trial_result& t, bool lines) {
             {"index", t.index},
             {"seed", t.seed},
             {"success", t.success},
-            {"success_s", t.success_s},
-            {"end_s", t.end_s},
-            {"robot_s", t.robot_s},
-            {"true_s", t.true_s},
+            {"success_s", t.success_s < 0 ? t.success_s : exact_seconds(t.success_s)},
+            {"end_s", exact_seconds(t.end_s)},
+            {"robot_s", exact_seconds(t.robot_s)},
+            {"true_s", exact_seconds(t.true_s)},
             {"fired", t.fired},
             {"world", t.world}};
-  if (lines) j.update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", t.line_s}});
+  if (lines) j.update({{"line_events", t.line_events}, {"line_side_push", t.line_side_push}, {"line_s", exact_seconds(t.line_s)}});
   return j;
 }
 

@@ -156,6 +156,8 @@ struct robot_spec {
   std::string model;
   std::optional<double> x_mm, y_mm, heading_deg;
   int line = 0;      ///< where it was declared (for messages)
+  std::string file;  ///< the file that declared it (an included one's own path)
+  std::string key;   ///< its table as messages name it: "robots[2]", "events[0]"
 };
 
 /// A box to place. Any coordinate left out is drawn at random (seeded) with clearances.
@@ -164,6 +166,8 @@ struct box_spec {
   box_kind kind = box_kind::light;
   std::optional<double> x_mm, y_mm, angle_deg;
   int line = 0;
+  std::string file;  ///< the file that declared it (an included one's own path)
+  std::string key;   ///< its table as messages name it: "boxes[1]", "events[3]"
 };
 
 /// What a timed event does.
@@ -178,6 +182,8 @@ struct event_spec {
   robot_spec robot;    ///< add_robot
   box_spec box;        ///< add_box
   int line = 0;
+  std::string file;    ///< the file that declared it
+  std::string key;     ///< "events[2]"
 };
 
 /// Random placement rules.
@@ -285,6 +291,19 @@ void apply_physics_overrides(scenario& s, const std::vector<physics_override>& o
 /// The range a numeric [physics] key takes, in its unit (step_s: 1e-05..10 s); nullopt for a
 /// key that is not one.
 std::optional<std::pair<double, double>> physics_key_range(std::string_view key);
+
+/// The x, mm, at or past which a box's rightmost point touches the goal (the right wall):
+/// goal_tolerance_mm from it, less the skin Box2D keeps between bodies (0.15 mm).
+double goal_line_mm(const scenario& s);
+
+/// The bodies the scenario places itself (a fixed x_mm or y_mm, in [[robots]], [[boxes]] and
+/// add events) lie wholly on the table (a box by its rotated footprint, a robot by its own
+/// model's body), no two fixed ones overlap (by more than 1 mm: touching is allowed), and in a
+/// static trial (no placement.replace_boxes_at_goal) no box starts at the goal. Throws
+/// scenario_error naming the file, the table's line and its key ("boxes[0].x_mm"); `flags`,
+/// when not empty, is added as what changed the sizes ("with --physics ..."). The lamp is a
+/// point, not a body: it may stand anywhere. load_scenario and apply_physics_overrides call it.
+void check_bodies(const scenario& s, const std::string& flags = "");
 
 /// The physics in effect as a JSON object, every [physics] key with its value, keys sorted:
 /// the same physics gives the same text (experiment, compare and improve record it).
