@@ -78,7 +78,7 @@ struct press {
   int cycles = 0;               ///< cycles measured
   double slid_mm = 0;           ///< how far the robot's centre moved
   double turned_deg = 0;        ///< how far its heading turned
-  double box_mm = 0;            ///< how far the box moved (box scenes)
+  double box_mm = 0;            ///< how far the box moved in the whole 5 s (box scenes)
   double end_angle_deg = 0;     ///< its heading's angle to the normal at the end, deg
   double still_from_s = -1;     ///< from when on its wheels were still to the end, s from the start (-1: not at the end)
   /// AS-2: every measured cycle both wheels still (the recognizer's stall threshold).
@@ -89,18 +89,19 @@ struct press {
 enum class target { wall, heavy_box };
 
 /// One robot driven forward at `angle_deg` to the normal of the bottom wall or of the heavy box's
-/// -x face, starting 1 mm from it: 3 s to settle, then 2 s measured.
+/// -x face, starting touching it (as the heavy box scenes: no impact): 3 s to settle, then 2 s measured.
 press pressed(target t, double angle_deg, std::vector<physics_override> overrides = {}) {
   const physics_params base = shipped_physics();
   const double r = base.robot.body_radius_mm();
   std::string bodies;
   if (t == target::wall) {
-    bodies = robot(550, r + 1, -90 + angle_deg);
+    bodies = robot(550, r, -90 + angle_deg);
   } else {
-    bodies = robot(box_x - base.heavy_box_size_x_mm / 2 - r - 1, box_y, angle_deg) +
+    bodies = robot(box_x - base.heavy_box_size_x_mm / 2 - r, box_y, angle_deg) +
              fmt::format("[[boxes]]\nkind = \"heavy\"\nx_mm = {}\ny_mm = {}\n", box_x, box_y);
   }
   world w(shipped(bodies, overrides), 1);
+  const pose box_start = t == target::heavy_box ? w.box_pose(0) : pose{};
   const int settle = static_cast<int>(std::lround(3 / w.cycle_s())), measure = static_cast<int>(std::lround(2 / w.cycle_s()));
   const double per_pulse = w.model(0).mm_per_pulse;
   auto go = [&] {
@@ -123,7 +124,6 @@ press pressed(target t, double angle_deg, std::vector<physics_override> override
     if (!still()) moved_last = c;
   }
   const pose start = w.robot_pose(0);
-  const pose box_start = t == target::heavy_box ? w.box_pose(0) : pose{};
   const auto first = enc;
   for (int c = 1; c <= measure; ++c) {
     go();
@@ -199,12 +199,29 @@ TEST_CASE("the shipped heavy box needs exactly two Kheperas; the masses where 3 
   CHECK(heavy_push_mm(1, shipped_mass, {{"box_table_friction", "0.2"}}) > moved_mm);
 }
 
+TEST_CASE("one robot at a slant wedges a heavier box than head-on, and with firmer tyres nudges the shipped one") {
+  // docs/simulator.md: one robot stalls the box from 77 g head-on but only from 86 g at 30 deg
+  // (its tyres hold sideways while its motors push); at 80 g the slant moves it.
+  const auto box_mm = [](double angle_deg, double mass_g, const char* tyre = "0.5") {
+    return pressed(target::heavy_box, angle_deg, {{"heavy_box_mass_g", fmt::format("{}", mass_g)}, {"tyre_friction", tyre}})
+        .box_mm;
+  };
+  CHECK(box_mm(0, 80) < stall_mm);
+  CHECK(box_mm(30, 80) > stall_mm);
+  CHECK(box_mm(30, 91) < stall_mm);
+  // At tyre_friction 1.0, at 70 deg a lone robot moves the shipped 100 g box 19 mm as it turns
+  // toward the square (then stalls); at the shipped 0.5 it stays.
+  const double shipped_mass = shipped_physics().heavy_box_mass_g;
+  CHECK(box_mm(70, shipped_mass, "1.0") > 10);
+  CHECK(box_mm(70, shipped_mass) < 1);
+}
+
 TEST_CASE("AS-2 at the shipped values: pressed head-on, at 20 and at 45 deg the wheels stop") {
   // docs/simulator.md's AS-2 table at tyre_friction 0.5, wall_friction 0.09: into the wall and
   // into the heavy box's face the wheels are still from the first cycles on, the box stays.
   for (target t : {target::wall, target::heavy_box})
     for (double a : {0.0, 20.0, 45.0}) {
-      CAPTURE(t == target::wall ? "wall" : "heavy box");
+      CAPTURE(std::string(t == target::wall ? "wall" : "heavy box"));
       CAPTURE(a);
       const press p = pressed(t, a);
       CAPTURE(p.wheel_mm[0]);
@@ -226,13 +243,13 @@ TEST_CASE("AS-2 fails below tyre_friction 0.44: at 20 and 45 deg the robot slews
   // no more than the motor's push; then a slanted push turns the robot on the face. At 0.40:
   for (target t : {target::wall, target::heavy_box})
     for (double a : {20.0, 45.0}) {
-      CAPTURE(t == target::wall ? "wall" : "heavy box");
+      CAPTURE(std::string(t == target::wall ? "wall" : "heavy box"));
       CAPTURE(a);
       const press p = pressed(t, a, {{"tyre_friction", "0.40"}});
       CAPTURE(p.wheel_mm[0]);
       CAPTURE(p.wheel_mm[1]);
       CHECK(!p.stopped());
-      CHECK(std::max(std::abs(p.wheel_mm[0]), std::abs(p.wheel_mm[1])) > 5);
+      CHECK(std::max(std::abs(p.wheel_mm[0]), std::abs(p.wheel_mm[1])) > 2);
       CHECK(p.box_mm < 0.5);
     }
   // Head-on nothing turns it: the wheels stop even at 0.3.
@@ -272,7 +289,7 @@ TEST_CASE("measure: the heavy box's ranges and the AS-2 grid" * doctest::skip())
           if (tg == target::heavy_box && std::string(wall) != "0.09") continue;  // its faces are box_friction's
           g += as2_row(tg == target::wall ? "wall" : "heavy box", tg, a, {{"tyre_friction", tyre}, {"wall_friction", wall}});
         }
-  fmt::print("AS-2 (one robot at {} mm/s from 1 mm off, 3 s, then 2 s measured):\n{}\n", push_mm_s, g);
+  fmt::print("AS-2 (one robot at {} mm/s touching, 3 s, then 2 s measured):\n{}\n", push_mm_s, g);
   // Where AS-2 starts to hold as the tyres grip more: tyre_friction on a grid of 0.01.
   std::string f = "| target | angle to normal, deg | wheels stop from tyre_friction |\n|---|---|---|\n";
   for (target tg : {target::wall, target::heavy_box})
@@ -284,5 +301,16 @@ TEST_CASE("measure: the heavy box's ranges and the AS-2 grid" * doctest::skip())
       }
       f += fmt::format("| {} | {:g} | {:.2f} |\n", tg == target::wall ? "wall" : "heavy box", a, from);
     }
-  fmt::print("{}", f);
+  fmt::print("{}\n", f);
+  // One robot at a slant wedges the box along with more than its straight push (its tyres hold
+  // sideways while its motors push): the lightest heavy_box_mass_g from which one robot
+  // stalls it (box under 5 mm in 5 s) at every heavier mass, on a grid of 1 g.
+  std::string l = "| angle to the face's normal, deg | one robot stalls it from, g |\n|---|---|\n";
+  for (double a : {0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 70.0}) {
+    double from = 200;
+    while (from > 1 && pressed(target::heavy_box, a, {{"heavy_box_mass_g", fmt::format("{}", from - 1)}}).box_mm < stall_mm)
+      --from;
+    l += fmt::format("| {:g} | {:g} |\n", a, from);
+  }
+  fmt::print("{}", l);
 }
