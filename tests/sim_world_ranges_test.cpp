@@ -3,8 +3,7 @@
 // defaults, every noise off. How many Kheperas side by side move the heavy box as its mass
 // grows, and where a robot pressed into a wall or the heavy box meets the paper's AS-2 (its
 // wheels stop). The checks assert the shipped model's answers; the case named "measure:" is
-// the bisection and grid that found them (skipped in ctest; run it with --no-skip to print the
-// docs' tables).
+// the scans that found them (skipped in ctest; run it with --no-skip to print the docs' tables).
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
