@@ -368,15 +368,20 @@ struct checker {
 
   // ---- sets and behaviors -----------------------------------------------------------------
 
-  static bool behavior_number(const std::string& id, int& number) {
+  enum class id_number { ok, none, too_large };
+  // The number of a behavior ID: the digits after its last '-' (at most 9 of them, so that
+  // any number fits an int).
+  static id_number behavior_number(const std::string& id, int& number) {
     auto dash = id.rfind('-');
-    if (dash == std::string::npos || dash + 1 >= id.size()) return false;
+    if (dash == std::string::npos || dash + 1 >= id.size()) return id_number::none;
     std::string digits = id.substr(dash + 1);
-    if (digits.size() > 9) return false;
     for (char c : digits)
-      if (c < '0' || c > '9') return false;
-    number = std::stoi(digits);
-    return true;
+      if (c < '0' || c > '9') return id_number::none;
+    auto first = digits.find_first_not_of('0');
+    std::string significant = first == std::string::npos ? "0" : digits.substr(first);
+    if (significant.size() > 9) return id_number::too_large;
+    number = std::stoi(significant);
+    return id_number::ok;
   }
 
   void check_sets() {
@@ -406,12 +411,15 @@ struct checker {
         bd.pos = b.id.pos;
         bd.description = b.description.value_or("");
         bd.declared_in = static_cast<int>(si);
-        if (!behavior_number(b.id.text, bd.number))
+        if (auto n = behavior_number(b.id.text, bd.number); n == id_number::none)
           error(b.id.pos, "syntax",
                 fmt::format("behavior ID `{}` has no number: the digits after its last '-' "
                             "order behaviors, e.g. `B-12`",
                             b.id.text),
                 b.id.text);
+        else if (n == id_number::too_large)  // at the digits
+          error({b.id.pos.line, b.id.pos.column + static_cast<int>(b.id.text.rfind('-')) + 1}, "syntax",
+                fmt::format("behavior ID `{}`: its number is too large (at most 999999999)", b.id.text), b.id.text);
         bd.condition = convert(b.condition, [&](const ast::name& n) { return resolve_state(n); });
         bd.propositions = bd.condition.variables();
         bd.action = m.find_action(b.action.text);

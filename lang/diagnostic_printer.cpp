@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "utf8.hpp"
+
 namespace sbs {
 
 namespace {
@@ -18,23 +20,6 @@ std::string_view line_of(std::string_view text, int line) {
   auto s = text.substr(start, end == std::string_view::npos ? text.size() - start : end - start);
   if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
   return s;
-}
-
-// The length of the valid UTF-8 sequence at s[i] (1-4), or 0 when the byte there does not
-// start one (a stray continuation byte, an overlong form, a surrogate, beyond U+10FFFF).
-size_t utf8_length(std::string_view s, size_t i) {
-  auto b = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
-  unsigned char c = b(i);
-  if (c < 0x80) return 1;
-  size_t n = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k)
-    if ((b(i + k) & 0xC0) != 0x80) return 0;
-  if (c == 0xE0 && b(i + 1) < 0xA0) return 0;  // overlong
-  if (c == 0xED && b(i + 1) > 0x9F) return 0;  // surrogate
-  if (c == 0xF0 && b(i + 1) < 0x90) return 0;  // overlong
-  if (c == 0xF4 && b(i + 1) > 0x8F) return 0;  // beyond U+10FFFF
-  return n;
 }
 
 // The source line and a caret under `column`. Control bytes print as '?' and bytes that are

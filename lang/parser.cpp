@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstdint>
 #include <map>
 
 #include <fmt/core.h>
@@ -13,6 +14,7 @@
 #include "grammar.hpp"
 #include "grammar_errors.hpp"
 #include "suggest.hpp"
+#include "utf8.hpp"
 
 namespace sbs {
 namespace {
@@ -40,6 +42,11 @@ std::string describe_found(const char* cur, const char* end) {
     return fmt::format("found `{}`", std::string_view(cur, static_cast<size_t>(p - cur)));
   }
   if (c >= 0x20 && c < 0x7f) return fmt::format("found '{}'", static_cast<char>(c));
+  // A character beyond ASCII is named as the editor shows it, with its code point; bytes that
+  // are not UTF-8 (or a control character) as bytes.
+  const std::string_view rest(cur, static_cast<size_t>(end - cur));
+  if (size_t n = utf8_length(rest, 0); n > 1)
+    return fmt::format("found '{}' (U+{:04X})", rest.substr(0, n), static_cast<std::uint32_t>(utf8_code_point(rest, 0, n)));
   return fmt::format("found byte 0x{:02x}", c);
 }
 

@@ -100,6 +100,37 @@ TEST_CASE("a duration or a count beyond its limit is refused at its place, not w
   CHECK(said);
 }
 
+TEST_CASE("a character beyond ASCII where it does not belong is named, with its code point") {
+  // `gö-ahead`: the `g` is read as a name, then the 'ö' is found (line 9, byte column 10).
+  const std::string text = with_actions("  go-ahead = stop()\n") + "default gö-ahead\n";
+  const auto out = printed(text);
+  CHECK(out.find("u.sbs:9:10: error: expected a section: sensors, states, actions, recognizer, situations, sbs or "
+                 "default, found 'ö' (U+00F6) [syntax]\n"
+                 "default gö-ahead\n"
+                 "         ^\n") != std::string::npos);
+  CHECK(out.find("byte 0x") == std::string::npos);
+  // Four bytes, one character.
+  CHECK(printed(with_actions("  go = \xF0\x9F\x98\x80stop()\n")).find("found '\xF0\x9F\x98\x80' (U+1F600) [syntax]") !=
+        std::string::npos);
+  // Bytes that are not UTF-8 stay bytes.
+  CHECK(printed(with_actions("  go = \xFFstop()\n")).find("found byte 0xff [syntax]") != std::string::npos);
+  CHECK(printed(with_actions("  go = \xC3(stop()\n")).find("found byte 0xc3 [syntax]") != std::string::npos);
+}
+
+TEST_CASE("a behavior number too large is said to be too large, at its digits") {
+  const std::string text = with_actions("  go = stop()\n");
+  const std::string big = std::string(text).replace(text.find("B-1:"), 4, "B-99999999999999999999999:");
+  CHECK(printed(big).find("u.sbs:7:13: error: behavior ID `B-99999999999999999999999`: its number is too large "
+                          "(at most 999999999) [syntax]\n"
+                          "sbs A-1 { B-99999999999999999999999: if a then go }\n"
+                          "            ^\n") != std::string::npos);
+  CHECK(printed(big).find("has no number") == std::string::npos);
+  // Nine digits are a number; leading zeros do not count.
+  CHECK(printed(std::string(text).replace(text.find("B-1:"), 4, "B-999999999:")).empty());
+  CHECK(printed(std::string(text).replace(text.find("B-1:"), 4, "B-0000000000007:")).empty());
+  CHECK(printed(std::string(text).replace(text.find("B-1:"), 4, "B-x:")).find("has no number") != std::string::npos);
+}
+
 TEST_CASE("a UTF-8 byte order mark at the start is skipped, as merge skips it in JSON") {
   const std::string frame = with_actions("  go = stop()\n");
   CHECK(printed(frame).empty());
