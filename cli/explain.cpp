@@ -77,6 +77,16 @@ std::string trim(std::string s) {
 }
 
 int run(const explain_options& o) {
+  // Usage, before any work: exactly one of the two questions.
+  if (o.runs.empty() && !o.state_given) {
+    fmt::print(stderr, "sbs explain: error: give --state LIST (one decision: the true states, comma-separated) "
+                       "or --runs RESULTS (how the set's behaviors fared in runs); neither was given\n");
+    return sbs::cli::exit_usage;
+  }
+  if (!o.runs.empty() && o.state_given) {
+    fmt::print(stderr, "sbs explain: error: --state and --runs ask different questions: give one of them, not both\n");
+    return sbs::cli::exit_usage;
+  }
   int code = sbs::cli::exit_failure;
   std::string source;
   auto rules = sbs::cli::compile_and_report(o.file, &code, &source);
@@ -89,11 +99,6 @@ int run(const explain_options& o) {
     for (auto& x : m.sets) known.push_back(x.name);
     fmt::print(stderr, "sbs explain: error: no behavior set `{}` in {}{}\n", o.set, o.file,
                did_you_mean(o.set, known));
-    return sbs::cli::exit_usage;
-  }
-  if (o.runs.empty() != o.state_given) {
-    fmt::print(stderr, "sbs explain: error: give --state (one decision) or --runs (how the set's behaviors fared in runs), not {}\n",
-               o.state_given ? "both" : "neither");
     return sbs::cli::exit_usage;
   }
   if (!o.runs.empty()) return run_in_runs(o, *rules, source, set);

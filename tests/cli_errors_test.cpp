@@ -240,8 +240,9 @@ TEST_CASE("table and explain: missing inputs, unknown set, state, format") {
       {"table PAPER --format xml", 2, "--format"},
       {"table BAD", 1, ": error: "},
       {"explain MISSING --set SBS-1 --state forward-object", 2, "[file]"},
-      {"explain PAPER --set SBS-1", 2, "give --state (one decision) or --runs (how the set's behaviors fared in runs), not neither"},
-      {"explain PAPER --set SBS-1 --state forward-object --runs MISSING", 2, "not both"},
+      {"explain PAPER --set SBS-1", 2, "give --state LIST (one decision: the true states, comma-separated) or --runs RESULTS (how the set's behaviors fared in runs); neither was given"},
+      {"explain MISSING --set SBS-1", 2, "neither was given"},  // usage first: before any file is read
+      {"explain PAPER --set SBS-1 --state forward-object --runs MISSING", 2, "--state and --runs ask different questions: give one of them, not both"},
       {"explain PAPER --set SBS-1 --runs MISSING", 2, "sbs explain: error: --runs: cannot read 'MISSING'"},
       {"explain PAPER --set SBS-9 --state forward-object", 2, "no behavior set `SBS-9`"},
       {"explain PAPER --set SBS-1 --state nope", 2, "no state `nope`"},
