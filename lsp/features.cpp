@@ -7,6 +7,7 @@
 #include "lang/format.hpp"
 #include "lang/hover.hpp"
 #include "lang/parameters.hpp"
+#include "params.hpp"
 
 namespace sbs::lsp {
 
@@ -28,8 +29,8 @@ json location(const document_view& d, const name_occurrence& o) {
 }
 
 position position_param(const json& params) {
-  auto& p = params.at("position");
-  return {p.at("line").get<int>(), p.at("character").get<int>()};
+  auto p = params_of(params)["position"];
+  return {p["line"].integer(), p["character"].integer()};
 }
 
 // The name under the cursor of a textDocument/position request, or nullptr.
@@ -211,8 +212,8 @@ json references(const document_view& d, const json& params) {
   json out = json::array();
   if (!o) return out;
   bool with_decl = true;
-  if (params.contains("context") && params["context"].contains("includeDeclaration"))
-    with_decl = params["context"]["includeDeclaration"].get<bool>();
+  if (auto p = params_of(params); p.has("context") && p["context"].has("includeDeclaration"))
+    with_decl = p["context"]["includeDeclaration"].boolean();
   for (auto* r : d.a.names.occurrences_of(o->kind, o->name))
     if (with_decl || !r->declaration) out.push_back(location(d, *r));
   return out;
@@ -497,7 +498,7 @@ json prepare_rename(const document_view& d, const json& params) {
 json rename(const document_view& d, const json& params) {
   auto* o = renamable_at(d, params);
   if (!o) throw request_error(-32803, "nothing to rename here: no state, action, group, set, situation or behavior ID");
-  auto new_name = params.at("newName").get<std::string>();
+  auto new_name = params_of(params)["newName"].string();
   if (!is_identifier(new_name))
     throw request_error(-32803, "`" + new_name + "` is not an identifier (or is a keyword)");
   if (new_name != o->name && d.a.names.declaration_of(o->kind, new_name))
@@ -519,9 +520,9 @@ json code_actions(const document_view& d, const json& params) {
     opt.budget_seconds = 0.25;
     lint = std::make_shared<lint_result>(lint_source(d.text.text(), file_of_uri(d.uri), opt));
   }
-  auto& r = params.at("range");
-  std::size_t from = d.text.offset({r.at("start").at("line").get<int>(), r.at("start").at("character").get<int>()}, d.encoding);
-  std::size_t to = d.text.offset({r.at("end").at("line").get<int>(), r.at("end").at("character").get<int>()}, d.encoding);
+  auto r = params_of(params)["range"];
+  std::size_t from = d.text.offset({r["start"]["line"].integer(), r["start"]["character"].integer()}, d.encoding);
+  std::size_t to = d.text.offset({r["end"]["line"].integer(), r["end"]["character"].integer()}, d.encoding);
   auto diag_json = diagnostics_params(*lint, d.text, d.uri, d.encoding, -1)["diagnostics"];
   json out = json::array();
   static const std::regex mean("did you mean `([^`]+)`");

@@ -15,6 +15,7 @@
 
 #include "features.hpp"
 #include "framing.hpp"
+#include "params.hpp"
 
 namespace sbs::lsp {
 
@@ -156,9 +157,11 @@ class server {
     } catch (const request_error& e) {
       if (is_request) fail(id, e.code, e.what());
       else log(method + ": " + e.what());
-    } catch (const json::exception& e) {
-      if (is_request) fail(id, invalid_params, std::string("bad parameters: ") + e.what());
-      else log(method + ": bad parameters: " + e.what());
+    } catch (const json::exception& e) {  // a shape no param check caught: said without the library's tag
+      std::string what = e.what();
+      if (what.rfind("[json.exception.", 0) == 0 && what.find("] ") != std::string::npos) what.erase(0, what.find("] ") + 2);
+      if (is_request) fail(id, invalid_params, "bad parameters of " + method + ": " + what);
+      else log(method + ": bad parameters: " + what);
     } catch (const std::exception& e) {
       if (is_request) fail(id, internal_error, e.what());
       else log(method + ": " + e.what());
@@ -184,7 +187,7 @@ class server {
     };
     auto it = on_doc.find(method);
     if (it == on_doc.end()) return {nullptr, false};
-    auto uri = params.at("textDocument").at("uri").get<std::string>();
+    auto uri = params_of(params)["textDocument"]["uri"].string();
     std::shared_ptr<const text_snapshot> text;
     std::shared_ptr<const analysis> a;
     std::shared_ptr<const lint_result> lint;
@@ -238,15 +241,13 @@ class server {
   }
 
   void notification(const std::string& method, const json& params) {
+    const param p = params_of(params);
     if (method == "textDocument/didOpen") {
-      auto& td = params.at("textDocument");
-      set_text(td.at("uri").get<std::string>(), td.at("text").get<std::string>(),
-               td.contains("version") ? td["version"].get<int>() : 0);
+      auto td = p["textDocument"];
+      set_text(td["uri"].string(), td["text"].string(), td.has("version") ? td["version"].integer() : 0);
     } else if (method == "textDocument/didChange") {
-      auto uri = params.at("textDocument").at("uri").get<std::string>();
-      int version = params["textDocument"].contains("version") && params["textDocument"]["version"].is_number_integer()
-                        ? params["textDocument"]["version"].get<int>()
-                        : 0;
+      auto uri = p["textDocument"]["uri"].string();
+      int version = p["textDocument"].has("version") ? p["textDocument"]["version"].integer() : 0;
       std::shared_ptr<const text_snapshot> snap;
       {
         std::lock_guard lk(mu_);
@@ -255,22 +256,21 @@ class server {
         snap = d->second.text;
       }
       std::string text = snap->text();
-      auto& changes = params.at("contentChanges");
+      auto changes = p["contentChanges"];
       for (std::size_t i = 0; i < changes.size(); ++i) {
-        auto& c = changes[i];
-        if (!c.contains("range")) {
-          text = c.at("text").get<std::string>();
+        auto c = changes[i];
+        if (!c.has("range")) {
+          text = c["text"].string();
         } else {
-          auto& r = c["range"];
-          apply_change(text, *snap, {r.at("start").at("line").get<int>(), r["start"].at("character").get<int>()},
-                       {r.at("end").at("line").get<int>(), r["end"].at("character").get<int>()},
-                       c.at("text").get<std::string>(), encoding_);
+          auto r = c["range"];
+          apply_change(text, *snap, {r["start"]["line"].integer(), r["start"]["character"].integer()},
+                       {r["end"]["line"].integer(), r["end"]["character"].integer()}, c["text"].string(), encoding_);
         }
         if (i + 1 < changes.size()) snap = std::make_shared<const text_snapshot>(text);
       }
       set_text(uri, std::move(text), version);
     } else if (method == "textDocument/didClose") {
-      auto uri = params.at("textDocument").at("uri").get<std::string>();
+      auto uri = p["textDocument"]["uri"].string();
       {
         std::lock_guard lk(mu_);
         docs_.erase(uri);

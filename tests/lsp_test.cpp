@@ -343,6 +343,43 @@ TEST_CASE("bad input gets the protocol's answer and the server goes on") {
   CHECK(c.wait_exit() == 0);
 }
 
+TEST_CASE("bad parameters are answered with the place and what was wrong, not the JSON library's words") {
+  lsp_client c(sbs_path());
+  c.initialize();
+  auto paper = sbs::test::read_text(sbs::test::paper_path());
+  c.open(uri, paper);
+  auto [rl, rc] = find_in_line(paper, "B-7:", "back-object");  // a state: renamable, has references
+  const json here = {{"line", rl}, {"character", rc}};
+  auto message = [&](const std::string& method, const json& params) {
+    auto r = c.response(c.request(method, params));
+    CHECK(r["error"]["code"] == -32602);
+    auto m = r["error"]["message"].get<std::string>();
+    CHECK(m.find("json.exception") == std::string::npos);
+    return m;
+  };
+  CHECK(message("textDocument/hover", {{"textDocument", {{"uri", 5}}}, {"position", {{"line", 0}, {"character", 0}}}}) ==
+        "params.textDocument.uri: expected a string, got a number");
+  CHECK(message("textDocument/hover", {{"textDocument", 5}}) == "params.textDocument: expected an object, got a number");
+  CHECK(message("textDocument/hover", {{"position", {{"line", 0}, {"character", 0}}}}) == "params.textDocument: missing");
+  CHECK(message("textDocument/hover", {{"textDocument", {{"uri", uri}}}}) == "params.position: missing");
+  CHECK(message("textDocument/hover", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", "0"}, {"character", 0}}}}) ==
+        "params.position.line: expected a whole number, got a string");
+  CHECK(message("textDocument/hover", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 0}, {"character", 1e12}}}}) ==
+        "params.position.character: expected a whole number, got a number with a fraction");
+  CHECK(message("textDocument/hover", {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 0}, {"character", 1ll << 40}}}}) ==
+        "params.position.character: 1099511627776 is out of range");
+  CHECK(message("textDocument/rename", {{"textDocument", {{"uri", uri}}}, {"position", here}, {"newName", true}}) ==
+        "params.newName: expected a string, got a boolean");
+  CHECK(message("textDocument/references", {{"textDocument", {{"uri", uri}}}, {"position", here},
+                                            {"context", {{"includeDeclaration", "yes"}}}}) ==
+        "params.context.includeDeclaration: expected true or false, got a string");
+  CHECK(message("textDocument/codeAction", {{"textDocument", {{"uri", uri}}}, {"range", {{"start", {{"line", 0}}}}}}) ==
+        "params.range.start.character: missing");
+  c.response(c.request("shutdown"));
+  c.notify("exit");
+  CHECK(c.wait_exit() == 0);
+}
+
 TEST_CASE("a frame announcing 600 MB is refused at once with an error; the next request is answered") {
   lsp_client c(sbs_path());
   c.initialize();
