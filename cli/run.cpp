@@ -19,6 +19,7 @@
 #include "lang/compile.hpp"
 #include "lang/diagnostic_printer.hpp"
 #include "run_options.hpp"
+#include "run_summary.hpp"
 #include "runtime/rule_watcher.hpp"
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
@@ -146,20 +147,7 @@ int run_on_simulator(const run_options& o) {
     if (!commit_output("run", *html_file)) return exit_failure;
   }
 
-  fmt::print("scenario {} seed {}: {} of {} boxes at the goal after {:.1f} s{}\n", scen.name, seed,
-             res.boxes_at_goal, res.boxes_present, res.end_s,
-             res.success ? " (task done)" : res.interrupted ? " (interrupted)" : " (time up)");
-  for (auto& r : res.robots) {
-    std::string path;
-    for (auto& c : r.changes) path += (path.empty() ? "" : " -> ") + fmt::format("{} at {:.1f} s", c.to, c.time_s);
-    fmt::print("  {}: {}\n", r.name, path.empty() ? "(never ran)" : path);
-    std::string shares;
-    for (auto& [s, t] : r.situation_s) shares += fmt::format(" {} {:.0f}%", s, 100 * r.share(s));
-    fmt::print("    time in situations:{}\n", shares);
-    if (r.near_cycles > 0)
-      fmt::print("    near another robot {} cycles, wheels still in {} of them; {} pause cycles\n",
-                 r.near_cycles, r.near_still_cycles, r.pause_cycles);
-  }
+  fmt::print("{}", run_summary(scen.name, seed, res, o.verbose));
   // Ctrl-C or SIGTERM is the user's way to end a run, not a failure: exit 0 on both paths
   // (README, "Exit codes"); the summary above says "(interrupted)".
   if (res.interrupted) return exit_ok;
@@ -190,6 +178,9 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
       ->type_name("NAME|FILE")
       ->needs(robot);
   cmd->add_flag("--watch", o->watch, "reload FILE when it changes (paced in real time)");
+  cmd->add_flag("--verbose", o->verbose,
+                fmt::format("the summary has one block per robot (given without it up to {} robots)", per_robot_summary_max))
+      ->needs(scen);
   add_integer_option(cmd, "--jobs", o->jobs, 0, 1024,
                      "threads for the robots' sensors and controllers (default 0: all cores; the same run for any N)")
       ->needs(scen);

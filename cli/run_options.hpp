@@ -22,6 +22,7 @@ struct run_options {
   std::string replay;               ///< --html HTML: a replay a browser plays ("" = none)
   bool watch = false;               ///< --watch: reload FILE when it changes
   unsigned jobs = 0;                ///< --jobs N: sensor/controller threads; 0 = all cores
+  bool verbose = false;             ///< --verbose: the summary per robot, however many
   std::vector<sim::physics_override> physics;  ///< --physics KEY=VALUE, set in the scenario
   // serial robot
   std::string robot;                ///< --robot DEVICE, e.g. /dev/ttyUSB0 or a pty of `sbs emulate`

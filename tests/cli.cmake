@@ -10,3 +10,5 @@ sbs_add_test(cli_input_errors_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_input_e
 sbs_add_test(cli_output_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_output_file_test.cpp LIBS sbs_lang TIMEOUT 60)
 sbs_add_test(cli_outputs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_outputs_test.cpp TIMEOUT 300)
 add_dependencies(cli_outputs_test sbs)
+sbs_add_test(cli_run_summary_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_run_summary_test.cpp TIMEOUT 300)
+add_dependencies(cli_run_summary_test sbs)
