@@ -45,6 +45,10 @@ struct studio_args {
 };
 
 int run(const studio_args& a) {
+  if (auto why = studio::host_refusal(a.host); !why.empty()) {  // usage, before any work
+    fmt::print(stderr, "sbs studio: --host: {}\n", why);
+    return exit_usage;
+  }
   if (!check_input_file(a.file)) return exit_usage;
   if (!studio::stat_signature(a.file).regular) {  // a FIFO cannot be watched, and would block
     fmt::print(stderr, "{}: error: cannot read `{}`: not a regular file [file]\n", a.file, a.file);
@@ -117,7 +121,7 @@ const command_registration studio_command{"studio", [](CLI::App& app, int& resul
          "random seed, 0 to 2^64-1 (default: the scenario's)")
       ->type_name("N");
   add_physics_option(cmd, a->physics);
-  cmd->add_option("--host", a->host, "address to listen on (default 127.0.0.1)")
+  cmd->add_option("--host", a->host, "loopback address to listen on: 127.0.0.1 (default), ::1 or localhost")
       ->check([](const std::string& h) { return h.empty() ? std::string("must name an address, e.g. 127.0.0.1") : std::string(); });
   cmd->add_option("--port", a->port, "port (default 8765; 0 = any free port)")->check(CLI::Range(0, 65535));
   cmd->add_option_function<std::string>(

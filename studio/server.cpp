@@ -1,5 +1,8 @@
 #include "server.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 #include <cctype>
 #include <chrono>
 #include <stdexcept>
@@ -38,6 +41,16 @@ std::string lower(std::string s) {
 std::string trim(const std::string& s) {
   auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// A header's name is a token (RFC 9110): no space, no colon, no control. "Host : x" names a
+// header "Host " that an intermediary may read as Host: such a head is refused whole.
+bool is_token(const std::string& name) {
+  static const std::string extra = "!#$%&'*+-.^_`|~";
+  if (name.empty()) return false;
+  for (unsigned char c : name)
+    if (!std::isalnum(c) && extra.find(static_cast<char>(c)) == std::string::npos) return false;
+  return true;
 }
 
 // A Content-Type is a media type: type/subtype, case-insensitive, then parameters.
@@ -101,6 +114,18 @@ constexpr const char* page_policy =
 
 }  // namespace
 
+std::string host_refusal(const std::string& host) {
+  in_addr v4{};
+  in6_addr v6{};
+  if (lower(host) == "localhost" || (::inet_pton(AF_INET, host.c_str(), &v4) == 1 && (ntohl(v4.s_addr) >> 24) == 127) ||
+      (::inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6)))
+    return "";
+  return fmt::format("'{}' is not a loopback address: the studio listens on this machine only (127.0.0.1, ::1 or "
+                     "localhost) and answers requests for its own address only, so a page on another machine could "
+                     "not use it; to open it from elsewhere, forward a port (ssh -L 8765:127.0.0.1:8765 THIS-MACHINE)",
+                     host);
+}
+
 server::server(session& s, server_options o)
     : session_(s),
       o_(std::move(o)),
@@ -110,15 +135,26 @@ server::~server() { stop(); }
 
 std::string server::url() const { return fmt::format("http://{}/", host_with_port(o_.host, port_)); }
 
+// Host names are case-insensitive (RFC 9110 4.2.3), so `LOCALHOST:PORT` is this server too.
 bool server::host_allowed(const std::string& h) const {
-  return h == host_with_port(o_.host, port_) || h == fmt::format("localhost:{}", port_);
+  const auto seen = lower(h);
+  return seen == lower(host_with_port(o_.host, port_)) || seen == fmt::format("localhost:{}", port_);
 }
 
 bool server::origin_allowed(const std::string& origin) const {
-  return origin == "http://" + host_with_port(o_.host, port_) || origin == fmt::format("http://localhost:{}", port_);
+  const auto seen = lower(origin);
+  return seen == "http://" + lower(host_with_port(o_.host, port_)) || seen == fmt::format("http://localhost:{}", port_);
 }
 
 bool server::judge_head(const httplib::Request& req, httplib::Response& res) const {
+  for (const auto& [name, value] : req.headers)
+    if (!is_token(name)) {
+      std::string shown;  // printable ASCII only: the name may be any bytes
+      for (unsigned char c : name.substr(0, 40)) shown += c >= 0x20 && c < 0x7f ? static_cast<char>(c) : '?';
+      send_error(res, 400, fmt::format("malformed header name '{}': a name is letters, digits and !#$%&'*+-.^_`|~, "
+                                       "with no space before its colon", shown));
+      return true;
+    }
   if (req.get_header_value_count("Host") > 1) {
     send_error(res, 400, "more than one Host header");
     return true;
@@ -266,6 +302,7 @@ void server::routes() {
 }
 
 int server::start() {
+  if (auto why = host_refusal(o_.host); !why.empty()) throw std::runtime_error(why);
   routes();
   if (o_.port == 0) {
     port_ = http_->bind_to_any_port(o_.host);

@@ -1,8 +1,7 @@
 #pragma once
 // The studio's HTTP interface (studio.md) over a session, with cpp-httplib: the page, the
 // state, Server-Sent Events, explain, controls, scenarios. A local server that a web page
-// elsewhere must not drive: it binds loopback unless told otherwise (alone: a taken port is an
-// error), refuses a Host that is not its own address or is given twice (DNS rebinding) and an
+// elsewhere must not drive: it binds loopback only (alone: a taken port is an error), refuses a Host that is not its own address or is given twice (DNS rebinding) and an
 // Origin of another site (403), bodies over max_body_bytes however they are sent (413) and
 // every path not in its fixed list (404), both before reading any body; slow clients are cut
 // off (guarded_http.hpp); it reads no file.
@@ -33,6 +32,11 @@ struct server_options {
   double events_hz = 30;               ///< most `state` events a second per client
 };
 
+/// Why the studio will not listen on `host` ("" when it will): it binds a loopback address
+/// only (127.0.0.0/8, ::1, localhost), since it answers no Host but its own and a page from
+/// another machine could not use it.
+std::string host_refusal(const std::string& host);
+
 class server {
  public:
   server(session& s, server_options o);
@@ -40,8 +44,8 @@ class server {
   server(const server&) = delete;
   server& operator=(const server&) = delete;
 
-  /// Binds (throws std::runtime_error naming host and port when it cannot) and serves on a
-  /// thread of its own. Returns the port.
+  /// Binds (throws std::runtime_error naming host and port when it cannot, or host_refusal's
+  /// reason) and serves on a thread of its own. Returns the port.
   int start();
   /// Stops serving; open streams end.
   void stop();

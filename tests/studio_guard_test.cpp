@@ -177,6 +177,54 @@ TEST_CASE("Host given twice is refused; Content-Type is a media type") {
   CHECK(post("") == 415);
 }
 
+TEST_CASE("Host is compared without case; a malformed header name is refused") {
+  studio_fixture f;
+  const std::string port = std::to_string(f.server->port());
+  auto status_for = [&](const std::string& host_line) {
+    raw_connection c(f.server->port());
+    REQUIRE(c.send_all("GET /api/state HTTP/1.1\r\n" + host_line + "\r\n\r\n"));
+    return status_of(c.read_until_closed());
+  };
+  CHECK(status_for("Host: 127.0.0.1:" + port) == 200);
+  CHECK(status_for("Host: LOCALHOST:" + port) == 200);
+  CHECK(status_for("host: LocalHost:" + port) == 200);
+  CHECK(status_for("Host: evil.example:" + port) == 403);
+  CHECK(status_for("Host: localhost:" + port + "0") == 403);
+  // A space before the colon: not a header named Host, and not one to guess at.
+  CHECK(status_for("Host : 127.0.0.1:" + port) == 400);
+  CHECK(status_for("Host : evil.example") == 400);
+  CHECK(status_for("Host: 127.0.0.1:" + port + "\r\nX-Bad : 1") == 400);
+  CHECK(status_for("Host: 127.0.0.1:" + port + "\r\nX(Bad): 1") == 400);
+  raw_connection c(f.server->port());
+  REQUIRE(c.send_all("GET /api/state HTTP/1.1\r\nHost : 127.0.0.1:" + port + "\r\n\r\n"));
+  CHECK(c.read_until_closed().find("malformed header name 'Host '") != std::string::npos);
+  // Origin is compared without case too.
+  auto r = f.client->Post("/api/control", {{"Origin", "http://LOCALHOST:" + port}}, R"({"command":"resume"})",
+                          "application/json");
+  REQUIRE(r);
+  CHECK(r->status == 200);
+}
+
+TEST_CASE("only loopback is listened on: --host 0.0.0.0 is refused with the reason, exit 2") {
+  for (const char* ok : {"127.0.0.1", "127.1.2.3", "::1", "localhost", "LocalHost"}) {
+    CAPTURE(ok);
+    CHECK(sbs::studio::host_refusal(ok).empty());
+  }
+  for (const char* no : {"0.0.0.0", "::", "192.168.1.10", "10.0.0.1", "example.com", "128.0.0.1"}) {
+    CAPTURE(no);
+    CHECK(sbs::studio::host_refusal(no).find("is not a loopback address") != std::string::npos);
+  }
+  studio_fixture f;
+  sbs::studio::server any(*f.session, {"0.0.0.0", 0});
+  CHECK_THROWS_WITH_AS(any.start(), doctest::Contains("not a loopback address"), std::runtime_error);
+  std::string cmd = "timeout -s KILL 60 " + SBS_BINARY_DIR + "/sbs studio " + SBS_SOURCE_DIR +
+                    "/rules/yamada-saito.sbs --host 0.0.0.0 --port 0 >" + f.dir + "/out.txt 2>" + f.dir + "/err.txt";
+  int status = std::system(cmd.c_str());
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 2));
+  CHECK(read_all(f.dir + "/out.txt").empty());  // no address printed
+  CHECK(read_all(f.dir + "/err.txt").find("sbs studio: --host: '0.0.0.0' is not a loopback address") == 0);
+}
+
 TEST_CASE("speed: 0 or from 0.1 to 1000; anything else refused with the value and the range") {
   studio_fixture f;
   for (double ok : {0.0, 0.1, 1.0, 1000.0}) {
