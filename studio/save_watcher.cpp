@@ -45,7 +45,15 @@ rules_save save_watcher::read_now(const std::string& path) {
 
 std::optional<rules_save> save_watcher::poll(std::chrono::steady_clock::time_point now) {
   auto seen = stat_signature(path_);
-  if (!seen.exists || !debounce_.ready(seen, now)) return std::nullopt;
+  if (!debounce_.ready(seen, now)) return std::nullopt;
+  if (!seen.exists) {
+    debounce_.take(seen);
+    rules_save gone;
+    gone.gone = true;
+    gone.error = "the file is gone (deleted or moved away); the rules in use keep running, and it is loaded "
+                 "again when it is back";
+    return gone;
+  }
   auto save = read_now(path_);
   if (save.text && !(stat_signature(path_) == seen)) {  // written to while it was read
     debounce_.restart();

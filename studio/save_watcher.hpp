@@ -3,7 +3,7 @@
 // modification and status-change times, inode) has stayed the same for a quiet interval, so an
 // editor's truncate-then-write is never run half-written. Only a regular file is ever opened
 // (a FIFO or a device put in its place is refused unread), and a save is read once: the bytes
-// that are checked are the bytes that run.
+// that are checked are the bytes that run. A file deleted is a version too: "gone".
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -46,14 +46,16 @@ class save_debounce {
 struct rules_save {
   std::optional<std::string> text;
   std::string error;  ///< "not a regular file", the OS's reason, "file too large: ..."
+  bool gone = false;  ///< the file is not there (deleted, or moved away)
 };
 
 class save_watcher {
  public:
   /// Takes the file as it is now as seen; `quiet_s` is the quiet interval.
   save_watcher(std::string path, double quiet_s);
-  /// A new whole save, read once; nothing while the file is unchanged, still changing, or
-  /// gone (editors replace files: it counts as unchanged until it comes back).
+  /// A new whole save, read once; nothing while the file is unchanged or still changing. A
+  /// file that is gone is said (`gone`) once it has stayed gone for the quiet interval (an
+  /// editor that replaces the file comes back sooner); when it is back it is a new save.
   std::optional<rules_save> poll(std::chrono::steady_clock::time_point now);
   /// Reads the file as it is now (the first load); a non-regular file is refused unread.
   static rules_save read_now(const std::string& path);

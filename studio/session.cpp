@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <malloc.h>
+
 #include <fmt/core.h>
 
 #include "lang/diagnostic_printer.hpp"
@@ -54,7 +56,7 @@ const char* status_name(sim::robot_state s) {
 }
 
 // Robots' poses and boxes from the world; the decisions come from `views` (on_cycle).
-void fill_world(snapshot_data& d, sim::world& w, std::vector<robot_view>& views) {
+void fill_world(snapshot_data& d, const sim::world& w, std::vector<robot_view>& views) {
   if (views.size() < w.robot_count()) views.resize(w.robot_count());
   d.robots.clear();
   for (size_t i = 0; i < w.robot_count(); ++i) {
@@ -141,6 +143,9 @@ session::session(session_options o) : o_(std::move(o)) {
   if (!listed) o_.scenarios.insert(o_.scenarios.begin(), {fs::path(o_.scenario).stem().string(), o_.scenario});
   snapshot_data d;
   d.arena = arena_of(first);
+  d.loading = true, d.running = false;  // until the run thread's first picture
+  for (auto& e : o_.scenarios)
+    if (e.path == o_.scenario) d.scenario = e.name;
   d.rules = status_;
   d.seed = o_.seed.value_or(first.seed);
   d.speed = speed_;
@@ -184,14 +189,18 @@ std::shared_ptr<const snapshot> session::wait_newer(std::uint64_t seq, std::chro
 void session::publish(snapshot_data d) {
   {
     std::lock_guard lock(m_);
-    d.seq = ++seq_;
-    d.run = run_;
-    d.speed = speed_;
-    d.running = !paused_ && !d.finished;
-    d.rules = status_;
-    latest_ = std::make_shared<const snapshot>(std::move(d));
+    publish_locked(std::move(d));
   }
   published_.notify_all();
+}
+
+void session::publish_locked(snapshot_data d) {
+  if (d.run < run_) return;  // a picture of a run that a restart has ended
+  d.seq = ++seq_;
+  d.speed = speed_;
+  d.running = !paused_ && !d.finished && !d.loading;
+  d.rules = status_;
+  latest_ = std::make_shared<const snapshot>(std::move(d));
 }
 
 bool session::poll_rules(bool force) {
@@ -203,6 +212,7 @@ bool session::poll_rules(bool force) {
   const std::string text = save->text.value_or("");
   auto out = compile_save(o_.rules_file, *save);  // the bytes read once: checked and run
   auto status = make_status(o_.rules_file, out, text);
+  status->gone = save->gone;
   std::shared_ptr<const compiled_rules> next;
   if (out.rules) {
     status->lint = lint_summary(out.rules->model);
@@ -218,9 +228,10 @@ bool session::poll_rules(bool force) {
     again = latest_->data();
   }
   if (o_.log)
-    o_.log(next ? fmt::format("reloaded {} (rules version {})", o_.rules_file, status->version)
-                : fmt::format("{} has errors; the previous rules keep running\n{}", o_.rules_file,
-                              status->diagnostics_text));
+    o_.log(next         ? fmt::format("reloaded {} (rules version {})", o_.rules_file, status->version)
+           : save->gone ? fmt::format("{} is gone; the previous rules keep running until it is back", o_.rules_file)
+                        : fmt::format("{} has errors; the previous rules keep running\n{}", o_.rules_file,
+                                      status->diagnostics_text));
   ++rules_events_;
   publish(std::move(again));  // the same moment, with the new rules status
   return true;
@@ -299,6 +310,15 @@ control_result session::control(const nlohmann::json& body) {
       }
       restart_ = std::make_pair(name, seed);
       end_run_ = true;
+      // Answered at once: the run thread ends the present run and builds the new world (a
+      // swarm's takes seconds); until its first picture the page shows this one, loading.
+      const auto& now = latest_->data();
+      snapshot_data d;  // not a copy of the present one: a swarm's robots are MBs
+      d.run = ++run_;
+      d.scenario = name, d.seed = seed, d.loading = true;
+      d.arena = now.arena, d.situations = now.situations, d.sets = now.sets;
+      publish_locked(std::move(d));
+      r.state = latest_;
     } else {
       r.status = 400;
       r.error = fmt::format("unknown command '{}': pause, resume, step, speed or restart", cmd);
@@ -306,16 +326,16 @@ control_result session::control(const nlohmann::json& body) {
     }
   }
   wake_.notify_all();
+  if (cmd == "restart") {  // answered with the loading picture; no cycle to wait for
+    published_.notify_all();
+    return r;
+  }
   if (cmd == "speed" || cmd == "resume") publish(latest()->data());  // the same moment, new controls
-  if (cmd == "restart")
-    r.state = wait_for(seq0, [&](const snapshot& s) { return s.data().run > run0; });
-  else if (cmd == "step" && was_paused)  // the next cycle's picture (or the end, or a restart)
+  if (cmd == "step" && was_paused)  // the next cycle's picture (or the end, or a restart)
     r.state = wait_for(seq0, [&](const snapshot& s) {
-      return s.data().cycle > cycle0 || s.data().finished || s.data().run != run0;
+      return s.data().cycle > cycle0 || s.data().finished || s.data().run != run0 || s.data().loading;
     });
-  else if (cmd == "step")  // running: it pauses first
-    r.state = wait_for(seq0, [&](const snapshot& s) { return !s.data().running; });
-  else if (cmd == "pause")
+  else if (cmd == "step" || cmd == "pause")  // running: it pauses first
     r.state = wait_for(seq0, [&](const snapshot& s) { return !s.data().running; });
   else
     r.state = wait_for(seq0, [&](const snapshot& s) { return s.data().seq > seq0; });
@@ -325,10 +345,14 @@ control_result session::control(const nlohmann::json& body) {
 void session::thread_main() {
   std::string name = o_.scenarios.front().name, path = o_.scenarios.front().path;
   std::uint64_t seed = latest_->data().seed;
+  long run = 0;
   for (auto& e : o_.scenarios)
     if (e.path == o_.scenario) name = e.name, path = e.path;
   while (!quit_) {
-    run_once(path, name, seed);
+    run_once(path, name, seed, run);
+    // The world is gone: give its memory back (a swarm's is hundreds of MB, which the
+    // allocator would otherwise keep for the process's life).
+    ::malloc_trim(0);
     // The run is over (time limit) or a restart was asked for: wait for one.
     std::unique_lock lock(m_);
     while (!quit_ && !restart_) {
@@ -343,24 +367,33 @@ void session::thread_main() {
       if (e.name == name) path = e.path;
     restart_.reset();
     end_run_ = false;
-    ++run_;
+    run = run_;  // the restart's number (control() counted it)
   }
 }
 
-void session::run_once(const std::string& path, const std::string& name, std::uint64_t seed) {
+void session::run_once(const std::string& path, const std::string& name, std::uint64_t seed, long run) {
+  // A run that cannot start or go on: logged, and the page told (no longer loading).
+  auto failed = [&](const std::string& why) {
+    if (o_.log) o_.log(why);
+    snapshot_data d = latest()->data();
+    if (d.run != run) return;
+    d.loading = false, d.finished = true, d.error = why;
+    publish(std::move(d));
+  };
   sim::scenario scen;
   if (!stat_signature(path).regular) {  // a FIFO put in its place would block the run thread
-    if (o_.log) o_.log(fmt::format("{}: not a regular file; the run is not started", path));
+    failed(fmt::format("{}: not a regular file; the run is not started", path));
     return;
   }
   try {
     scen = sim::load_scenario(path);
     sim::apply_physics_overrides(scen, o_.physics);
   } catch (const std::exception& e) {
-    if (o_.log) o_.log(e.what());
+    failed(e.what());
     return;
   }
   snapshot_data base;
+  base.run = run;
   base.scenario = name;
   base.seed = seed;
   base.arena = arena_of(scen);
@@ -377,15 +410,6 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
     for (auto& s : r.model.sets) d.sets.push_back(s.name);
   };
   names_of(base, *rules);
-  try {
-    sim::world w0(scen, seed);  // the same world the run builds: the picture at time 0
-    snapshot_data d = base;
-    fill_world(d, w0, views);
-    publish(std::move(d));
-  } catch (const std::exception& e) {
-    if (o_.log) o_.log(e.what());
-    return;
-  }
 
   const double cycle_s = scen.physics.robot.control_cycle_s;
   const auto publish_every = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / o_.publish_hz));
@@ -402,6 +426,16 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   ro.stop_at_success = false;  // keep going: the page shows what the robots do next
   ro.stop = &end_run_;
   ro.watch_lines = true;  // the page marks lines of robots while they hold
+  std::optional<clock::time_point> trim_at;  // when to give freed memory back once more
+  ro.on_start = [&](const sim::world& w) {  // the picture at time 0 (and the end of loading)
+    snapshot_data d = base;
+    fill_world(d, w, views);
+    publish(std::move(d));
+    // The last run's pictures, which request threads may have held until now, are gone too;
+    // and once more a little later, for what they freed after that.
+    ::malloc_trim(0);
+    trim_at = clock::now() + std::chrono::seconds(2);
+  };
   std::vector<sim::line_chain> lines_now;  // the counted lines of the last captured boundary
   ro.on_lines = [&](const std::vector<sim::line_chain>& now) {
     if (capture) lines_now = now;
@@ -409,6 +443,10 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   // At every boundary: rules, controls, pacing. The only place the run thread ever waits.
   ro.reload = [&]() -> std::shared_ptr<const compiled_rules> {
     poll_rules(false);
+    if (trim_at && clock::now() >= *trim_at) {
+      ::malloc_trim(0);
+      trim_at.reset();
+    }
     std::unique_lock lock(m_);
     for (;;) {
       if (end_run_) break;
@@ -490,12 +528,13 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   try {
     sim::run_scenario(rules, scen, seed, ro);
   } catch (const std::exception& e) {
-    if (o_.log) o_.log(fmt::format("the run stopped: {}", e.what()));
+    failed(fmt::format("the run stopped: {}", e.what()));
+    return;
   }
   if (!end_run_) {  // the time limit: the last picture, finished
     snapshot_data d = latest()->data();
     d.finished = true;
-    publish(std::move(d));
+    if (d.run == run) publish(std::move(d));
   }
 }
 

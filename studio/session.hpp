@@ -89,7 +89,8 @@ class session {
   std::uint64_t rules_events() const { return rules_events_.load(); }
   bool stopped() const { return quit_.load(); }
 
-  /// POST /api/control's body. Waits (bounded) for the state the command leads to.
+  /// POST /api/control's body. Waits (bounded) for the state the command leads to; a restart
+  /// answers at once with the new run's loading picture (its world is built on the run thread).
   control_result control(const nlohmann::json& body);
   const std::vector<scenario_entry>& scenarios() const { return o_.scenarios; }
 
@@ -101,9 +102,12 @@ class session {
 
  private:
   void thread_main();
-  void run_once(const std::string& scenario_path, const std::string& scenario_name, std::uint64_t seed);
+  void run_once(const std::string& scenario_path, const std::string& scenario_name, std::uint64_t seed, long run);
   bool poll_rules(bool force);  // true when the status changed
+  /// Makes `d` the latest snapshot (numbered, with the controls and rules of now), unless it
+  /// is of a run a restart has ended.
   void publish(snapshot_data d);
+  void publish_locked(snapshot_data d);  // m_ held
   std::shared_ptr<const snapshot> wait_for(std::uint64_t after_seq, const std::function<bool(const snapshot&)>& done);
 
   session_options o_;
@@ -127,7 +131,7 @@ class session {
   std::shared_ptr<const compiled_rules> pending_;  ///< loaded, not yet in the robots
   std::shared_ptr<const rules_status> status_;
   std::uint64_t seq_ = 0;
-  long run_ = 0;
+  long run_ = 0;  ///< the present run's number: restarts asked for so far
   std::chrono::steady_clock::time_point last_poll_{};
   std::unique_ptr<class save_watcher> watch_;
 };

@@ -63,7 +63,7 @@ json robot_json(const robot_view& r, double now_s) {
 }  // namespace
 
 json snapshot::rules_json(const rules_status& r) {
-  return {{"file", r.file}, {"version", r.version}, {"refused", r.refused},
+  return {{"file", r.file}, {"version", r.version}, {"refused", r.refused}, {"gone", r.gone},
           {"diagnostics", r.diagnostics}, {"diagnostics_text", r.diagnostics_text}, {"lint", r.lint}};
 }
 
@@ -75,6 +75,8 @@ const std::string& snapshot::json() const {
     j["cycle"] = d.cycle;
     j["running"] = d.running;
     j["finished"] = d.finished;
+    j["loading"] = d.loading;
+    if (!d.error.empty()) j["error"] = d.error;
     j["speed"] = d.speed;
     j["scenario"] = d.scenario;
     j["seed"] = d.seed;
@@ -86,7 +88,7 @@ const std::string& snapshot::json() const {
     j["sets"] = d.sets;
     if (d.rules) {
       j["rules"] = {{"file", d.rules->file}, {"version", d.rules->version}, {"refused", d.rules->refused},
-                    {"lint", d.rules->lint}};
+                    {"gone", d.rules->gone}, {"lint", d.rules->lint}};
       j["diagnostics"] = d.rules->diagnostics;
       j["diagnostics_text"] = d.rules->diagnostics_text;
     }

@@ -58,6 +58,7 @@ struct rules_status {
   nlohmann::json diagnostics = nlohmann::json::array();  ///< of the last save [{line, column, severity, code, message}]
   std::string diagnostics_text;   ///< the same, GCC style with source lines (for the page)
   bool refused = false;           ///< the last save had errors: the previous rules still run
+  bool gone = false;              ///< the file is not there now: the previous rules still run
   nlohmann::json lint = nlohmann::json::object();  ///< of the rules in use: coverage per set, dead rules
 };
 
@@ -74,6 +75,8 @@ struct snapshot_data {
   double time_s = 0;         ///< simulated time, s
   bool running = true;       ///< not paused and not at the time limit
   bool finished = false;     ///< the run reached its time limit
+  bool loading = false;      ///< a restart's world is being built: no robots or boxes yet
+  std::string error;         ///< why the run could not start or go on ("" when it runs)
   double speed = 1;          ///< simulated s per wall s; 0 = as fast as possible
   std::string scenario;      ///< its name among /api/scenarios
   std::uint64_t seed = 0;

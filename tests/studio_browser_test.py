@@ -3,7 +3,7 @@
 Selenium and chromedriver), used as a person uses them: the page loads without a console
 error, robots are drawn, pause stops the clock, step advances it by one cycle, clicking a
 robot shows its explain table, a broken save shows the diagnostic text (and the fix clears
-it); the replay plays, its slider and #t= work; a line of robots is marked in both. Screenshots go into the build folder.
+it), the file deleted is said to be gone (and loaded when it is back); the replay plays, its slider and #t= work; a line of robots is marked in both. Screenshots go into the build folder.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
   studio_browser_test.py --sbs build/sbs --source . --out build [--screenshot docs/img/studio.png]
@@ -200,6 +200,21 @@ def test_studio(args, d, work, env):
             f.write(good)
         eventually("the fix clears the diagnostics", lambda: d.find_element(By.ID, "diagnostics").text == "")
         eventually("the fix is loaded", lambda: api(url, "/api/state")["rules"]["version"] == version + 1)
+
+        # The file deleted: the page says it is gone and the rules in use stay; back, it is loaded.
+        os.remove(rules)
+        eventually("the page says the file is gone",
+                   lambda: "the file is gone" in d.find_element(By.ID, "diagnostics").text and
+                   "the file is gone" in d.find_element(By.ID, "rules").text)
+        if api(url, "/api/state")["rules"]["version"] != version + 1:
+            fail("deleting the file changed the rules version")
+        d.save_screenshot(os.path.join(args.out, "studio-file-gone.png"))
+        with open(rules, "w") as f:
+            f.write(good)
+        eventually("the file back is loaded", lambda: api(url, "/api/state")["rules"]["version"] == version + 2)
+        eventually("the page no longer says it is gone",
+                   lambda: d.find_element(By.ID, "diagnostics").text == "" and
+                   "gone" not in d.find_element(By.ID, "rules").text)
         check_no_console_error(d, "after the saves")
         d.save_screenshot(os.path.join(args.out, "studio.png"))
         print("studio page: ok (screenshots in %s)" % args.out)

@@ -125,6 +125,31 @@ TEST_CASE("a FIFO in place of the rule file is refused unread; the run and the s
   CHECK(f.state()["rules"]["refused"] == false);
 }
 
+TEST_CASE("the rule file deleted: the state says it is gone, the old rules run on; back, it is loaded") {
+  studio_fixture f("s3", 1, [](sbs::studio::session_options& o) { o.reload_quiet_s = 0.2; });
+  REQUIRE(eventually([&] { return f.state()["cycle"].get<long>() > 0; }));
+  CHECK(f.state()["rules"]["gone"] == false);
+  fs::remove(f.rules);
+  REQUIRE(eventually([&] { return f.state()["rules"]["gone"] == true; }));
+  auto s = f.state();
+  CHECK(s["rules"]["version"] == 1);
+  CHECK(s["rules"]["refused"] == true);
+  REQUIRE(s["diagnostics"].size() == 1);
+  CHECK(s["diagnostics"][0]["code"] == "file");
+  CHECK(s["diagnostics"][0]["message"].get<std::string>().find("the file is gone") != std::string::npos);
+  CHECK(s["diagnostics_text"].get<std::string>().find(f.rules + ": error: cannot read `" + f.rules + "`: the file is gone") == 0);
+  CHECK(default_action(*f.session) == "go-ahead");  // the rules in use are kept
+  long cycle = s["cycle"];
+  REQUIRE(eventually([&] { return f.state()["cycle"].get<long>() > cycle + 2; }));  // still running
+  write_all(f.rules, rules_with_go());  // back, with another text
+  REQUIRE(eventually([&] { return f.state()["rules"]["version"] == 2; }));
+  s = f.state();
+  CHECK(s["rules"]["gone"] == false);
+  CHECK(s["rules"]["refused"] == false);
+  CHECK(s["diagnostics"].empty());
+  CHECK(f.session->rules()->model.find_action("go") >= 0);
+}
+
 TEST_CASE("sbs studio ends on SIGTERM and on SIGINT, even with a FIFO in place of its file") {
   for (int sig : {SIGTERM, SIGINT}) {
     CAPTURE(sig);

@@ -116,7 +116,12 @@ TEST_CASE("controls: pause stops the clock, step is one cycle, speed, restart") 
   auto r = f.control({{"command", "restart"}, {"value", {{"seed", 7}, {"scenario", "s1"}}}});
   CHECK(r["scenario"] == "s1");
   CHECK(r["seed"] == 7);
-  CHECK(r["robots"].size() == 1);
+  // Answered before the new world is built: loading, then its first picture.
+  CHECK(r["loading"] == true);
+  CHECK(r["robots"].empty());
+  REQUIRE(eventually([&] { return f.state()["loading"] == false; }));
+  CHECK(f.state()["scenario"] == "s1");
+  CHECK(f.state()["robots"].size() == 1);
   f.control({{"command", "restart"}, {"value", {{"scenario", "../../etc/passwd"}}}}, 400);
   f.control({{"command", "restart"}, {"value", {{"seed", -3}}}}, 400);
   f.control({{"command", "jump"}}, 400);

@@ -62,14 +62,16 @@ function draw() {
     boxTrails: s.boxes.map(b => boxTrails.get(b.name) || []),
     selected: studio.selected});
   studio.frames++;
-  $('clock').textContent = 'cycle ' + s.cycle + ', ' + s.time_s.toFixed(1) + ' s of ' + s.arena.time_limit_s + ' s' +
+  $('clock').textContent = s.loading ? 'loading ' + s.scenario + ' (seed ' + s.seed + ')...' : s.error ? s.error :
+      'cycle ' + s.cycle + ', ' + s.time_s.toFixed(1) + ' s of ' + s.arena.time_limit_s + ' s' +
       (s.finished ? ' (time up)' : s.running ? '' : ' (paused)');
-  $('pause').textContent = s.running || s.finished ? 'pause' : 'resume';
+  $('pause').textContent = s.running || s.finished || s.loading ? 'pause' : 'resume';
   const speed = String(s.speed);
   if ($('speed').value !== speed && [...$('speed').options].some(o => o.value === speed)) $('speed').value = speed;
   if (document.activeElement !== $('seed')) $('seed').value = s.seed;
   if ($('scenario').value !== s.scenario && [...$('scenario').options].some(o => o.value === s.scenario)) $('scenario').value = s.scenario;
-  $('rules').textContent = s.rules.file + ', rules version ' + s.rules.version + (s.rules.refused ? ' (last save refused)' : '');
+  $('rules').textContent = s.rules.file + ', rules version ' + s.rules.version +
+      (s.rules.gone ? ' (the file is gone: these rules keep running until it is back)' : s.rules.refused ? ' (last save refused)' : '');
   $('diagnostics').textContent = s.diagnostics.length ? s.diagnostics_text : '';
   $('robots').textContent = s.robots.map(r => r.name + ': ' + (r.status !== 'active' ? r.status :
       (r.situation || '?') + ' ' + (r.set || '') + ', ' + r.behavior + ' -> ' + r.action))
@@ -151,7 +153,7 @@ $('view').addEventListener('click', ev => {
   const name = arena.robotAt(ev.clientX, ev.clientY);
   if (name) { studio.selected = name; studio.explain = null; explainKey = ''; dirty = true; }
 });
-$('pause').onclick = () => post(studio.state && !studio.state.running && !studio.state.finished ? 'resume' : 'pause');
+$('pause').onclick = () => post(studio.state && !studio.state.running && !studio.state.finished && !studio.state.loading ? 'resume' : 'pause');
 $('step').onclick = () => post('step');
 $('speed').onchange = () => post('speed', Number($('speed').value));
 $('restart').onclick = () => post('restart', {seed: Number($('seed').value), scenario: $('scenario').value});
