@@ -61,6 +61,36 @@ TEST_CASE("the page and the state: every key of studio.md") {
   CHECK(!s["rules"]["lint"]["coverage"].empty());
 }
 
+namespace {
+// This process's resident memory, MB (/proc/self/status).
+long rss_mb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6)) / 1024;
+  return -1;
+}
+}  // namespace
+
+TEST_CASE("a restart into a swarm is answered at once; switching back gives its memory back") {
+  studio_fixture f;
+  REQUIRE(eventually([&] { return f.state()["cycle"].get<long>() > 0; }));
+  const long before = rss_mb();
+  auto r = f.control({{"command", "restart"}, {"value", {{"scenario", "swarm-10k"}}}});
+  CHECK(r["loading"] == true);  // answered before the world of 10,000 robots is built
+  CHECK(r["scenario"] == "swarm-10k");
+  REQUIRE(eventually([&] { return f.state()["loading"] == false && f.state()["cycle"].get<long>() > 0; }));
+  CHECK(f.state()["robots"].size() == 10000);
+  const long swarm = rss_mb();
+  f.control({{"command", "restart"}, {"value", {{"scenario", "s3"}}}});
+  REQUIRE(eventually([&] { return f.state()["loading"] == false && f.state()["cycle"].get<long>() > 0; }));
+  // The memory is handed back at the new run's first picture and 2 s later: wait for it.
+  const long swarm_growth = swarm - before;
+  MESSAGE("RSS: s3 " << before << " MB, swarm-10k " << swarm << " MB");
+  REQUIRE(swarm_growth > 40);  // the swarm's world is big enough to tell
+  CHECK(eventually([&] { return rss_mb() - before < swarm_growth / 2; }, 60));
+  MESSAGE("RSS back on s3: " << rss_mb() << " MB");
+}
+
 TEST_CASE("the state lists the lines of robots that hold, head first") {
   // Robots that stand still in a line (tests/scenarios/line-fixed.toml): marked once it held 1 s.
   studio_fixture f("s3", 10, [](sbs::studio::session_options& o) {
