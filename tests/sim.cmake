@@ -8,3 +8,4 @@ sbs_add_test(sim_robot_model_test SOURCES sim_robot_model_test.cpp LIBS sbs_sim 
 sbs_add_test(sim_free_robots_test SOURCES sim_free_robots_test.cpp LIBS sbs_sim TIMEOUT 120)
 sbs_add_test(sim_threads_test SOURCES sim_threads_test.cpp LIBS sbs_sim TIMEOUT 120)
 sbs_add_test(sim_line_test SOURCES sim_line_test.cpp LIBS sbs_sim sbs_lang TIMEOUT 120)
+sbs_add_test(sim_golden_hash_test SOURCES sim_golden_hash_test.cpp LIBS sbs_sim sbs_lang TIMEOUT 300)
