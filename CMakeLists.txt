@@ -20,12 +20,12 @@ find_package(fmt 9 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(box2d 2.4 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(httplib 0.11 REQUIRED)  # cmake/Findhttplib.cmake: Debian's pkg-config file
 include(embed)
+include(box2d)  # cmake/box2d.cmake: Debian's Box2D source with our patches, static
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

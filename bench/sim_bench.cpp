@@ -31,7 +31,7 @@
 
 #include "lang/compile.hpp"
 #include "sim/rng.hpp"
-#include "sim/box2d_overrides.hpp"
+#include "sim/box2d_step_timer.hpp"
 #include "sim/runner.hpp"
 #include "sim/world.hpp"
 

@@ -21,8 +21,8 @@ simulated_khepera::~simulated_khepera() = default;  // the world destroys every 
 // each wheel's contact point that drives that point toward the drive body's velocity there.
 // Along the heading the joint pushes with at most the motor's force (so a robot that pushes
 // with both wheels cannot also turn with full torque); across it, it holds with what the
-// tyre's friction leaves (no sideways slip below it, AS-2; sim/box2d_overrides.cpp caps the
-// two axes apart).
+// tyre's friction leaves (no sideways slip below it, AS-2; Box2D's friction joint with
+// lateralMaxForce caps the two axes apart, third_party/box2d/patches).
 // The impulses are capped at step x force, so a stalled push, a slide and the free response do
 // not depend on the step: the solver meets the drive and the contacts in one solve.
 void simulated_khepera::make_drive() {
@@ -37,7 +37,7 @@ void simulated_khepera::make_drive() {
   // the caps' rectangle lie on it).
   const double grip_n = w_.p.tyre_friction * units::kg(model_.m.body_mass_g) * w_.p.gravity_m_s2 / 2;
   const double push_n = std::min(model_.m.wheel_force_max_n, grip_n);
-  grip_.lateral_max_force = static_cast<float>(units::force(std::sqrt(grip_n * grip_n - push_n * push_n)));
+  lateral_max_force_ = static_cast<float>(units::force(std::sqrt(grip_n * grip_n - push_n * push_n)));
   push_max_force_ = static_cast<float>(units::force(push_n));
   for (int wheel = 0; wheel < 2; ++wheel) {
     const float side = wheel == 0 ? 1.0f : -1.0f;  // left (+y), right
@@ -48,7 +48,7 @@ void simulated_khepera::make_drive() {
     jd.localAnchorB = jd.localAnchorA;
     jd.maxForce = static_cast<float>(units::force(push_n));
     jd.maxTorque = 0;
-    jd.userData.pointer = reinterpret_cast<std::uintptr_t>(&grip_);
+    jd.lateralMaxForce = lateral_max_force_;
     wheel_joints_[wheel] = static_cast<b2FrictionJoint*>(w_.w.CreateJoint(&jd));
   }
 }
@@ -84,8 +84,7 @@ void simulated_khepera::drive([[maybe_unused]] double dt) {
   double mean[2];
   lag_step(wheel_, mean);
   // The drive body starts each step on the robot (the wheels' anchors on both coincide).
-  place_drive_body(*drive_body_, *body_);
-  grip_.heading = body_->GetTransform().q;
+  drive_body_->SetTransform(body_->GetTransform(), body_->GetAngle());
   const b2Vec2 fwd = body_->GetWorldVector(b2Vec2(1, 0));
   const double v = units::len(0.5 * (mean[0] + mean[1]));
   const double omega = units::len(mean[1] - mean[0]) / (2 * model_.half_base_u);
@@ -139,7 +138,7 @@ bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   if (!body_) return false;
   const double b = model_.half_base_u;
   const double m = body_->GetMass(), inertia = body_->GetInertia();
-  const double push_cap = 0.9 * dt * push_max_force_, side_cap = 0.9 * dt * grip_.lateral_max_force;
+  const double push_cap = 0.9 * dt * push_max_force_, side_cap = 0.9 * dt * lateral_max_force_;
   const double max_step_u = 0.75 * b2_maxTranslation;  // Box2D clamps a step's travel there
   const double per_pulse = units::len(model_.m.mm_per_pulse);
   free_plan f;
@@ -188,10 +187,13 @@ bool simulated_khepera::finish_free_cycle() {
   body_->SetTransform(b2Vec2(static_cast<float>(f.x), static_cast<float>(f.y)), static_cast<float>(f.angle));
   body_->SetLinearVelocity(b2Vec2(static_cast<float>(f.vx), static_cast<float>(f.vy)));
   body_->SetAngularVelocity(static_cast<float>(f.omega));
-  place_drive_body(*drive_body_, *body_);
+  drive_body_->SetTransform(body_->GetTransform(), body_->GetAngle());
   wheel_ = f.wheel;
   travel_ = f.travel;
-  for (int i = 0; i < 2; ++i) set_friction_joint_impulse(*wheel_joints_[i], f.impulse[i], 0);
+  for (int i = 0; i < 2; ++i) {
+    wheel_joints_[i]->SetLinearImpulse(f.impulse[i]);
+    wheel_joints_[i]->SetAngularImpulse(0);
+  }
   return true;
 }
 

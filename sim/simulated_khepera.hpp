@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "runtime/robot.hpp"
-#include "sim/box2d_overrides.hpp"
 #include "sim/rng.hpp"
 #include "sim/world.hpp"
 
@@ -104,7 +103,7 @@ class simulated_khepera final : public sbs::robot {
   rng wheel_rng_;                          ///< wheel speed drift only
   std::array<double, 2> wheel_err_{0, 0};  ///< relative speed error of each wheel
   b2Body* drive_body_ = nullptr;           ///< kinematic, no fixtures: moves as the wheels command
-  wheel_grip grip_;                        ///< both wheels' sideways cap (their joints point here)
+  float lateral_max_force_ = 0;            ///< a wheel joint's cap across the heading (the tyre's hold), units
   robot_state state_ = robot_state::active;
   std::array<double, 2> cmd_{0, 0};
   std::array<double, 2> travel_{0, 0};  ///< pulses, not yet wrapped

@@ -1,12 +1,12 @@
 // The Box2D arena: table, walls, boxes with table friction, timed events and stepping. The
-// robots are sim/simulated_khepera.hpp; Box2D's own behaviour is adjusted in one place,
-// sim/box2d_overrides.cpp. Scale and unit conversions: sim/units.hpp.
+// robots are sim/simulated_khepera.hpp; Box2D's own behaviour is adjusted by the patches in
+// third_party/box2d/patches (cmake/box2d.cmake). Scale and unit conversions: sim/units.hpp.
 #include "sim/world_impl.hpp"
 
 #include <chrono>
 
 #include "runtime/angles.hpp"
-#include "sim/box2d_overrides.hpp"
+#include "sim/box2d_step_timer.hpp"
 
 namespace sbs::sim {
 
@@ -72,7 +72,14 @@ void world::impl::build_grid() {
   for (std::size_t k = 0; k < all.size(); ++k) g.items[fill[cell_of[k]]++] = all[k];
 }
 
+// The broad-phase margin of a moved body's AABB (b2World::SetAABBMargin), units: 10 mm. At
+// Box2D's 0.1 unit (1 mm here) a moving Khepera was re-filed nearly every substep; 5 mm cost 1%
+// more instructions at s3, 20 mm saved 0.4%, 40 mm cost 2%. It decides only which pairs reach
+// Box2D's narrow phase, but contacts begin in another order: it is part of every run.
+constexpr float aabb_margin_u = static_cast<float>(units::len(10));
+
 void world::impl::build_table() {
+  w.SetAABBMargin(aabb_margin_u);
   w.SetContinuousPhysics(false);  // robots are slow and walls thick: no tunnelling
   // Nothing here applies a force or torque (the wheels and the table's friction are joints):
   // Box2D's walk over every body after each step to clear them is skipped.
@@ -429,7 +436,7 @@ void world::step() {
   while (m.next_event < m.sc.events.size() && m.sc.events[m.next_event].time_s <= now + 1e-9)
     m.fire(m.sc.events[m.next_event++]);
   const double dt = m.step_s;
-  box2d_clock_mute mute;  // Box2D's step profile is never read: skip its clock reads
+  box2d_clock_off clock_off;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
   m.start_free_robots();
   // (Each step's drives and encoders stay on this thread: a hand-off each step cost more than

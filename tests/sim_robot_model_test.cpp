@@ -10,14 +10,13 @@
 #include <cstdint>
 #include <fstream>
 #include <functional>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "lang/compile.hpp"
 #include "robot_process.hpp"
-#include "sim/box2d_overrides.hpp"
+#include "sim/box2d_step_timer.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -147,35 +146,6 @@ TEST_CASE("the world commands the model's speeds: saturated, then whole speed st
   CHECK(k.quantize(std::nan("")) == 0);
 }
 
-TEST_CASE("Box2D's calls reach this project's overrides (a static or other Box2D is loud)") {
-  // sim/box2d_overrides.cpp replaces b2DynamicTree::MoveProxy, b2Timer,
-  // b2ContactManager::FindNewContacts and b2FrictionJoint::SolveVelocityConstraints; each
-  // counts the calls Box2D makes to it. A moving robot moves its broad-phase proxy, every
-  // b2World::Step times itself and looks for new contacts, and solves the robot's wheel joints
-  // (two, each velocity iteration of each step): if the library called its own definitions,
-  // nothing counts, and a robot's wheels would hold sideways only with their traction. (A robot
-  // in the open moves outside the solver by default: here every robot is solved.)
-  auto scen = sim::parse_scenario("[physics]\nrobots_outside_solver = 0\n[[robots]]\nx_mm = 550\ny_mm = 450\nheading_deg = 0\n", "o.toml");
-  sim::world w(scen, 1);
-  const auto before = sim::box2d_override_calls();
-  w.robot(0).set_wheel_speeds(200, 200);
-  for (int i = 0; i < 10; ++i) w.step();
-  const auto after = sim::box2d_override_calls();
-  CHECK(after.move_proxy > before.move_proxy);
-  CHECK(after.muted_timer > before.muted_timer);
-  CHECK(after.find_new_contacts > before.find_new_contacts);
-  const long steps = 10 * scen.physics.steps_per_cycle();
-  CHECK(after.wheel_solve - before.wheel_solve == 2 * steps * scen.physics.velocity_iterations);
-  // Each step: both wheel joints prepared, with the bodies' rotations from their transforms
-  // (none computed: every angle the solver starts from is the body's own), the drive placed
-  // on the robot, and the robot and its drive re-filed without a rotation.
-  CHECK(after.friction_init - before.friction_init == 2 * steps);
-  CHECK(after.friction_init_turned == before.friction_init_turned);
-  CHECK(after.place_drive_body - before.place_drive_body == steps);
-  CHECK(after.synchronize_fixtures - before.synchronize_fixtures == 2 * steps);
-  CHECK(after.synchronize_unturned - before.synchronize_unturned == steps);
-}
-
 TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's worlds, the innermost only") {
   auto scen = sim::parse_scenario("[[robots]]\ncount = 4\n[[boxes]]\nkind = \"heavy\"\n", "timed.toml");
   const auto before = cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
@@ -193,95 +163,4 @@ TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's world
   CHECK(sim::box2d_step_timer::current() == &outer);
   cycle_hashes(scen, 3, 5, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
   CHECK(outer.seconds() > 0);
-}
-
-TEST_CASE("the overrides that save work give Box2D's own numbers (the same run, bit for bit)") {
-  // The friction joints' preparation, the re-filing of bodies after a step, the wheel's short
-  // solve and the drive's placement skip work Box2D 2.4.1 does; under box2d_reference_scope
-  // they do it Box2D's way (the library's own definitions). Robots into boxes, walls and each
-  // other, boxes turning: the state hash after every cycle must be the same, with robots
-  // outside the solver and with every robot solved.
-  for (const int outside : {1, 0}) {
-    CAPTURE(outside);
-    auto scen = sim::parse_scenario(fmt::format(R"([physics]
-robots_outside_solver = {}
-[arena]
-width_mm = 1200
-height_mm = 900
-[[robots]]
-count = 24
-[[boxes]]
-kind = "light"
-count = 4
-[[boxes]]
-kind = "heavy"
-count = 2
-)",
-                                                outside),
-                                    "reference.toml");
-    auto run = [&](bool reference) {
-      std::optional<sim::box2d_reference_scope> scope;
-      if (reference) scope.emplace();
-      return cycle_hashes(scen, 11, 150, [](int c, std::size_t i) {
-        const double s = (static_cast<std::size_t>(c) / 20 + i) % 4 == 0 ? -300 : 400;
-        return std::array<double, 2>{s, (i % 3 == 0) ? s : 0.6 * s};
-      });
-    };
-    const auto c0 = sim::box2d_override_calls();
-    const auto fast = run(false);
-    const auto c1 = sim::box2d_override_calls();
-    const auto reference = run(true);
-    CHECK(c1.synchronize_unturned > c0.synchronize_unturned);
-    CHECK(c1.friction_init_turned == c0.friction_init_turned);
-    REQUIRE(fast.size() == reference.size());
-    std::size_t first_differing = fast.size();
-    for (std::size_t k = 0; k < fast.size() && first_differing == fast.size(); ++k)
-      if (fast[k] != reference[k]) first_differing = k;
-    CHECK(first_differing == fast.size());
-  }
-}
-
-TEST_CASE("the pair search from a grid files Box2D's pairs in the tree's order (the same run)") {
-  // Robots driving at full speed into each other, boxes and the walls, reversing now and then:
-  // many new contacts every cycle. Box2D's own tree queries, the grid on every search and the
-  // automatic choice (grid when many proxies moved) must give the same state hash every cycle.
-  auto scen = sim::parse_scenario(R"(
-[arena]
-width_mm = 1800
-height_mm = 1500
-[[robots]]
-count = 120
-[[boxes]]
-kind = "light"
-count = 10
-[[boxes]]
-kind = "heavy"
-count = 5
-)",
-                                  "grid.toml");
-  auto run = [&](sim::box2d_pair_search how) {
-    sim::box2d_pair_search_scope scope(how);
-    return cycle_hashes(scen, 7, 60, [](int c, std::size_t i) {
-      const double s = (static_cast<std::size_t>(c) / 10 + i) % 3 == 0 ? -1016 : 1016;
-      return std::array<double, 2>{s, (i % 2 == 0) ? s : 0.8 * s};
-    });
-  };
-  const auto c0 = sim::box2d_override_calls();
-  const auto tree = run(sim::box2d_pair_search::tree);
-  const auto c1 = sim::box2d_override_calls();
-  const auto grid = run(sim::box2d_pair_search::grid);
-  const auto c2 = sim::box2d_override_calls();
-  const auto automatic = run(sim::box2d_pair_search::automatic);
-  const auto c3 = sim::box2d_override_calls();
-  CHECK(c1.grid_pair_search == c0.grid_pair_search);  // the tree only
-  // Box2D searches new pairs at least once every step: 60 cycles of whole steps.
-  const long steps = 60 * scen.physics.steps_per_cycle();
-  CHECK(c1.find_new_contacts - c0.find_new_contacts >= steps);
-  CHECK(c2.grid_pair_search - c1.grid_pair_search == c2.find_new_contacts - c1.find_new_contacts);  // the grid only
-  // The automatic run took both ways (else its comparison below would repeat one of the others).
-  const long automatic_grid = static_cast<long>(c3.grid_pair_search - c2.grid_pair_search);
-  CHECK(automatic_grid > 0);
-  CHECK(automatic_grid < static_cast<long>(c3.find_new_contacts - c2.find_new_contacts));
-  CHECK(grid == tree);
-  CHECK(automatic == tree);
 }
