@@ -31,7 +31,7 @@ if(NOT SBS_DPKG_SOURCE OR NOT SBS_PATCH)
   message(FATAL_ERROR "dpkg-source and patch are needed to unpack Box2D's source: script/bootstrap installs them")
 endif()
 
-file(GLOB sbs_box2d_patches ${PROJECT_SOURCE_DIR}/third_party/box2d/patches/*.patch)
+file(GLOB sbs_box2d_patches CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/third_party/box2d/patches/*.patch)
 list(SORT sbs_box2d_patches)
 # The patches that only save work (the same numbers as without them): left out of the reference.
 set(sbs_box2d_work_saving 0005-grid-pair-search.patch 0006-sincos-free-paths.patch 0007-wheel-short-solve.patch)
