@@ -96,6 +96,10 @@ int run_compare(const compare_options& o) {
   c.trials = o.trials;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  if (c.scenario_dir.empty()) {  // missing input: before any work
+    fmt::print(stderr, "{}", scenario_dir_note("compare", o.scenarios));
+    return exit_usage;
+  }
   c.physics_overrides = o.physics;
   if (o.situation != "all") {
     c.situations = {o.situation};
@@ -151,8 +155,8 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   cmd->add_option("--time", o->time_s, "time limit per static trial, simulated s (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   add_physics_option(cmd, o->physics);
-  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
-      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--scenarios", o->scenarios,
+                  "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   cmd->callback([&result, o] { result = run_compare(*o); });
 }};
 

@@ -112,8 +112,10 @@ std::string man_sbs(const CLI::App& app, const std::string& version) {
   o += exit_status;
   o += ".SH FILES\n.TP\n\\fIshare/sbs/rules/\\fR\nthe shipped rule files (yamada\\-saito.sbs: the paper's robots)\n"
        ".TP\n\\fIshare/sbs/scenarios/\\fR\nthe shipped scenarios (s1.toml .. s4\\-to\\-s3.toml)\n"
-       ".SH ENVIRONMENT\n.TP\n\\fBSBS_DATA_DIR\\fR\na folder with \\fIscenarios/\\fR and \\fIrules/\\fR used "
-       "instead of the shipped ones\n.TP\n\\fBSBS_SCENARIOS\\fR\nthe scenario folder of \\fBsbs experiment\\fR\n";
+       ".TP\n\\fIshare/sbs/robots/\\fR\nthe shipped robot models (khepera.toml, e\\-puck.toml; also built in)\n"
+       ".SH ENVIRONMENT\n.TP\n\\fBSBS_DATA_DIR\\fR\na folder with \\fIscenarios/\\fR, \\fIrules/\\fR and "
+       "\\fIrobots/\\fR searched for names before the shipped ones\n.TP\n\\fBSBS_SCENARIOS\\fR\na folder of "
+       "scenarios searched first\n";
   o += ".SH SEE ALSO\n\\fBsbs\\fR(5)";
   for (const auto* c : commands(app)) o += fmt::format(", \\fBsbs\\-{}\\fR(1)", roff(c->get_name()));
   o += "\n";

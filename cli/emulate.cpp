@@ -182,7 +182,7 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
       "emulate",
       "simulate a scenario's robots behind pseudo-terminals speaking the Khepera (or e-puck) serial protocol");
   auto args = std::make_shared<emulate_args>();
-  cmd->add_option("--scenario", args->scenario, "scenario file or name (S1, s2-to-s3, ...)")
+  cmd->add_option("--scenario", args->scenario, "scenario file or name (S1, s2-to-s3, e-puck/s1, ...)")
       ->required();
   cmd->add_option_function<std::string>(
          "--seed", [args](const std::string& s) { args->seed = sbs::cli::parse_seed("--seed", s), args->seed_given = true; },

@@ -68,6 +68,10 @@ int run_experiment_command(const experiment_options& o) {
   c.trials = o.trials;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  if (c.scenario_dir.empty()) {  // missing input: before any work
+    fmt::print(stderr, "{}", scenario_dir_note("experiment", o.scenarios));
+    return exit_usage;
+  }
   c.physics_overrides = o.physics;
   c.coverage = !o.no_coverage;
   if (o.situation != "all") {
@@ -190,8 +194,8 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   add_output_option(cmd, "--csv", o->csv, "write one row per trial as CSV (for pandas, R: docs/experiments.md)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
-  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
-      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--scenarios", o->scenarios,
+                  "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   cmd->add_flag("--no-coverage", o->no_coverage,
                 "do not count robot-cycles per set and state (the JSON then has no 'coverage')");
   add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");

@@ -1,7 +1,5 @@
 #include "files.hpp"
 
-#include "data_dir.hpp"
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,6 +14,7 @@
 #include <fmt/core.h>
 
 #include "lang/diagnostic_printer.hpp"
+#include "sim/data_dir.hpp"
 
 namespace sbs::cli {
 
@@ -44,46 +43,49 @@ bool check_input_file(const std::string& path) {
 }
 
 namespace {
-/// Where shipped scenario names are looked up: $SBS_SCENARIOS, ./sim/scenarios, then the
-/// shipped folder (data_dir.hpp: a clone's sim/scenarios or share/sbs/scenarios).
-std::vector<fs::path> scenario_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("SBS_SCENARIOS"); env && *env) dirs.emplace_back(env);
-  dirs.emplace_back("sim/scenarios");
-  dirs.push_back(shipped_data().scenarios);
-  return dirs;
+using sim::data_kind;
+
+bool exists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
 }
 }  // namespace
 
 std::string resolve_scenario(const std::string& scen) {
-  std::error_code ec;
-  if (fs::exists(scen, ec)) return scen;
-  if (scen.find('/') != std::string::npos) return scen;
-  std::string lower;
-  for (char c : scen) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  for (auto& d : scenario_dirs())
-    for (const auto& name : {lower + ".toml", lower})
-      if (fs::is_regular_file(d / name, ec)) return (d / name).string();
-  return scen;
+  if (exists(scen)) return scen;
+  auto p = sim::find_data_file(sim::data_folders(data_kind::scenarios), scen, data_kind::scenarios);
+  return p.empty() ? scen : p.string();
 }
 
 std::string scenario_search_note(const std::string& scen) {
-  std::error_code ec;
-  if (scen.find('/') != std::string::npos || fs::exists(scen, ec)) return "";
-  std::string lower, dirs;
-  for (char c : scen) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  for (auto& d : scenario_dirs()) dirs += (dirs.empty() ? "" : ", ") + fmt::format("`{}`", d.string());
-  return fmt::format("note: `{}` is not a file, nor a shipped scenario; looked for `{}.toml` in {} "
-                     "($SBS_SCENARIOS names a folder of scenarios; $SBS_DATA_DIR one with scenarios/ and rules/)\n",
-                     scen, lower, dirs);
+  if (exists(scen) || scen.empty() || scen.find("..") != std::string::npos || fs::path(scen).is_absolute()) return "";
+  std::string file;
+  for (char c : scen) file.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  if (fs::path(file).extension() != ".toml") file += ".toml";
+  return fmt::format("note: `{}` is not a file, nor a shipped scenario; {}\n",
+                     scen, sim::looked_in(sim::data_folders(data_kind::scenarios), file, data_kind::scenarios));
 }
 
 std::string find_scenario_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  std::error_code ec;
-  for (auto& d : scenario_dirs())
-    if (fs::exists(d / "s1.toml", ec)) return d.string();
-  return shipped_data().scenarios.string();
+  const auto folders = sim::data_folders(data_kind::scenarios);
+  if (!given.empty()) {  // a folder, else a shipped one's name ("e-puck")
+    std::error_code ec;
+    if (fs::is_directory(given, ec)) return given;
+    return sim::find_data_subfolder(folders, given).string();
+  }
+  for (auto& f : folders)
+    if (exists((f.dir / "s1.toml").string())) return f.dir.string();
+  return "";
+}
+
+std::string scenario_dir_note(const std::string& cmd, const std::string& given) {
+  const auto folders = sim::data_folders(data_kind::scenarios);
+  if (given.empty())
+    return fmt::format("sbs {}: no scenarios: {}\n", cmd, sim::looked_in(folders, "s1.toml", data_kind::scenarios));
+  if (given.find("..") != std::string::npos || fs::path(given).is_absolute())
+    return fmt::format("sbs {}: --scenarios: `{}` is not a folder\n", cmd, given);
+  return fmt::format("sbs {}: --scenarios: `{}` is not a folder, nor a shipped one; {}\n", cmd, given,
+                     sim::looked_in(folders, given + "/", data_kind::scenarios));
 }
 
 std::unique_ptr<output_file> open_output(const std::string& cmd, const std::string& path) {

@@ -17,18 +17,22 @@ namespace sbs::cli {
 /// "PATH: error: cannot read `PATH`: REASON [file]" to stderr and returns false.
 bool check_input_file(const std::string& path);
 
-/// A scenario as given: a path, else a shipped scenario's name ("S1", "s2-to-s3"), looked up in
-/// $SBS_SCENARIOS, ./sim/scenarios and the shipped folder (data_dir.hpp). Unknown names come
-/// back unchanged.
+/// A scenario as given: a path, else a scenario's name ("S1", "s2-to-s3", "e-puck/s1") found
+/// by the one search (sim/data_dir.hpp). Unknown names come back unchanged.
 std::string resolve_scenario(const std::string& scenario);
 
-/// For a scenario name that is neither a file nor a shipped scenario: a note line saying where
-/// it was looked for ("note: ... looked in: DIR, DIR, DIR ..."), or "" for a path.
+/// For a scenario name that is neither a file nor found: a note saying where it was looked for
+/// ("note: ... looked for `NAME.toml` in:" and one line a folder), or "" for a path.
 std::string scenario_search_note(const std::string& scenario);
 
-/// The folder of the shipped scenarios: `given`, else $SBS_SCENARIOS, else ./sim/scenarios,
-/// else the shipped folder (data_dir.hpp: a clone's sim/scenarios, or share/sbs/scenarios).
+/// The folder of a batch's scenarios: `given` when it is a folder, else the scenario folder of
+/// that name (`e-puck`) found by the one search; without `given`, the first folder of the
+/// search that has s1.toml. "" when there is none.
 std::string find_scenario_dir(const std::string& given);
+
+/// Why find_scenario_dir(given) found none, for command `cmd`: "sbs CMD: --scenarios: `X` is
+/// not a folder, nor a shipped one; looked for `X/` in:" and each folder, one a line.
+std::string scenario_dir_note(const std::string& cmd, const std::string& given);
 
 /// Opens `path` for writing; on failure prints "sbs CMD: cannot write `PATH`: REASON" and
 /// returns null.

@@ -189,6 +189,10 @@ int run_improve_command(const improve_options& o) {
   c.held_out_trials = o.held_out;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  if (c.scenario_dir.empty()) {  // missing input: before any work
+    fmt::print(stderr, "{}", scenario_dir_note("improve", o.scenarios));
+    return exit_usage;
+  }
   c.physics_overrides = o.physics;
   c.block = o.block;
   c.candidates = o.candidates;
@@ -258,8 +262,8 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
   add_integer_option(cmd, "--held-out", o->held_out, 1, 100000, "trials per situation of the held-out comparison (default 100)");
   add_positive_option(cmd, "--time", o->time_s, "time limit per trial, simulated s (default: the scenario's)");
   add_physics_option(cmd, o->physics);
-  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
-      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--scenarios", o->scenarios,
+                  "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   add_integer_option(cmd, "--block", o->block, 1, 100000, "trials per situation a racing step runs (default: from the budget, 2-10)");
   add_integer_option(cmd, "--candidates", o->candidates, 2, 1000, "candidates per round, incumbent included (default: from the budget, 2-8)");
   cmd->add_option("--dispatch", o->dispatch,

@@ -170,7 +170,7 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("run", "run the rules on the simulator (--scenario) or on a Khepera or an e-puck (--robot)");
   auto o = std::make_shared<run_options>();
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
-  auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, ...)");
+  auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...)");
   auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck");
   scen->excludes(robot);
   cmd->add_option_function<std::string>(

@@ -53,10 +53,7 @@ int run(const studio_args& a) {
   studio::session_options so;
   so.rules_file = a.file;
   so.scenarios = studio::list_scenarios(find_scenario_dir(""));
-  so.scenario = a.scenario;
-  if (!fs::exists(a.scenario))  // a shipped scenario's name ("s3", "eight-robots/s2")
-    for (auto& e : so.scenarios)
-      if (e.name == a.scenario) so.scenario = e.path;
+  so.scenario = resolve_scenario(a.scenario);  // a file, else a name ("s3", "eight-robots/s2"), as run takes it
   if (!fs::is_regular_file(so.scenario)) {
     fmt::print(stderr, "sbs studio: --scenario: no scenario file or shipped scenario '{}'\n{}", a.scenario,
                scenario_search_note(a.scenario));

@@ -4,8 +4,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SBS_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/sbs)
-target_compile_definitions(sbs PRIVATE SBS_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/sbs")
+set(SBS_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/sbs)  # also known to sbs: sim/CMakeLists.txt
 
 # Man pages and completions come from the app's own help texts (cli/docgen.cpp), at build time.
 set(sbs_gen ${PROJECT_BINARY_DIR}/generated)

@@ -9,3 +9,10 @@ else()  # a stage not written yet: headers only
 endif()
 target_include_directories(sbs_sim ${scope} ${PROJECT_SOURCE_DIR})
 target_link_libraries(sbs_sim ${scope} sbs_runtime box2d::box2d tomlplusplus::tomlplusplus fmt::fmt)
+# The robot models the search for data falls back on (data_dir.hpp): robots/*.toml compiled in.
+sbs_embed(sbs_sim khepera_toml ${PROJECT_SOURCE_DIR}/robots/khepera.toml)
+sbs_embed(sbs_sim e_puck_toml ${PROJECT_SOURCE_DIR}/robots/e-puck.toml)
+# The clone and the prefix that search knows, in one small file (data_dir_paths.cpp).
+include(GNUInstallDirs)
+set_source_files_properties(data_dir_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SBS_CLONE_DIR=\"${PROJECT_SOURCE_DIR}\";SBS_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/sbs\"")

@@ -21,6 +21,7 @@
 #include "lang/file_reader.hpp"
 #include "runtime/robot_model_file.hpp"
 #include "runtime/toml_keys.hpp"
+#include "sim/data_dir.hpp"
 
 namespace sbs::sim {
 namespace {
@@ -248,16 +249,16 @@ class reader {
     if (out.find('/') != std::string::npos || out.ends_with(".toml")) {
       file = fs::path(out).is_absolute() ? fs::path(out) : dir_ / out;
       if (!fs::exists(file)) fail(n, key, fmt::format("no robot model file '{}'", file.string()));
-    } else {
-      for (fs::path d = fs::absolute(dir_); ; d = d.parent_path()) {
-        file = robot_model_path(out, d / "robots");
-        if (!file.empty() || d == d.parent_path()) break;
-      }
-      if (file.empty())
-        fail(n, key, fmt::format("no robots/{}.toml in the scenario's folder or any folder above it", out));
     }
     try {
-      s_.models[out] = load_robot_model(file.string());
+      if (!file.empty()) {
+        s_.models[out] = load_robot_model(file.string());
+      } else if (auto m = find_robot_model(out, dir_)) {  // a name: the one search (data_dir.hpp)
+        s_.models[out] = std::move(*m);
+      } else {
+        fail(n, key, fmt::format("no robot model '{}'; {}", out,
+                                 looked_in(data_folders(data_kind::robots, dir_), out + ".toml", data_kind::robots)));
+      }
     } catch (const robot_model_error& e) {
       fail(n, key, e.what());
     }

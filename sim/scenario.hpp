@@ -244,8 +244,8 @@ struct scenario {
   std::vector<box_spec> boxes;
   std::vector<event_spec> events;  ///< sorted by time (stable: file order within a time)
   /// The robot models robots name (robot_spec::model), loaded with the file: a name is
-  /// robots/NAME.toml in the scenario's folder or the nearest folder above it that has one
-  /// (a clone's robots/, an install's share/sbs/robots), a path (with '/' or ending in .toml)
+  /// robots/NAME.toml in the scenario's folder or the nearest folder above it that has one,
+  /// else found as `--model NAME` is (sim/data_dir.hpp); a path (with '/' or ending in .toml)
   /// is relative to the scenario. A top-level `model` is the scenario's own: physics.robot
   /// and the body's [physics] keys (mass, wheel force, curves) start from it.
   std::map<std::string, robot_model> models;

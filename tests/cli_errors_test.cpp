@@ -254,7 +254,7 @@ TEST_CASE("run: numbers, inputs, scenarios, outputs checked before the run, a fu
   check_rows({
       {"run PAPER", 2, "give --scenario SCEN or --robot DEVICE"},
       {"run PAPER --scenario S1 --frobnicate", 2, "--frobnicate"},
-      {"run PAPER --scenario S9", 2, "note: `S9` is not a file, nor a shipped scenario; looked for `s9.toml` in "},
+      {"run PAPER --scenario S9", 2, "note: `S9` is not a file, nor a shipped scenario; looked for `s9.toml` in:\n"},
       {"run PAPER --scenario TMP/overlap.toml --time 1", 1, "overlap.toml:4: robot 'r2' overlaps robot 'r1' (line 1) at their fixed poses"},
       {"run MISSING --scenario S1", 2, "cannot read `MISSING`: No such file or directory [file]"},
       {"run PAPER --scenario TMP/nope.toml", 2, "cannot read `TMP/nope.toml`: No such file or directory [file]"},

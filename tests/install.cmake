@@ -10,7 +10,6 @@ set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 600)
 add_test(NAME install_deb_bare_root COMMAND ${PROJECT_SOURCE_DIR}/script/deb-test ${PROJECT_BINARY_DIR})
 set_tests_properties(install_deb_bare_root PROPERTIES LABELS install TIMEOUT 900)
 
-# The data-directory resolver alone (SBS_DATA_DIR and shipped names).
-sbs_add_test(install_data_dir_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/install_data_dir_test.cpp
-             ${PROJECT_SOURCE_DIR}/cli/data_dir.cpp TIMEOUT 60)
-target_include_directories(install_data_dir_test PRIVATE ${PROJECT_SOURCE_DIR})
+# The one search for data by name (sim/data_dir.*): the library, and copies of sbs outside the clone.
+sbs_add_test(install_data_dir_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/install_data_dir_test.cpp LIBS sbs_sim TIMEOUT 300)
+add_dependencies(install_data_dir_test sbs)

@@ -226,7 +226,8 @@ TEST_CASE("a robot model that cannot be found or read is an error with its place
     }
     return std::string("(no error)");
   };
-  CHECK(err("[[robots]]\nmodel = \"thymio\"\n").find("bad.toml:2:9: key 'robots[0].model': no robots/thymio.toml") !=
+  CHECK(err("[[robots]]\nmodel = \"thymio\"\n").find("bad.toml:2:9: key 'robots[0].model': no robot model 'thymio'; looked for `thymio.toml` in:\n  `" +
+                                                  dir + "/robots` (the scenario's folder; no such folder)") !=
         std::string::npos);
   CHECK(err("model = \"nowhere/x.toml\"\n").find("key 'model': no robot model file") != std::string::npos);
   CHECK(err("model = 3\n").find("key 'model': expected a string") != std::string::npos);

@@ -27,8 +27,12 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 cli_result run_cli(const std::string& args, const std::filesystem::path& scratch, const std::string& before) {
+  return run_cli_at(binary_dir() + "/sbs", args, scratch, before);
+}
+cli_result run_cli_at(const std::filesystem::path& sbs, const std::string& args, const std::filesystem::path& scratch,
+                      const std::string& before) {
   const auto out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = before + "timeout -s KILL 120 " + binary_dir() + "/sbs " + args + " </dev/null >" +
+  const std::string cmd = before + "timeout -s KILL 120 " + sbs.string() + " " + args + " </dev/null >" +
                           out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out.string()), read_file(err.string())};

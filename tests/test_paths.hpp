@@ -22,6 +22,9 @@ struct cli_result {
 /// 120 s: a hang is exit 137, never a suite that waits for ever), its output in files of
 /// `scratch`; `before` is shell text run first (a FIFO's writer).
 cli_result run_cli(const std::string& args, const std::filesystem::path& scratch, const std::string& before = "");
+/// The same with another `sbs` executable (a copy of the build's, elsewhere).
+cli_result run_cli_at(const std::filesystem::path& sbs, const std::string& args, const std::filesystem::path& scratch,
+                      const std::string& before = "");
 /// A scratch folder of this test process, TMP/NAME_PID (two runs of a suite may share /tmp):
 /// emptied now and removed when the process exits.
 std::filesystem::path make_scratch_dir(const std::string& name);
