@@ -76,6 +76,7 @@ int emulate(const emulate_args& a) {
       // Whole Box2D steps of at most the scenario's length in each emulator step.
       ph.step_s = a.step_s / std::ceil(a.step_s / ph.step_s - 1e-9);
       ph.robot.control_cycle_s = a.step_s;
+      for (auto& [name, m] : scen.models) m.control_cycle_s = a.step_s;  // one world, one cycle (e-puck/s1)
     }
     world = std::make_unique<sbs::sim::world>(scen, a.seed_given ? a.seed : scen.seed);
   } catch (const std::exception& e) {

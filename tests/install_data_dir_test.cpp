@@ -168,7 +168,7 @@ TEST_CASE("a shipped scenario in a subfolder is named the same way by every comm
                  home);
   CAPTURE(exp.err);
   CHECK(exp.code != 2);
-  CHECK(has(sbs_test::read_file(json.string()), "\"e-puck\""));
+  CHECK(has(sbs_test::read_file(json.string()), "\"max_wheel_speed_mm_s\": 128.8"));  // the e-puck's, not the Khepera's
   // The studio takes the name from the same search: a broken scenario in $SBS_DATA_DIR is
   // found by its name and its error shown (before any port is opened).
   const fs::path data = scratch() / "studio-data";
