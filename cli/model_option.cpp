@@ -32,8 +32,7 @@ std::optional<robot_model> load_file(const std::string& path, int& code) {
 }  // namespace
 
 std::optional<robot_model> load_model_option(const char* cmd, const std::string& value, int& code) {
-  if (value.find('/') != std::string::npos || std::filesystem::path(value).extension() == ".toml")
-    return load_file(value, code);
+  if (is_robot_model_path(value)) return load_file(value, code);
   const auto folders = sim::data_folders(data_kind::robots);
   if (auto file = sim::find_data_file(folders, value, data_kind::robots); !file.empty()) return load_file(file.string(), code);
   if (auto m = sim::find_robot_model(value)) return m;  // no file of that name: a built-in model

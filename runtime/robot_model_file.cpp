@@ -228,13 +228,8 @@ robot_model load_robot_model(const std::string& path) {
   return parse_robot_model(*text, path);
 }
 
-fs::path robot_model_path(const std::string& name_or_path, const fs::path& robots_dir) {
-  if (name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".toml")
-    return fs::path(name_or_path);
-  if (name_or_path.empty() || name_or_path.find("..") != std::string::npos) return {};
-  fs::path p = robots_dir / (name_or_path + ".toml");
-  std::error_code ec;
-  return fs::is_regular_file(p, ec) ? p : fs::path{};
+bool is_robot_model_path(const std::string& name_or_path) {
+  return name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".toml";
 }
 
 }  // namespace sbs

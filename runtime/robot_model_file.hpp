@@ -23,9 +23,8 @@ robot_model load_robot_model(const std::string& path);
 /// The same from text; `file` names it in messages.
 robot_model parse_robot_model(const std::string& text, const std::string& file);
 
-/// The file a `--model` value names: a path when it has a '/' or ends in ".toml", else
-/// `robots_dir/NAME.toml` ("khepera", "e-puck"). Empty when a name has no file there.
-std::filesystem::path robot_model_path(const std::string& name_or_path,
-                                       const std::filesystem::path& robots_dir);
+/// Whether a `--model` value or a scenario's `model` is a file's path (it has a '/' or ends in
+/// ".toml"), not a model's name ("khepera", "e-puck": found by name, sim/data_dir.hpp).
+bool is_robot_model_path(const std::string& name_or_path);
 
 }  // namespace sbs

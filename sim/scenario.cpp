@@ -246,7 +246,7 @@ class reader {
     const std::string key = toml_key(prefix, "model");
     if (out.empty()) fail(n, key, "must name a robot model (robots/NAME.toml) or a .toml file");
     fs::path file;
-    if (out.find('/') != std::string::npos || out.ends_with(".toml")) {
+    if (is_robot_model_path(out)) {
       file = fs::path(out).is_absolute() ? fs::path(out) : dir_ / out;
       if (!fs::exists(file)) fail(n, key, fmt::format("no robot model file '{}'", file.string()));
     }

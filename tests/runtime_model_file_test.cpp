@@ -178,14 +178,13 @@ TEST_CASE("a robot no C++ knows loads from its file") {
   CHECK(m.control_cycle_s == 0.1);  // not in the file: the paper's cycle
 }
 
-TEST_CASE("robot_model_path: a name in the robots folder, or a path") {
-  CHECK(robot_model_path("e-puck", robots_dir()) == std::filesystem::path(robots_dir()) / "e-puck.toml");
-  CHECK(robot_model_path("khepera", robots_dir()) == std::filesystem::path(robots_dir()) / "khepera.toml");
-  CHECK(robot_model_path("no-such-robot", robots_dir()).empty());
-  CHECK(robot_model_path("..", robots_dir()).empty());
-  CHECK(robot_model_path("../secret", robots_dir()) == "../secret");  // a path, as given
-  CHECK(robot_model_path("my/robot.toml", robots_dir()) == "my/robot.toml");
-  CHECK(robot_model_path("robot.toml", robots_dir()) == "robot.toml");
+TEST_CASE("is_robot_model_path: a path, or a name (found by sim/data_dir)") {
+  CHECK(!is_robot_model_path("e-puck"));
+  CHECK(!is_robot_model_path("khepera"));
+  CHECK(!is_robot_model_path(".."));
+  CHECK(is_robot_model_path("../secret"));  // a path, as given
+  CHECK(is_robot_model_path("my/robot.toml"));
+  CHECK(is_robot_model_path("robot.toml"));
 }
 
 TEST_CASE("bad robot files: the place and the key") {
