@@ -97,6 +97,10 @@ int run_compare(const compare_options& o) {
   c.trials = o.trials;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  if (c.scenario_dir.empty()) {  // missing input: before any work
+    fmt::print(stderr, "{}", scenario_dir_note("compare", o.scenarios));
+    return exit_usage;
+  }
   c.physics_overrides = o.physics;
   if (o.situation != "all") {
     c.situations = {o.situation};
@@ -159,8 +163,8 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   add_output_option(cmd, "--csv", o->csv, "write one row per trial of A and of B as CSV (docs/experiments.md)");
   add_time_option(cmd, o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
-  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4-to-s3.toml (default: sim/scenarios)")
-      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--scenarios", o->scenarios,
+                  "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   register_input(cmd, "A", &o->a, "the first file");
   register_input(cmd, "B", &o->b, "the second file");
   register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);

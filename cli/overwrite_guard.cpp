@@ -9,10 +9,10 @@
 
 #include <fmt/core.h>
 
-#include "data_dir.hpp"
 #include "files.hpp"
 #include "lab/experiment.hpp"
 #include "runtime/robot_model_file.hpp"
+#include "sim/data_dir.hpp"
 #include "sim/scenario.hpp"
 
 namespace sbs::cli {
@@ -107,7 +107,11 @@ void expand(const input_entry& e, const std::string& value, std::vector<input_fi
   }
   if (e.kind == input_kind::robot_model) {
     if (value.empty()) return;
-    const std::string path = robot_model_path(value, shipped_data().robots).string();
+    // A file, or a name the one search finds (a built-in model has no file to overwrite).
+    const std::string path = is_robot_model_path(value)
+                                 ? value
+                                 : sim::find_data_file(sim::data_folders(sim::data_kind::robots), value,
+                                                       sim::data_kind::robots).string();
     if (!path.empty()) out.push_back({path, fmt::format("{} {}", e.what, e.name), identify(path)});
     return;
   }

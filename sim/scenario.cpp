@@ -22,6 +22,7 @@
 #include "lang/file_reader.hpp"
 #include "runtime/robot_model_file.hpp"
 #include "runtime/toml_keys.hpp"
+#include "sim/data_dir.hpp"
 
 namespace sbs::sim {
 namespace {
@@ -257,20 +258,23 @@ class reader {
     const std::string key = toml_key(prefix, "model");
     if (out.empty()) fail(n, key, "must name a robot model (robots/NAME.toml) or a .toml file");
     fs::path file;
-    if (out.find('/') != std::string::npos || out.ends_with(".toml")) {
+    if (is_robot_model_path(out)) {
       file = fs::path(out).is_absolute() ? fs::path(out) : dir_ / out;
       if (!fs::exists(file)) fail(n, key, fmt::format("no robot model file '{}'", file.string()));
-    } else {
-      for (fs::path d = fs::absolute(dir_); ; d = d.parent_path()) {
-        file = robot_model_path(out, d / "robots");
-        if (!file.empty() || d == d.parent_path()) break;
-      }
-      if (file.empty())
-        fail(n, key, fmt::format("no robots/{}.toml in the scenario's folder or any folder above it", out));
     }
     try {
-      s_.models[out] = load_robot_model(file.string());
-      s_.files.push_back(file.string());
+      if (!file.empty()) {
+        s_.models[out] = load_robot_model(file.string());
+        s_.files.push_back(file.string());
+      } else if (auto m = find_robot_model(out, dir_)) {  // a name: the one search (data_dir.hpp)
+        s_.models[out] = std::move(*m);
+        // A model read from a file is an input of the run too (a built-in one has no file).
+        const auto found = find_data_file(data_folders(data_kind::robots, dir_), out, data_kind::robots);
+        if (!found.empty()) s_.files.push_back(found.string());
+      } else {
+        fail(n, key, fmt::format("no robot model '{}'; {}", out,
+                                 looked_in(data_folders(data_kind::robots, dir_), out + ".toml", data_kind::robots)));
+      }
     } catch (const robot_model_error& e) {
       fail(n, key, e.what());
     }
