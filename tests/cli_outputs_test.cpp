@@ -298,7 +298,7 @@ TEST_CASE("every output flag: the same file as an input is refused before any wo
     fs::remove(io / "hard");
     fs::create_symlink(fs::absolute(in), io / "link");
     fs::create_hard_link(in, io / "hard");
-    for (const std::string out : {in.string(), (io / "." / r.input).string(), (io / "scen/.." / r.input).string(),
+    for (const std::string& out : {in.string(), (io / "." / r.input).string(), (io / "scen/.." / r.input).string(),
                                   (io / "link").string(), (io / "hard").string()}) {
       auto got = sbs(with_out(r.args, out));
       CAPTURE(r.args);
