@@ -70,6 +70,10 @@ int run_sweep_command(const sweep_options& o) {
   c.seed = o.seed;
   c.time_limit_s = o.time_s;
   c.scenario_dir = find_scenario_dir(o.scenarios);
+  if (c.scenario_dir.empty()) {  // missing input: before any work
+    fmt::print(stderr, "{}", scenario_dir_note("sweep", o.scenarios));
+    return exit_usage;
+  }
   if (o.situation != "all") c.situations = {o.situation};
   c.shard_index = o.shard_index;
   c.shard_count = o.shard_count;
@@ -182,8 +186,8 @@ const command_registration sweep_command{"sweep", [](CLI::App& app, int& result)
   add_integer_option(cmd, "--max-points", o->max_points, 1, 1000000000,
                      "run a grid of more than 10000 points (up to N)");
   add_time_option(cmd, o->time_s, "time limit per trial, simulated s, greater than 0 (default: the scenario's)");
-  cmd->add_option("--scenarios", o->scenarios, "folder of s1.toml .. s4.toml (default: sim/scenarios)")
-      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--scenarios", o->scenarios,
+                  "folder of s1.toml .. s4.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   register_input(cmd, "FILE", &o->files, "a rule file");
   register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);
   cmd->callback([&result, o, cmd] { result = refuse_overwriting_inputs(cmd) ? run_sweep_command(*o) : exit_usage; });

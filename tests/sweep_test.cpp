@@ -372,6 +372,15 @@ TEST_CASE("bad input: exit 2 before any run, naming the flag, the key and what i
   const auto big = run_sbs("sweep " + tmp("missing.sbs") + " --vary step_s=0.001:0.1:101 --vary tyre_friction=0:1:100 --max-points 10100");
   CHECK(big.code == 2);
   CHECK(big.err.find("cannot read `" + tmp("missing.sbs") + "`") != std::string::npos);
+  // --scenarios is found by the one search, as sbs experiment finds it; a folder that is not
+  // there says where it was looked for.
+  const auto nowhere = run_sbs("sweep " + p + " --vary tyre_friction=0.5 --scenarios no-such-folder");
+  CHECK(nowhere.code == 2);
+  CHECK(nowhere.err.find("`no-such-folder` is not a folder, nor a shipped one; looked for") != std::string::npos);
+  const auto shipped = run_sbs("sweep " + p + " --vary tyre_friction=0.5 --scenarios e-puck --situation S1 --trials 1 --time 1");
+  CAPTURE(shipped.err);
+  CHECK(shipped.code == 0);
+  CHECK(shipped.out.find("S1") != std::string::npos);
 }
 
 TEST_CASE("one point of a sweep is sbs experiment --physics KEY=V on the same worlds, run for run") {
