@@ -1,5 +1,5 @@
 // `sbs experiment FILE [--situation S1|S2|S3|S4|all] [--trials N] [--seed N] [--jobs N]
-// [--shard K/N] [--json OUT] [--csv OUT] [--time S] [--scenarios DIR] [--svg-dir DIR]`: the paper's
+// [--shard K/N] [--json OUT] [--csv OUT] [--time S] [--scenarios DIR] [--svg-dir DIR [--window S]]`: the paper's
 // experiments (section IV) as one batch; the table on stdout, progress on stderr (a terminal
 // only), the JSON (cli.md) to OUT.
 #include <unistd.h>
@@ -38,6 +38,7 @@ struct experiment_options {
   std::uint64_t seed = 1;
   unsigned jobs = 0;
   double time_s = 0;
+  double svg_window_s = 0;  ///< --window S: the plots' last S seconds in full, s; 0 = fade with age
   bool no_coverage = false;
   std::vector<sim::physics_override> physics;
 };
@@ -164,7 +165,7 @@ int run_experiment_command(const experiment_options& o) {
         }
         auto& [svg, html] = plots.at(s);
         std::string path = svg->path(), replay_path = html->path();
-        sim::write_trajectory_svg(svg->stream(), scen, res);
+        sim::write_trajectory_svg(svg->stream(), scen, res, {o.svg_window_s});
         if (!commit_output("experiment", *svg)) return exit_failure;
         sim::write_replay_html(html->stream(), scen, res,
                                fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed));
@@ -201,7 +202,10 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
                   "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   cmd->add_flag("--no-coverage", o->no_coverage,
                 "do not count robot-cycles per set and state (the JSON then has no 'coverage')");
-  add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");
+  auto* svg_dir = add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");
+  add_positive_option(cmd, "--window", o->svg_window_s,
+                      "the plots draw each robot's last S seconds in full, the rest faint (default: trails fade with age)", "S")
+      ->needs(svg_dir);
   register_input(cmd, "FILE", &o->rules_file, "the rule file");
   register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);
   register_output_dir(cmd, "--svg-dir", &o->svg_dir, [o](const fs::path& name) {  // S.svg, S.html

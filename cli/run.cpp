@@ -1,4 +1,4 @@
-// `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG] [--html HTML] [--watch]`:
+// `sbs run FILE --scenario SCEN [--seed N] [--time S] [--trace CSV] [--svg SVG [--window S]] [--html HTML] [--watch]`:
 // the rules on the simulator; `sbs run FILE --robot DEVICE [--model M] [--baud B]`: on a real Khepera or e-puck.
 #include <algorithm>
 #include <atomic>
@@ -140,7 +140,7 @@ int run_on_simulator(const run_options& o) {
   if (trace_file && !commit_output("run", *trace_file)) return exit_failure;
 
   if (svg_file) {
-    sim::write_trajectory_svg(svg_file->stream(), scen, res);
+    sim::write_trajectory_svg(svg_file->stream(), scen, res, {o.svg_window_s});
     if (!commit_output("run", *svg_file)) return exit_failure;
   }
   if (html_file) {
@@ -170,7 +170,10 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   add_time_option(cmd, o->time_s,
                   "run length, s, greater than 0 (default: the scenario's limit; on a robot until Ctrl-C)");
   add_output_option(cmd, "--trace", o->trace, "write a CSV trace, one row per robot per cycle");
-  add_output_option(cmd, "--svg", o->svg, "write a trajectory plot")->needs(scen);
+  auto* svg = add_output_option(cmd, "--svg", o->svg, "write a trajectory plot with a situation timeline")->needs(scen);
+  add_positive_option(cmd, "--window", o->svg_window_s,
+                      "the plot draws each robot's last S seconds in full, the rest faint (default: trails fade with age)", "S")
+      ->needs(svg);
   add_output_option(cmd, "--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
   cmd->add_option("--baud", o->baud, "serial speed (default: the model's; Khepera 9600, 19200 or 38400, e-puck 115200)")
       ->check(CLI::IsMember({9600, 19200, 38400, 115200}))

@@ -19,6 +19,7 @@ struct run_options {
                                     ///< (on a robot: 0 = until Ctrl-C)
   std::string trace;                ///< --trace CSV: per robot per cycle trace ("" = none)
   std::string svg;                  ///< --svg SVG: trajectory plot ("" = none)
+  double svg_window_s = 0;          ///< --window S: the plot's last S seconds in full, s; 0 = fade with age
   std::string replay;               ///< --html HTML: a replay a browser plays ("" = none)
   bool watch = false;               ///< --watch: reload FILE when it changes
   unsigned jobs = 0;                ///< --jobs N: sensor/controller threads; 0 = all cores

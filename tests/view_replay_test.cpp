@@ -202,9 +202,9 @@ TEST_CASE("the replay and the plot draw each robot by its model's body") {
   const std::string s = svg.str();
   // The plot's scale is the same for both: the ratio of the radii is 70 / 55.
   auto radius_after = [&](std::size_t from) {
-    const auto at = s.find("fill-opacity=\"0.25\"", from);
+    const auto at = s.find("class=\"robot-end\"", from);
     REQUIRE(at != std::string::npos);
-    const auto rp = s.rfind(" r=\"", at);
+    const auto rp = s.find(" r=\"", at);
     return std::make_pair(std::stod(s.substr(rp + 4)), at + 1);
   };
   const auto [k, next] = radius_after(0);

@@ -1,5 +1,8 @@
 #include "trajectory_svg.hpp"
 
+#include "path_simplify.hpp"
+#include "situation_colours.hpp"
+#include "situation_timeline_svg.hpp"
 #include "xml_escape.hpp"
 
 #include <algorithm>
@@ -10,24 +13,53 @@
 namespace sbs::sim {
 namespace {
 
-// One colour per situation index; the paper's four first.
-const char* situation_colour(int i) {
-  static const char* c[] = {"#1f77b4", "#2ca02c", "#d62728", "#7f7f7f", "#9467bd", "#8c564b"};
-  return i < 0 ? "#000000" : c[static_cast<size_t>(i) % 6];
+// A faded trail's age bands: the last 30 s in full, then each doubling of age about halves
+// the opacity, down to a faint trace beyond 240 s, so that a run of any length shows where the
+// robots went lately and only a haze of where they went before.
+constexpr double band_ages_s[] = {30, 60, 120, 240};  // upper bound of each band's age, s
+constexpr double band_opacities[] = {1, 0.55, 0.3, 0.16, 0.08};
+constexpr int full_band = 0, faint_band = 4;
+const char* const box_path_colour = "#5c3a1a";
+
+// The band of a trail point at time t of a run that ended at end_s: 0 (newest, full) ..
+// faint_band; with a window only two, in it and before it.
+int age_band(double t, double end_s, const trajectory_style& style) {
+  const double age = end_s - t;
+  if (style.window_s > 0) return age <= style.window_s + 1e-9 ? full_band : faint_band;
+  int band = 0;
+  while (band < faint_band && age > band_ages_s[band] + 1e-9) ++band;
+  return band;
+}
+
+// The points `pts[from..to]` thinned within the plot's resolution, as "x,y x,y ...".
+std::string polyline_points(const std::vector<plot_point>& pts, std::size_t from, std::size_t to) {
+  std::vector<plot_point> piece(pts.begin() + static_cast<std::ptrdiff_t>(from),
+                                pts.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+  std::string o;
+  for (std::size_t q : simplify_polyline(piece, trajectory_tolerance_px))
+    o += fmt::format("{}{:.1f},{:.1f}", o.empty() ? "" : " ", piece[q][0], piece[q][1]);
+  return o;
 }
 
 }  // namespace
 
-void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r) {
+void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r, const trajectory_style& style) {
   const double scale = 0.6;  // px per mm
   const double margin = 30;
   const double W = s.arena.width_mm, H = s.arena.height_mm;
   const double lamp_extra = std::max(0.0, s.lamp.x_mm - W) + 40;
   const double legend_w = 190;
   const double width = margin * 2 + (W + lamp_extra) * scale + legend_w;
-  const double height = margin * 2 + H * scale + 20;
+  const double timeline_top = margin + H * scale + 24;
+  const double height = timeline_top + situation_timeline_height(r.robot_paths.size()) + margin;
   auto X = [&](double x) { return margin + x * scale; };
   auto Y = [&](double y) { return margin + (H - y) * scale; };
+  auto to_plot = [&](const std::vector<path_point>& path) {
+    std::vector<plot_point> pts;
+    pts.reserve(path.size());
+    for (const auto& p : path) pts.push_back({X(p.where.x_mm), Y(p.where.y_mm)});
+    return pts;
+  };
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
   fmt::format_to(it,
@@ -46,17 +78,43 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
   fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"9\" fill=\"#ffd700\" stroke=\"#b8860b\"/>\n", X(s.lamp.x_mm), Y(s.lamp.y_mm));
   fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">lamp</text>\n", X(s.lamp.x_mm), Y(s.lamp.y_mm) + 22);
 
-  // boxes: path in brown dashes, start outline dashed, end filled
+  // robots' trails: one polyline per run of the same situation and age band, each joined to
+  // the next run's first point, so the trail is unbroken up to the robot's last pose
+  for (std::size_t i = 0; i < r.robot_paths.size(); ++i) {
+    const auto& path = r.robot_paths[i];
+    if (path.empty()) continue;
+    std::string name = i < r.robots.size() ? r.robots[i].name : fmt::format("r{}", i + 1);
+    const auto pts = to_plot(path);
+    fmt::format_to(it, "<g class=\"trail\" data-robot=\"{}\" fill=\"none\" stroke-width=\"2\" stroke-linejoin=\"round\">\n",
+                   xml_escape(name));
+    auto band = [&](std::size_t q) { return age_band(path[q].time_s, r.end_s, style); };
+    for (std::size_t k = 0; k < path.size();) {
+      std::size_t e = k;
+      while (e + 1 < path.size() && path[e + 1].situation == path[k].situation && band(e + 1) == band(k)) ++e;
+      const std::size_t stop = std::min(e + 1, path.size() - 1);
+      const int level = band(k);
+      fmt::format_to(it, "<polyline stroke=\"{}\"{} points=\"{}\"/>\n", situation_colour(path[k].situation),
+                     level == full_band ? std::string()
+                                        : fmt::format(" stroke-opacity=\"{:g}\" stroke-width=\"{:g}\"", band_opacities[level],
+                                                      level == faint_band ? 1.2 : 2),
+                     polyline_points(pts, k, stop));
+      k = e + 1;
+    }
+    fmt::format_to(it, "</g>\n");
+  }
+
+  // boxes: the whole path bold over the trails (on a white halo), start outline dashed, end filled
   for (const auto& path : r.box_paths) {
     if (path.empty()) continue;
-    fmt::format_to(it, "<polyline fill=\"none\" stroke=\"#8b5a2b\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\" points=\"");
-    for (size_t k = 0; k < path.size(); k += 5) fmt::format_to(it, "{:.1f},{:.1f} ", X(path[k].where.x_mm), Y(path[k].where.y_mm));
-    fmt::format_to(it, "{:.1f},{:.1f}\"/>\n", X(path.back().where.x_mm), Y(path.back().where.y_mm));
+    const std::string points = polyline_points(to_plot(path), 0, path.size() - 1);
+    fmt::format_to(it, "<polyline fill=\"none\" stroke=\"#fff\" stroke-width=\"8\" stroke-opacity=\"0.8\" "
+                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", points);
+    fmt::format_to(it, "<polyline class=\"box-path\" fill=\"none\" stroke=\"{}\" stroke-width=\"4\" "
+                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", box_path_colour, points);
   }
   for (size_t j = 0; j < r.box_paths.size(); ++j) {
     const auto& path = r.box_paths[j];
     if (path.empty()) continue;
-    // box size from the scenario's kind is not in the result: draw 70 mm squares unless heavy
     for (int end = 0; end < 2; ++end) {
       const auto& p = end ? path.back().where : path.front().where;
       double sx = s.physics.light_box_size_x_mm, sy = s.physics.light_box_size_y_mm;
@@ -69,20 +127,10 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     }
   }
 
-  // robots: one polyline per run of the same situation
+  // robots: start dashed, end filled in the situation it ended in, with its heading and name
   for (size_t i = 0; i < r.robot_paths.size(); ++i) {
     const auto& path = r.robot_paths[i];
     if (path.empty()) continue;
-    size_t k = 0;
-    while (k < path.size()) {
-      size_t e = k;
-      while (e + 1 < path.size() && path[e + 1].situation == path[k].situation) ++e;
-      size_t stop = std::min(e + 1, path.size() - 1);  // join to the next run's first point
-      fmt::format_to(it, "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\" points=\"", situation_colour(path[k].situation));
-      for (size_t q = k; q <= stop; ++q) fmt::format_to(it, "{:.1f},{:.1f} ", X(path[q].where.x_mm), Y(path[q].where.y_mm));
-      fmt::format_to(it, "\"/>\n");
-      k = e + 1;
-    }
     const auto& a = path.front().where;
     const auto& z = path.back().where;
     const double d = i < r.robots.size() && r.robots[i].diameter_mm > 0 ? r.robots[i].diameter_mm
@@ -90,11 +138,12 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     double rr = d / 2 * scale;
     std::string name = i < r.robots.size() ? r.robots[i].name : fmt::format("r{}", i + 1);
     fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"none\" stroke=\"#000\" stroke-dasharray=\"2 2\"/>\n", X(a.x_mm), Y(a.y_mm), rr);
-    fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"#000\" fill-opacity=\"0.25\" stroke=\"#000\"/>\n", X(z.x_mm), Y(z.y_mm), rr);
+    fmt::format_to(it, "<circle class=\"robot-end\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"{}\" fill-opacity=\"0.6\" stroke=\"#000\" stroke-width=\"1.5\"/>\n",
+                   X(z.x_mm), Y(z.y_mm), rr, situation_colour(path.back().situation));
     double hx = std::cos(z.heading_deg * M_PI / 180) * rr, hy = std::sin(z.heading_deg * M_PI / 180) * rr;
     fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-width=\"2\"/>\n",
                    X(z.x_mm), Y(z.y_mm), X(z.x_mm) + hx, Y(z.y_mm) - hy);
-    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", X(a.x_mm) + rr + 2, Y(a.y_mm) - rr, xml_escape(name));
+    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", X(z.x_mm) + rr + 2, Y(z.y_mm) - rr, xml_escape(name));
   }
 
   // legend
@@ -109,7 +158,18 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">robot in {}</text>\n", lx + 30, ly, xml_escape(r.situation_names[k]));
     ly += 18;
   }
-  fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#8b5a2b\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n", lx, ly - 4, lx + 24, ly - 4);
+  fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-opacity=\"{:.2f}\" stroke-width=\"3\"/>\n",
+                 lx, ly - 4, lx + 24, ly - 4, band_opacities[faint_band]);
+  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly,
+                 style.window_s > 0 ? fmt::format("before the last {:g} s", style.window_s)
+                                    : fmt::format("trail older than {:g} s", band_ages_s[faint_band - 1]));
+  ly += 18;
+  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n", lx, ly,
+                 style.window_s > 0 ? std::string("(the trail's last part in full)")
+                                    : fmt::format("(full for the last {:g} s, fading after)", band_ages_s[0]));
+  ly += 18;
+  fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"4\"/>\n", lx, ly - 4, lx + 24, ly - 4,
+                 box_path_colour);
   fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">box path</text>\n", lx + 30, ly);
   ly += 18;
   fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"none\" stroke=\"#000\" stroke-dasharray=\"2 2\"/>\n", lx + 12, ly - 4);
@@ -117,6 +177,8 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
   ly += 18;
   fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"#000\" fill-opacity=\"0.25\" stroke=\"#000\"/>\n", lx + 12, ly - 4);
   fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">end (heading)</text>\n", lx + 30, ly);
+
+  append_situation_timeline(b, s, r, {X(0), timeline_top, W * scale});
   fmt::format_to(it, "</svg>\n");
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
 }

@@ -1,7 +1,9 @@
 #pragma once
 // A trajectory plot in the style of the paper's figures 9-13: the table, the goal wall, the
-// lamp, each robot's path coloured by the situation it was in, each box's path, start and end
-// marks, a legend.
+// lamp, each robot's path coloured by the situation it was in and fading with its age, each
+// box's path in bold, start and end marks, a legend, and under the table a situation timeline
+// (view/situation_timeline_svg.hpp). Paths are thinned within the drawing's resolution, so a
+// long run stays small: 1800 s of four robots is under 300 KB.
 #include <ostream>
 
 #include "sim/runner.hpp"
@@ -9,7 +11,19 @@
 
 namespace sbs::sim {
 
+/// How the plot draws time on the table.
+struct trajectory_style {
+  /// > 0: each robot's last `window_s` seconds (before the run's end) in full, the earlier
+  /// trail faint; 0: the trail fades with its age (the last 30 s in full, about half as opaque
+  /// at each doubling of age, faint past 240 s). Seconds.
+  double window_s = 0;
+};
+
+/// The plot's resolution: points closer than this to the drawn line are dropped, px.
+inline constexpr double trajectory_tolerance_px = 0.5;
+
 /// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table.
-void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r);
+void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r,
+                          const trajectory_style& style = {});
 
 }  // namespace sbs::sim
