@@ -2,3 +2,14 @@
 sbs_add_test(view_replay_test SOURCES view_replay_test.cpp LIBS sbs_view nlohmann_json::nlohmann_json TIMEOUT 60)
 # The trajectory plot: size, thinning, fading, the box's path, the situation timeline.
 sbs_add_test(view_trajectory_svg_test SOURCES view_trajectory_svg_test.cpp LIBS sbs_view TIMEOUT 120)
+# The replay's situation timeline in a real browser (headless Chromium via Selenium): strips,
+# events, and a click that moves the time.
+find_program(SBS_CHROMEDRIVER chromedriver)
+find_program(SBS_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SBS_CHROMEDRIVER AND SBS_SYSTEM_PYTHON3)
+  add_test(NAME view_replay_browser_test
+           COMMAND ${SBS_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/view_replay_browser_test.py
+                   --sbs $<TARGET_FILE:sbs> --source ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(view_replay_browser_test PROPERTIES TIMEOUT 300)
+endif()

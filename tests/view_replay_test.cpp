@@ -75,6 +75,7 @@ TEST_CASE("the replay holds every cycle of the run, and the bodies events add an
   CHECK(count(page, "</script>") == 3);
   CHECK(page.find("id=\"view\"") != std::string::npos);
   CHECK(page.find("requestAnimationFrame") != std::string::npos);
+  CHECK(page.find("<canvas id=\"timeline\">") != std::string::npos);  // the situation timeline
 
   auto d = replay_data(page);
   CHECK(d["title"] == "S4 to S2 </script><b>");
@@ -107,6 +108,14 @@ TEST_CASE("the replay holds every cycle of the run, and the bodies events add an
   CHECK(d["robots"][1]["added_s"].get<double>() >= 120);
   CHECK(d["robots"][1]["added_s"].get<double>() <= 120.2);
   CHECK(d["robots"][1]["k"][0].get<long>() >= 1200);  // switched on at or after the event
+
+  // The timeline's events: the four of 120 s as one mark, each body named.
+  REQUIRE(d["events"].size() == 1);
+  CHECK(d["events"][0]["t"].get<double>() == 120);
+  const auto label = d["events"][0]["label"].get<std::string>();
+  CHECK(label.find("+" + r.robots[1].name) != std::string::npos);
+  CHECK(label.find("-box") != std::string::npos);
+  CHECK(count(label, "+box") == 2);
 
   REQUIRE(d["boxes"].size() == 3);
   CHECK(d["boxes"][0]["on_table_at_end"] == false);  // the heavy box, taken away at 120 s

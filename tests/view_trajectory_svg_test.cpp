@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -216,12 +217,18 @@ TEST_CASE("the timeline has a strip per robot, a mark at each change and the sce
   const double width = std::stod(attribute(svg, table, "width"));
   CHECK((x1 - x0) / width == doctest::Approx(r.robot_paths[1].front().time_s / r.end_s).epsilon(0.01));
   // Every event before the end marked across the strips, labelled; a time axis in seconds.
+  // (events at one time share a mark: here all four at 120 s).
+  std::set<double> times;
   std::size_t events = 0;
-  for (const auto& e : scen.events) events += e.time_s <= r.end_s;
+  for (const auto& e : scen.events)
+    if (e.time_s <= r.end_s) times.insert(e.time_s), ++events;
   REQUIRE(events >= 3);
-  CHECK(elements(svg, "<g class=\"event\">", timeline).size() == events);
-  CHECK(svg.find(">+" + r.robots[1].name + "</text>", timeline) != std::string::npos);
-  CHECK(svg.find(">-box", timeline) != std::string::npos);
+  CHECK(elements(svg, "<g class=\"event\">", timeline).size() == times.size());
+  const auto label = svg.find("<g class=\"event\">", timeline);
+  const auto text = svg.substr(label, svg.find("</g>", label) - label);
+  CHECK(text.find("+" + r.robots[1].name) != std::string::npos);
+  CHECK(text.find("-box") != std::string::npos);
+  CHECK(text.find("+box") != std::string::npos);
   CHECK(svg.find(">0 s</text>", timeline) != std::string::npos);
   CHECK(svg.find(">100 s</text>", timeline) != std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include "replay_html.hpp"
 
 #include "replay_player.hpp"
+#include "run_marks.hpp"
 #include "xml_escape.hpp"
 
 #include <cmath>
@@ -56,7 +57,7 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
                  "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\n"
                  "<style>body{{font-family:sans-serif;margin:16px}} pre{{margin:4px 0}} "
                  "#bar{{margin:6px 0}} #time{{width:600px;vertical-align:middle}}</style></head>\n"
-                 "<body><h3>{0}</h3>\n<canvas id=\"view\"></canvas>\n"
+                 "<body><h3>{0}</h3>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
                  "<div id=\"bar\"><button id=\"play\">play</button> speed <select id=\"speed\">"
                  "<option value=\"1\">1x</option><option value=\"10\">10x</option>"
                  "<option value=\"30\" selected>30x</option><option value=\"100\">100x</option>"
@@ -99,6 +100,11 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
     write_frames(it, r.box_paths[j], cycle_s, false);
     fmt::format_to(it, "}}");
   }
+  // The scenario's events before the end, for the timeline: "t" s, "label" ("+r3", "-box b1").
+  fmt::format_to(it, "],\"events\":[");
+  const auto marks = run_marks(s, r);
+  for (size_t e = 0; e < marks.size(); ++e)
+    fmt::format_to(it, "{}{{\"t\":{:.1f},\"label\":{}}}", e ? "," : "", marks[e].time_s, json_string(marks[e].label));
   // The cycles at which a counted line held: "k" the cycle, "c" each line's robots (head first).
   fmt::format_to(it, "],\"lines_watched\":{},\"lines\":[", r.lines_watched);
   for (size_t f = 0; f < r.line_frames.size(); ++f) {

@@ -1,5 +1,6 @@
-// The static replay's timeline (view/replay_html.cpp): reads the JSON block #run, turns the
-// cycle under the playhead into a frame, and has the shared player (replay_player.js) draw it.
+// The static replay's playback (view/replay_html.cpp): reads the JSON block #run, turns the
+// cycle under the playhead into a frame, and has the shared player (replay_player.js) draw it
+// and the situation timeline under it.
 const run = JSON.parse(document.getElementById('run').textContent);
 const arena = new SbsPlayer.Arena(document.getElementById('view'), run);
 const slider = document.getElementById('time'), label = document.getElementById('clock');
@@ -9,6 +10,12 @@ const endK = Math.round(run.end_s / run.cycle_s);
 const trailCycles = Math.round(20 / run.cycle_s);
 slider.max = endK;
 let pos = 0, k = 0, playing = false, last = null;  // pos: the playhead in cycles; k = floor(pos)
+// The situation timeline under the arena: a click on it moves the playhead there.
+const timeline = new SbsPlayer.Timeline(document.getElementById('timeline'), run.situations,
+                                        t => { pos = Math.min(endK, Math.round(t / run.cycle_s)); show(); },
+                                        arena);
+for (const r of run.robots) for (let i = 0; i < r.k.length; ++i) timeline.record(r.name, r.k[i] * run.cycle_s, r.f[5 * i + 3]);
+for (const e of run.events || []) timeline.mark(e.t, e.label);
 
 // The index of the body's last frame at or before cycle kk, or -1.
 function frameAt(body, kk) {
@@ -81,6 +88,7 @@ function draw() {
       (run.success_s !== null && t >= run.success_s ? '  (task done)' : '');
   info.textContent = rows.join('\n');
   slider.value = k;
+  timeline.draw(t, run.end_s);
 }
 function show() { k = Math.floor(pos); draw(); }
 function tick(now) {

@@ -8,6 +8,8 @@
 //               lines: [[[x, y], ...]]});   // lines of robots: the head's centre first
 //   SbsPlayer.legend(element, situations, withLines)
 //   arena.robotAt(clientX, clientY) -> the robot's name under the pointer, or null
+//   const tl = new SbsPlayer.Timeline(canvas, situations, t => seek(t), arena);  // under the arena
+//   tl.record(name, t, sit); tl.mark(t, label); tl.draw(now, endS)   // s; a click seeks there
 const SbsPlayer = (() => {
   const colours = ['#1f77b4', '#2ca02c', '#d62728', '#7f7f7f', '#9467bd', '#8c564b'];
   const colourOf = sit => (sit >= 0 ? colours[sit % colours.length] : '#000');
@@ -111,6 +113,98 @@ const SbsPlayer = (() => {
     }
   }
 
+  // The situation timeline: one strip per robot, coloured by its situation over time, a
+  // black mark at each change, events (a robot or box added, removed) across every strip, a
+  // time axis in s and the playhead. A click on it calls onSeek with the time under it.
+  class Timeline {
+    constructor(canvas, situations, onSeek, arena) {
+      this.cv = canvas;
+      this.g = canvas.getContext('2d');
+      this.situations = situations;
+      this.robots = [];   // [{name, runs: [[t0, t1, sit], ...]}], in the order first recorded
+      this.byName = {};
+      this.events = [];   // [{t, label}]
+      this.more = new Set();  // robots past maxStrips: counted, not drawn
+      this.strip = 12; this.gap = 4; this.top = 16; this.axis = 24;  // px
+      this.endS = 1;
+      // Lined up with the arena's table: 0 s at its left wall, the end at the goal wall.
+      this.width = arena.cv.width;
+      this.left = arena.X(0);
+      this.span = arena.world.arena.w * arena.scale;
+      canvas.style.cursor = 'pointer';
+      canvas.addEventListener('click', e => { if (onSeek) onSeek(this.timeAt(e.clientX)); });
+    }
+    // Robot `name` was in situation `sit` from time t (s) on; times come in order.
+    record(name, t, sit) {
+      let r = this.byName[name];
+      if (!r) {
+        if (this.robots.length >= Timeline.maxStrips) { this.more.add(name); return; }
+        r = this.byName[name] = {name, runs: []}; this.robots.push(r);
+      }
+      const last = r.runs[r.runs.length - 1];
+      if (last && last[2] === sit) last[1] = t; else { if (last) last[1] = t; r.runs.push([t, t, sit]); }
+    }
+    mark(t, label) { this.events.push({t, label}); }
+    // The drawing's horizontal extent: 0 s at x0, endS at x0 + w (canvas pixels).
+    get x0() { return this.left; }
+    get w() { return Math.max(1, this.span); }
+    xOf(t) { return this.x0 + Math.min(1, Math.max(0, t / this.endS)) * this.w; }
+    // The time under a pointer at clientX (CSS pixels), clamped to the run.
+    timeAt(clientX) {
+      const box = this.cv.getBoundingClientRect();
+      const px = (clientX - box.left) * this.cv.width / box.width;
+      return Math.min(this.endS, Math.max(0, (px - this.x0) / this.w * this.endS));
+    }
+    // The page position (CSS pixels) of time t on robot i's strip, for tests and tooltips.
+    pagePoint(t, i) {
+      const box = this.cv.getBoundingClientRect();
+      const y = this.top + i * (this.strip + this.gap) + this.strip / 2;
+      return [box.left + this.xOf(t) * box.width / this.cv.width, box.top + y * box.height / this.cv.height];
+    }
+    draw(now, endS) {
+      this.endS = Math.max(endS || 0, 1e-3);
+      const g = this.g, n = this.robots.length;
+      const height = this.top + n * (this.strip + this.gap) + this.axis + (this.more.size ? 14 : 0);
+      if (this.cv.width !== this.width) this.cv.width = this.width;
+      if (this.cv.height !== height) this.cv.height = height;
+      g.clearRect(0, 0, this.cv.width, this.cv.height);
+      g.font = '10px sans-serif'; g.textBaseline = 'middle';
+      this.robots.forEach((r, i) => {
+        const y = this.top + i * (this.strip + this.gap);
+        g.fillStyle = '#000'; g.textAlign = 'right'; g.fillText(r.name, this.x0 - 4, y + this.strip / 2);
+        r.runs.forEach((run, q) => {
+          const a = this.xOf(run[0]), b = this.xOf(q + 1 < r.runs.length ? r.runs[q + 1][0] : run[1]);
+          g.fillStyle = run[2] >= 0 ? colourOf(run[2]) : '#ddd';
+          g.fillRect(a, y, Math.max(b - a, 0.5), this.strip);
+        });
+        g.fillStyle = '#000';
+        for (let q = 1; q < r.runs.length; ++q) g.fillRect(Math.round(this.xOf(r.runs[q][0])) - 0.5, y - 2, 1, this.strip + 4);
+      });
+      const bottom = this.top + n * (this.strip + this.gap);
+      g.strokeStyle = '#333'; g.lineWidth = 1; g.textAlign = 'center';
+      g.beginPath(); g.moveTo(this.x0, bottom + 2); g.lineTo(this.x0 + this.w, bottom + 2); g.stroke();
+      const raw = this.endS / 8, mag = Math.pow(10, Math.floor(Math.log10(raw)));
+      const step = [1, 2, 5, 10].map(m => m * mag).find(v => v >= raw);
+      for (let t = 0; t <= this.endS + 1e-9; t += step) {
+        g.beginPath(); g.moveTo(this.xOf(t), bottom + 2); g.lineTo(this.xOf(t), bottom + 6); g.stroke();
+        g.fillStyle = '#000'; g.fillText(Number(t.toPrecision(6)) + ' s', this.xOf(t), bottom + 14);
+      }
+      g.textAlign = 'left'; g.setLineDash([3, 2]);
+      for (const e of this.events) {
+        if (e.t > this.endS + 1e-9) continue;
+        g.beginPath(); g.moveTo(this.xOf(e.t), 2); g.lineTo(this.xOf(e.t), bottom + 2); g.stroke();
+        g.fillStyle = '#000'; g.fillText(e.label, this.xOf(e.t) + 2, 7);
+      }
+      g.setLineDash([]);
+      if (this.more.size) g.fillText('and ' + this.more.size + ' more robots (the first ' + n + ' shown)', this.x0, bottom + 28);
+      // the playhead
+      g.strokeStyle = '#ff8c00'; g.lineWidth = 2;
+      g.beginPath(); g.moveTo(this.xOf(now), 0); g.lineTo(this.xOf(now), bottom + 2); g.stroke();
+    }
+  }
+
+  Timeline.maxStrips = 16;  // robots given a strip (as the SVG's timeline)
+
   // A legend: one coloured dot per situation; with `withLines` the band that marks a line.
   function legend(element, situations, withLines) {
     element.textContent = '';
@@ -127,5 +221,5 @@ const SbsPlayer = (() => {
     }
   }
 
-  return {Arena, colours, colourOf, legend, lineColour};
+  return {Arena, Timeline, colours, colourOf, legend, lineColour};
 })();

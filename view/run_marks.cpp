@@ -1,12 +1,15 @@
 #include "run_marks.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sbs::sim {
 
 std::vector<run_mark> run_marks(const scenario& s, const run_result& r) {
   std::vector<run_mark> marks;
-  for (const auto& e : s.events) {
+  std::vector<event_spec> events = s.events;
+  std::stable_sort(events.begin(), events.end(), [](const event_spec& a, const event_spec& b) { return a.time_s < b.time_s; });
+  for (const auto& e : events) {
     if (e.time_s > r.end_s + 1e-9) continue;
     std::string what;
     switch (e.action) {
@@ -16,9 +19,11 @@ std::vector<run_mark> run_marks(const scenario& s, const run_result& r) {
       case event_action::add_box: what = e.target.empty() ? "+box" : "+box " + e.target; break;
       case event_action::remove_box: what = e.target.empty() ? "-box" : "-box " + e.target; break;
     }
-    marks.push_back({e.time_s, what});
+    if (!marks.empty() && std::abs(marks.back().time_s - e.time_s) < 1e-9)
+      marks.back().label += " " + what;
+    else
+      marks.push_back({e.time_s, what});
   }
-  std::stable_sort(marks.begin(), marks.end(), [](const run_mark& a, const run_mark& b) { return a.time_s < b.time_s; });
   return marks;
 }
 

@@ -15,7 +15,8 @@ struct run_mark {
   std::string label;  ///< short: "+r3" (added), "-box b1" (removed), "x r2" (broken)
 };
 
-/// The events of `s` at or before `r`'s end, in time order.
+/// The events of `s` at or before `r`'s end, in time order; events at the same time are one
+/// mark, their labels joined by spaces ("-box b1 +box b2 +r2").
 std::vector<run_mark> run_marks(const scenario& s, const run_result& r);
 
 }  // namespace sbs::sim

@@ -8,6 +8,9 @@ window.sbsStudio = studio;  // for tests and benchmarks: frames drawn, events re
 let arena = null, arenaKey = '', dirty = false, explainBusy = false, explainKey = '';
 const trails = new Map();  // robot name -> [[x, y, sit], ...] (the last 20 s)
 const boxTrails = new Map();
+// The situation timeline (SbsPlayer.Timeline): each robot's situation changes since the run began.
+let timeline = null, timelineKey = '';
+const situationLog = [], lastSituation = new Map();  // [[name, t, sit]], name -> sit
 
 function post(command, value) {
   return fetch('/api/control', {method: 'POST', headers: {'Content-Type': 'application/json'},
@@ -19,7 +22,9 @@ function post(command, value) {
 
 function accept(s) {
   if (studio.state && s.seq <= studio.state.seq) return;
-  if (studio.state && (s.run !== studio.state.run)) { trails.clear(); boxTrails.clear(); }
+  if (studio.state && (s.run !== studio.state.run)) {
+    trails.clear(); boxTrails.clear(); situationLog.length = 0; lastSituation.clear(); timelineKey = '';
+  }
   studio.state = s;
   // Trails: the last 20 s of simulated time (a picture every cycle at 1x, fewer when faster).
   const keep = p => p[3] >= s.time_s - 20;
@@ -30,6 +35,10 @@ function accept(s) {
     if (!last || last[0] !== r.x_mm || last[1] !== r.y_mm) t.push([r.x_mm, r.y_mm, sit, s.time_s]);
     if (!keep(t[0])) t = t.filter(keep);
     trails.set(r.name, t);
+    if (lastSituation.get(r.name) !== sit) {
+      situationLog.push([r.name, s.time_s, sit]);
+      lastSituation.set(r.name, sit);
+    }
   }
   for (const b of s.boxes) {
     let t = boxTrails.get(b.name) || [];
@@ -50,6 +59,15 @@ function draw() {
     arenaKey = key;
     studio.arena = arena;
   }
+  if (key + s.run !== timelineKey) {  // a new arena or run: the timeline again from its log
+    timeline = new SbsPlayer.Timeline($('timeline'), s.situations, null, arena);
+    timelineKey = key + s.run;
+    studio.timeline = timeline;
+    timeline.fed = 0;
+  }
+  for (; timeline.fed < situationLog.length; ++timeline.fed) timeline.record(...situationLog[timeline.fed]);
+  for (const r of s.robots) if (r.status === 'active') timeline.record(r.name, s.time_s, lastSituation.get(r.name));  // up to now
+  timeline.draw(s.time_s, s.arena.time_limit_s || s.time_s);
   SbsPlayer.legend($('legend'), s.situations, true);
   const at = new Map(s.robots.map(r => [r.name, [r.x_mm, r.y_mm]]));
   arena.draw({
