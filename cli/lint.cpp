@@ -1,5 +1,5 @@
 // `sbs lint FILE... [--format text|json|sarif] [--werror] [--max-cubes N] [--budget SECONDS]
-// [--model NAME|FILE]`: check, then the analyses of language.md and the robot model's limits
+// [--model NAME|FILE] [--runs RESULTS... [--flap-returns N] [--flap-cycles K]]`: check, then the analyses of language.md and the robot model's limits
 // (speeds, proximity curve; the Khepera by default). Text goes to stderr, json and sarif to stdout.
 #include <fmt/core.h>
 
@@ -30,7 +30,8 @@ struct lint_args {
   std::string format = "text";
   bool werror = false;
   std::size_t max_cubes = 1000;
-  std::vector<std::string> runs;  ///< --runs: experiment results (JSON) or run traces (CSV)
+  std::vector<std::string> runs;  ///< --runs: experiment results (JSON) or run traces (CSV), or folders
+  sbs::flapping_options flapping;  ///< --flap-returns N, --flap-cycles K: the flapping findings' thresholds
   double budget = sbs::lint_options{}.budget_seconds;
   std::string model;  ///< --model; empty = the built-in Khepera (cli.md's default)
 };
@@ -81,8 +82,11 @@ int run_lint(const lint_args& a) {
     if (!a.runs.empty()) {
       if (auto compiled = sbs::compile_source(text, file); compiled.rules) {
         sbs::run_coverage runs;
-        if (!sbs::cli::load_runs("lint", a.runs, *compiled.rules, text, runs)) return sbs::cli::exit_usage;
+        std::vector<sbs::run_trace> traces;
+        if (!sbs::cli::load_runs("lint", a.runs, *compiled.rules, text, runs, &traces)) return sbs::cli::exit_usage;
         times = sbs::rank_by_runs(r, *compiled.rules, runs);
+        auto flaps = sbs::flapping_diagnostics(*compiled.rules, traces, a.flapping);
+        r.diagnostics.insert(r.diagnostics.end(), flaps.begin(), flaps.end());
       }
     }
     for (auto& d : r.diagnostics) {
@@ -116,9 +120,20 @@ const sbs::cli::command_registration lint_command{"lint", [](CLI::App& app, int&
   cmd->add_flag("--werror", args->werror, "exit 1 when there are warnings");
   sbs::cli::add_integer_option(cmd, "--max-cubes", args->max_cubes, 1, 100000000,
                                "most cubes listed per set in json, at least 1 (counts stay exact)");
-  cmd->add_option("--runs", args->runs,
+  auto* runs = cmd->add_option("--runs", args->runs,
                   "rank coverage gaps by the robot-time of these runs: sbs experiment --json "
-                  "results or sbs run --trace CSVs; notes on behaviors that never won a cycle");
+                  "results or sbs run --trace CSVs, or folders of them; notes on behaviors that never won a cycle; "
+                  "from traces, situations and behaviors that flap");
+  sbs::cli::add_integer_option(cmd, "--flap-returns", args->flapping.returns, 0, 1000000,
+                               "with --runs traces: report a robot whose situation went A -> B -> A (the stay "
+                               "shorter than t_M) more than N times (default 2)")
+      ->type_name("N")
+      ->needs(runs);
+  sbs::cli::add_integer_option(cmd, "--flap-cycles", args->flapping.cycles, 2, 1000000,
+                               "with --runs traces: report a robot whose behavior alternated cycle by cycle "
+                               "for more than K cycles (default 10)")
+      ->type_name("K")
+      ->needs(runs);
   sbs::cli::add_number_option(cmd, "--budget", args->budget, 0.001, 86400,
                   "work the analyses of one file may do, in seconds of the reference machine "
                   "(default 8): 1.5M BDD steps and 500000 nodes (at most 8M) a second, counted, so "

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "lab/experiment.hpp"
@@ -9,8 +11,42 @@
 
 namespace sbs::cli {
 
-bool load_runs(const std::string& cmd, const std::vector<std::string>& files, const compiled_rules& rules,
-               const std::string& source, run_coverage& out) {
+namespace {
+
+// The files `--runs` names: each file as given, each folder's .csv and .json files by name.
+bool expand_folders(const std::string& cmd, const std::vector<std::string>& given, std::vector<std::string>& files) {
+  namespace fs = std::filesystem;
+  for (const auto& g : given) {
+    std::error_code ec;
+    if (!fs::is_directory(g, ec)) {
+      files.push_back(g);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& e : fs::directory_iterator(g, ec)) {
+      const auto ext = e.path().extension().string();
+      if (e.is_regular_file(ec) && (ext == ".csv" || ext == ".json")) inside.push_back(e.path().string());
+    }
+    if (ec) {
+      fmt::print(stderr, "sbs {}: error: --runs: cannot read folder '{}': {}\n", cmd, g, ec.message());
+      return false;
+    }
+    if (inside.empty()) {
+      fmt::print(stderr, "sbs {}: error: --runs: folder '{}' holds no trace (.csv) and no results (.json)\n", cmd, g);
+      return false;
+    }
+    std::sort(inside.begin(), inside.end());
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  return true;
+}
+
+}  // namespace
+
+bool load_runs(const std::string& cmd, const std::vector<std::string>& given, const compiled_rules& rules,
+               const std::string& source, run_coverage& out, std::vector<run_trace>* traces) {
+  std::vector<std::string> files;
+  if (!expand_folders(cmd, given, files)) return false;
   for (const auto& f : files) {
     std::string why;
     auto read = read_whole_file(f, why, max_results_bytes);
@@ -44,6 +80,7 @@ bool load_runs(const std::string& cmd, const std::vector<std::string>& files, co
         out.add(c);
       } else {
         out.add(coverage_from_trace(text, rules, f));
+        if (traces) traces->push_back(read_run_trace(text, rules, f));
       }
     } catch (const nlohmann::json::exception& e) {
       fmt::print(stderr, "sbs {}: error: --runs: '{}' is not JSON: {}\n", cmd, f, e.what());

@@ -29,6 +29,8 @@ constexpr rule_info rules[] = {
     {"speed-limit", "warning", "An action's wheel speed exceeds the robot model's top speed (--model)."},
     {"sensor-range", "warning", "A raw threshold no reading of the robot model reaches, or every reading does (--model)."},
     {"proximity-range", "error", "A threshold in mm lies where the robot model's proximity curve reads 0 (--model)."},
+    {"flapping", "warning", "With --runs traces: a robot's situation went A -> B -> A, the stay shorter than t_M, more than N times."},
+    {"oscillation", "warning", "With --runs traces: a robot's behavior alternated A, B, A, B cycle by cycle for more than k cycles."},
 };
 
 const char* level_of(severity s) {

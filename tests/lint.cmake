@@ -6,3 +6,6 @@ sbs_add_test(lint_files_test SOURCES lint_files_test.cpp LIBS sbs_lang)
 sbs_add_test(fmt_test SOURCES fmt_test.cpp LIBS sbs_lang)
 sbs_add_test(diff_test SOURCES diff_test.cpp LIBS sbs_lang)
 sbs_add_test(lint_budget_test SOURCES lint_budget_test.cpp LIBS sbs_lang TIMEOUT 300)
+# Flapping from runs' traces (sbs lint --runs): must fire, must not.
+sbs_add_test(lint_flapping_test SOURCES lint_flapping_test.cpp LIBS sbs_lang nlohmann_json::nlohmann_json TIMEOUT 120)
+add_dependencies(lint_flapping_test sbs)

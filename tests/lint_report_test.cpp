@@ -126,12 +126,15 @@ TEST_CASE("json and sarif shapes") {
   std::vector<std::string> ids;
   for (auto& rule : run["tool"]["driver"]["rules"]) ids.push_back(rule["id"]);
   // language.md's 12 codes, never-fired (sbs lint --runs, evidence.md) and the robot model's
-  // speed-limit, sensor-range and proximity-range (sbs lint --model, docs/lint.md)
-  CHECK(ids.size() == 16);
+  // speed-limit, sensor-range and proximity-range (sbs lint --model, docs/lint.md), flapping
+  // and oscillation (sbs lint --runs with traces)
+  CHECK(ids.size() == 18);
   CHECK(ids[12] == "never-fired");
   CHECK(ids[13] == "speed-limit");
   CHECK(ids[14] == "sensor-range");
-  CHECK(ids.back() == "proximity-range");
+  CHECK(ids[15] == "proximity-range");
+  CHECK(ids[16] == "flapping");
+  CHECK(ids.back() == "oscillation");
   CHECK(ids[8] == "dead-rule");
   REQUIRE(run["results"].size() == r.diagnostics.size());
   for (auto& res : run["results"]) {

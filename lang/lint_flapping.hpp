@@ -1,0 +1,61 @@
+#pragma once
+// `sbs lint FILE --runs TRACES` (docs/lint.md, "Flapping"): what the robots of recorded runs
+// did over time, read from `sbs run --trace` CSVs. Two findings:
+// - `flapping`: a robot's situation goes A -> B -> A with the stay in B shorter than the
+//   recognizer's t_M, more than N times: with the robots, their counts, which recognizer input
+//   flipped at the changes (M or T), whether another robot was near, the states that held;
+// - `oscillation`: a robot's behavior alternates A, B, A, B ... cycle by cycle for more than
+//   k cycles (the classic oscillation of behavior-based control), with the situation and
+//   states in which it happened.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compile.hpp"
+#include "diagnostic.hpp"
+
+namespace sbs {
+
+/// One robot-cycle of a trace, as the flapping analysis reads it.
+struct trace_cycle {
+  double time_s = 0;
+  bool has_pose = false;           ///< false on a real robot's trace (no x, y)
+  double x_mm = 0, y_mm = 0;       ///< the robot's centre on the table, mm
+  int situation = -1;              ///< index into model::situations; -1 "?"
+  int behavior = -1;               ///< index into model::behaviors; -1 default, -2 pause
+  bool M = false, T = false;       ///< the recognizer's inputs
+  state_vector states = 0;         ///< bit i = model::states[i]
+};
+
+/// One trace CSV: each robot's cycles in time order.
+struct run_trace {
+  std::string file;
+  std::vector<std::string> robots;                ///< names, in order of first row
+  std::vector<std::vector<trace_cycle>> cycles;   ///< per robot
+};
+
+/// Reads an `sbs run --trace` CSV of `rules` (runtime/trace.hpp's columns). Throws
+/// coverage_error (run_coverage.hpp) with FILE:LINE on a row that is not a trace row, a
+/// behavior or situation the rules lack, or a trace of other rules (a state without column).
+run_trace read_run_trace(std::string_view csv, const compiled_rules& rules, const std::string& file);
+
+/// The thresholds of the two findings.
+struct flapping_options {
+  /// N: a robot is reported when its situation returned (A -> B -> A, the stay in B shorter
+  /// than t_M) more than this many times.
+  int returns = 2;
+  /// k: a robot is reported when its behavior alternated A, B, A, B ... for more than this
+  /// many cycles in a row.
+  int cycles = 10;
+  /// Another robot's centre within this distance at a change counts as "near another robot", mm.
+  double near_robot_mm = 150;
+};
+
+/// The `flapping` and `oscillation` findings of `traces` (runs of `rules`), warnings at the
+/// situation's (the behavior's) declaration, in the order: flapping by returns (most first),
+/// then oscillation by cycles.
+diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<run_trace>& traces,
+                                 const flapping_options& options = {});
+
+}  // namespace sbs
