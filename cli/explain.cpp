@@ -14,6 +14,7 @@
 #include "runs_input.hpp"
 #include "lang/disassembly.hpp"
 #include "lang/behavior_runs.hpp"
+#include "lang/lint_flapping.hpp"
 #include "lang/explain.hpp"
 #include "lang/suggest.hpp"
 
@@ -31,7 +32,12 @@ std::string percent(long n, long of) { return of > 0 ? fmt::format("{:.1f}%", 10
 /// --runs: how each member of the set fared in the runs.
 int run_in_runs(const explain_options& o, const compiled_rules& rules, const std::string& source, int set) {
   run_coverage runs;
-  if (!sbs::cli::load_runs("explain", o.runs, rules, source, runs)) return sbs::cli::exit_usage;
+  std::vector<run_trace> traces;
+  if (!sbs::cli::load_runs("explain", o.runs, rules, source, runs, &traces)) return sbs::cli::exit_usage;
+  // From traces: the set's situations that flap and its members that oscillate (lint's findings).
+  diagnostics flaps;
+  for (auto& d : flapping_diagnostics(rules, traces))
+    if (concerns_set(rules.model, d, set)) flaps.push_back(std::move(d));
   set_in_runs r;
   try {
     r = behaviors_in_runs(rules, set, runs);
@@ -41,7 +47,11 @@ int run_in_runs(const explain_options& o, const compiled_rules& rules, const std
   }
   auto& m = rules.model;
   if (o.format == "json") {
-    fmt::print("{}\n", behaviors_in_runs_json(rules, r).dump(2));
+    auto j = behaviors_in_runs_json(rules, r);
+    j["flapping"] = nlohmann::json::array();
+    for (const auto& d : flaps)
+      j["flapping"].push_back({{"code", d.code}, {"subject", d.subject}, {"line", d.pos.line}, {"message", d.message}});
+    fmt::print("{}\n", j.dump(2));
     return sbs::cli::exit_ok;
   }
   auto names = state_names(m);
@@ -67,6 +77,7 @@ int run_in_runs(const explain_options& o, const compiled_rules& rules, const std
       auto& bd = m.behaviors[static_cast<size_t>(row.behavior)];
       fmt::print("note: {}'s IF part ({}) never held in the runs\n", bd.id, expr_text(bd.condition, names));
     }
+  for (const auto& d : flaps) fmt::print("{}: {} (line {})\n", d.code, d.message, d.pos.line);
   return sbs::cli::exit_ok;
 }
 
@@ -162,7 +173,8 @@ const sbs::cli::command_registration explain_command{"explain", [](CLI::App& app
                   "comma-separated true states (the rest false), e.g. forward-object,left-light");
   cmd->add_option("--runs", o->runs,
                   "instead of --state: per behavior of the set, the robot-cycles of these runs (sbs experiment --json "
-                  "results or sbs run --trace CSVs) its IF part held, how many it won and what beat it");
+                  "results or sbs run --trace CSVs, or folders of them) its IF part held, how many it won and what "
+                  "beat it; from traces, the set's situations that flap and members that oscillate");
   cmd->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   cmd->callback([&result, o, cmd] {
     o->state_given = cmd->count("--state") > 0;

@@ -327,4 +327,21 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
   return out;
 }
 
+bool concerns_set(const model& m, const diagnostic& d, int set) {
+  // The message begins "A and B flap:" or "A and B alternate": the pair's names.
+  const auto end = d.message.find(d.code == "flapping" ? " flap:" : " alternate");
+  const auto mid = d.message.find(" and ");
+  if (end == std::string::npos || mid == std::string::npos || mid > end) return false;
+  for (const auto& name : {d.message.substr(0, mid), d.message.substr(mid + 5, end - mid - 5)}) {
+    if (d.code == "flapping") {
+      const int s = m.find_situation(name);
+      if (s >= 0 && m.situations[static_cast<std::size_t>(s)].set == set) return true;
+    } else if (const int b = m.find_behavior(name); b >= 0) {
+      const auto& members = m.sets[static_cast<std::size_t>(set)].members;
+      if (std::find(members.begin(), members.end(), b) != members.end()) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace sbs

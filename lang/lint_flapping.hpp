@@ -58,4 +58,8 @@ struct flapping_options {
 diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<run_trace>& traces,
                                  const flapping_options& options = {});
 
+/// Whether `d`, a finding of flapping_diagnostics, is about set `set` (index into model::sets):
+/// one of its two situations activates the set, or one of its two behaviors is a member.
+bool concerns_set(const model& m, const diagnostic& d, int set);
+
 }  // namespace sbs

@@ -195,6 +195,19 @@ TEST_CASE("sbs lint --runs: the paper's S3 run flaps between S2 and S3 on T, in 
   for (const auto& r : s["runs"][0]["results"]) results += r["ruleId"] == "flapping";
   CHECK(results == 1);
 
+  // sbs explain --runs: the set's flapping situations (SBS-3 is S3's), none for SBS-1.
+  auto explain3 = sbs_test::run_cli("explain " + rules + " --set SBS-3 --runs " + (dir / "runs").string(), dir);
+  CHECK(explain3.code == 0);
+  CHECK(explain3.out.find("flapping: S2 and S3 flap: 4 robots") != std::string::npos);
+  auto explain1 = sbs_test::run_cli("explain " + rules + " --set SBS-1 --runs " + (dir / "runs").string(), dir);
+  CHECK(explain1.code == 0);
+  CHECK(explain1.out.find("flapping:") == std::string::npos);
+  auto explain_json = sbs_test::run_cli("explain " + rules + " --set SBS-2 --format json --runs " + (dir / "runs").string(), dir);
+  REQUIRE(explain_json.code == 0);
+  auto ej = nlohmann::json::parse(explain_json.out);
+  REQUIRE(ej["flapping"].size() == 1);
+  CHECK(ej["flapping"][0]["code"] == "flapping");
+
   // A run that does not flap: 60 s of S1 from its fixed start, no finding of either kind.
   auto calm = sbs_test::run_cli("run " + rules + " --scenario " + std::string(SBS_SOURCE_DIR) +
                                     "/tests/scenarios/s1-fixed.toml --trace " + (dir / "s1.csv").string(),
