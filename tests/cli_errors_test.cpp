@@ -364,6 +364,10 @@ TEST_CASE("experiment: shard, numbers, inputs, outputs, a full disk") {
       {"experiment BAD", 1, ": error: "},
       {"experiment PAPER --json TMP/no/such/dir/x.json", 2, "cannot write `TMP/no/such/dir/x.json`"},
       {"experiment PAPER --svg-dir /proc/x", 2, "/proc/x"},
+      {"experiment PAPER --window 60", 2, "--window requires --svg-dir"},
+      {"run PAPER --scenario S1 --window 60", 2, "--window requires --svg"},
+      {"run PAPER --scenario S1 --svg TMP/w.svg --window 0", 2, "--window: must be greater than 0, got '0'"},
+      {"lint PAPER --flap-returns 3", 2, "--flap-returns requires --runs"},
       {"experiment PAPER --situation S1 --trials 1 --time 0.5 --json /dev/full", 1,
        "cannot write `/dev/full`: No space left on device"},
   });
