@@ -24,6 +24,7 @@
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "view/replay_html.hpp"
+#include "view/summary_svg.hpp"
 #include "view/trajectory_svg.hpp"
 
 namespace sbs::cli {
@@ -104,6 +105,7 @@ int run_experiment_command(const experiment_options& o) {
   if (!o.json.empty() && !(json_out = open_output("experiment", o.json))) return exit_usage;
   if (!o.csv.empty() && !(csv_out = open_output("experiment", o.csv))) return exit_usage;
   std::map<std::string, std::pair<std::unique_ptr<output_file>, std::unique_ptr<output_file>>> plots;
+  std::unique_ptr<output_file> summary;  // DIR/summary.svg: the batch's figure
   if (!o.svg_dir.empty()) {
     std::error_code ec;
     fs::create_directories(o.svg_dir, ec);
@@ -117,6 +119,7 @@ int run_experiment_command(const experiment_options& o) {
           !(html = open_output("experiment", (fs::path(o.svg_dir) / (s + ".html")).string())))
         return exit_usage;
     }
+    if (!(summary = open_output("experiment", (fs::path(o.svg_dir) / "summary.svg").string()))) return exit_usage;
   }
 
   progress_bar bar(isatty(STDERR_FILENO));
@@ -177,6 +180,11 @@ int run_experiment_command(const experiment_options& o) {
         return exit_failure;
       }
     }
+  if (summary) {
+    sim::write_summary_svg(summary->stream(), d,
+                           fmt::format("{} - seed {}, {} trials per situation", o.rules_file, o.seed, o.trials));
+    if (!commit_output("experiment", *summary)) return exit_failure;
+  }
   fmt::print(stderr, "sbs experiment: {} runs in {:.1f} s wall\n",
              d.trials.size() + d.transitions.size(), wall);
   return exit_ok;
@@ -202,13 +210,14 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
                   "folder of s1.toml .. s4-to-s3.toml, or a shipped one's name (e-puck) (default: the shipped ones)");
   cmd->add_flag("--no-coverage", o->no_coverage,
                 "do not count robot-cycles per set and state (the JSON then has no 'coverage')");
-  auto* svg_dir = add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial)", "DIR");
+  auto* svg_dir = add_output_option(cmd, "--svg-dir", o->svg_dir, "write one trajectory plot (S.svg) and one browser replay (S.html) per situation (its first trial), and the batch's figure (summary.svg)", "DIR");
   add_positive_option(cmd, "--window", o->svg_window_s,
                       "the plots draw each robot's last S seconds in full, the rest faint (default: trails fade with age)", "S")
       ->needs(svg_dir);
   register_input(cmd, "FILE", &o->rules_file, "the rule file");
   register_input(cmd, "--scenarios", &o->scenarios, "the batch", input_kind::scenario_dir);
-  register_output_dir(cmd, "--svg-dir", &o->svg_dir, [o](const fs::path& name) {  // S.svg, S.html
+  register_output_dir(cmd, "--svg-dir", &o->svg_dir, [o](const fs::path& name) {  // S.svg, S.html, summary.svg
+    if (name == "summary.svg") return true;
     for (const char* s : {"S1", "S2", "S3", "S4"})
       if ((o->situation == "all" || o->situation == s) && (name == std::string(s) + ".svg" || name == std::string(s) + ".html"))
         return true;
