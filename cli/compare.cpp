@@ -1,5 +1,5 @@
 // `sbs compare A B [--situation S|all] [--trials N] [--seed N] [--jobs N] [--shard K/N]
-// [--json OUT] [--time S] [--scenarios DIR]`: both rule files on the same worlds, paired trial
+// [--json OUT] [--svg OUT] [--time S] [--scenarios DIR]`: both rule files on the same worlds, paired trial
 // by trial (evidence.md). A and B are .sbs files, or the JSON results of `sbs experiment` /
 // `sbs merge` for them (a batch run elsewhere, e.g. sharded on a cluster).
 #include <unistd.h>
@@ -21,12 +21,14 @@
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
 #include "lab/part_records.hpp"
+#include "view/compare_svg.hpp"
 
 namespace sbs::cli {
 namespace {
 
 struct compare_options {
   std::string a, b, situation = "all", json, csv, scenarios;
+  std::string svg;  ///< --svg OUT: the two side by side with the paired difference ("" = none)
   int shard_index = 0, shard_count = 1;
   int trials = 30;
   std::uint64_t seed = 1;
@@ -111,9 +113,10 @@ int run_compare(const compare_options& o) {
   // Opened before the runs (a bad path is refused before them), committed after: a full
   // disk or a signal never leaves a partial file under the name (lang/output_file.hpp).
   batch_signal_guard signals;  // before the output: Ctrl-C drops its temporary (batch_signals.hpp)
-  std::unique_ptr<output_file> json_out, csv_out;
+  std::unique_ptr<output_file> json_out, csv_out, svg_out;
   if (!o.json.empty() && !(json_out = open_output("compare", o.json))) return exit_usage;
   if (!o.csv.empty() && !(csv_out = open_output("compare", o.csv))) return exit_usage;
+  if (!o.svg.empty() && !(svg_out = open_output("compare", o.svg))) return exit_usage;
   int exit = exit_ok;
   auto text_a = read_side(o.a), text_b = read_side(o.b);  // both judged before any run
   if (!text_a || !text_b) return exit_usage;
@@ -141,6 +144,10 @@ int run_compare(const compare_options& o) {
       csv_out->stream() << sim::trials_csv(*a, "A") << sim::trials_csv(*b, "B", false);
       if (!commit_output("compare", *csv_out)) return exit_failure;
     }
+    if (svg_out) {
+      sim::write_comparison_svg(svg_out->stream(), *a, *b, cmp);
+      if (!commit_output("compare", *svg_out)) return exit_failure;
+    }
   } catch (const sim::experiment_error& e) {
     fmt::print(stderr, "sbs compare: {}\n", e.what());
     return exit_failure;
@@ -161,6 +168,7 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
   add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
   add_output_option(cmd, "--json", o->json, "write the comparison as JSON");
   add_output_option(cmd, "--csv", o->csv, "write one row per trial of A and of B as CSV (docs/experiments.md)");
+  add_output_option(cmd, "--svg", o->svg, "write a figure: A and B side by side, the paired difference, the changes");
   add_time_option(cmd, o->time_s, "time limit per static trial, simulated s, greater than 0 (default: the scenario's)");
   add_physics_option(cmd, o->physics);
   cmd->add_option("--scenarios", o->scenarios,

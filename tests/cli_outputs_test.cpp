@@ -99,6 +99,7 @@ const std::vector<row>& output_rows() {
       {"experiment PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", 0},
       {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", 0},
       {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --csv OUT", "--csv", 0},
+      {"compare PAPER PAPER --situation S1 --trials 1 --time 0.5 --jobs 1 --svg OUT", "--svg", 0},
       {"merge TMP/part.json --json OUT", "--json", 0},
       {"merge TMP/sweep.json --svg OUT", "--svg", 0},
       {"sweep PAPER --vary tyre_friction=0.4,0.5 --situation S1 --trials 1 --time 0.5 --jobs 1 --json OUT", "--json", 0},

@@ -14,5 +14,5 @@ if(SBS_CHROMEDRIVER AND SBS_SYSTEM_PYTHON3)
   set_tests_properties(view_replay_browser_test PROPERTIES TIMEOUT 300)
 endif()
 # The batch's summary figure: success, times, changes to scale; sbs experiment writes it.
-sbs_add_test(view_summary_svg_test SOURCES view_summary_svg_test.cpp LIBS sbs_view TIMEOUT 120)
+sbs_add_test(view_summary_svg_test SOURCES view_summary_svg_test.cpp LIBS sbs_view nlohmann_json::nlohmann_json TIMEOUT 120)
 add_dependencies(view_summary_svg_test sbs)

@@ -1,4 +1,5 @@
-// The batch's summary figure (view/summary_svg.*, sbs experiment --svg-dir DIR/summary.svg):
+// The batch's summary figure (view/summary_svg.*, sbs experiment --svg-dir DIR/summary.svg) and
+// the comparison's (view/compare_svg.*, sbs compare --svg):
 // each situation's success bar and Wilson interval, a dot per successful trial with the
 // median, each change's slowest and per-robot recognition times, drawn to scale.
 #include <doctest/doctest.h>
@@ -10,6 +11,8 @@
 
 #include "lab/experiment.hpp"
 #include "view/summary_svg.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace sbs;
 
@@ -114,4 +117,34 @@ TEST_CASE("sbs experiment --svg-dir writes summary.svg beside the plots") {
   CHECK(svg.find("data-situation=\"S1\"") != std::string::npos);
   CHECK(svg.find("S1 0/2") != std::string::npos);  // 5 s is too short to bring the box home
   CHECK(svg.find("class=\"change\"") == std::string::npos);  // one situation: no changes run
+}
+
+TEST_CASE("sbs compare --svg: both files side by side, the paired difference where the JSON has it") {
+  const auto dir = sbs_test::make_scratch_dir("sbs_compare_svg");
+  const std::string src = SBS_SOURCE_DIR;
+  // S1 for 200 s: the paper's file and steady-push, 4 trials on the same worlds.
+  auto r = sbs_test::run_cli("compare " + src + "/rules/yamada-saito.sbs " + src +
+                                 "/rules/steady-push.sbs --situation S1 --trials 4 --time 200 --jobs 1 --json " +
+                                 (dir / "c.json").string() + " --svg " + (dir / "c.svg").string(),
+                             dir);
+  REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(sbs_test::read_file((dir / "c.json").string()));
+  const std::string svg = sbs_test::read_file((dir / "c.svg").string());
+  auto [rates, rates_end] = group(svg, "rates", "situation", "S1");
+  // A's and B's bars to the rates of the JSON, on the 0-100% axis under the panel.
+  const auto rate_axis = svg.find("<line ", rates_end);
+  const double x0 = number(svg, rate_axis, "x1"), full = number(svg, rate_axis, "x2") - x0;
+  const auto& s1 = j["situations"][0];
+  CHECK(number(svg, svg.find("<rect class=\"a\"", rates), "width") / full == doctest::Approx(s1["a"]["success_rate"].get<double>()).epsilon(1e-3));
+  CHECK(number(svg, svg.find("<rect class=\"b\"", rates), "width") / full == doctest::Approx(s1["b"]["success_rate"].get<double>()).epsilon(1e-3));
+  // The difference's dot and interval on the -100..100% axis.
+  auto [diff, diff_end] = group(svg, "difference", "situation", "S1");
+  const auto diff_axis = svg.find("<line ", svg.find("stroke-dasharray", diff_end) + 1);
+  const double d0 = number(svg, diff_axis, "x1"), dw = number(svg, diff_axis, "x2") - d0;
+  auto at = [&](double v) { return d0 + (v + 1) / 2 * dw; };
+  CHECK(number(svg, svg.find("<circle ", diff), "cx") == doctest::Approx(at(s1["difference"].get<double>())).epsilon(1e-3));
+  const auto whisker = svg.find("<line ", diff);
+  CHECK(number(svg, whisker, "x1") == doctest::Approx(at(s1["interval"][0].get<double>())).epsilon(1e-3));
+  CHECK(number(svg, whisker, "x2") == doctest::Approx(at(s1["interval"][1].get<double>())).epsilon(1e-3));
+  CHECK(svg.find(s1["verdict"].get<std::string>(), diff) < diff_end);
 }
