@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -44,9 +45,10 @@ void count_states(std::vector<long>& true_count, state_vector s) {
     if ((s >> i) & 1u) ++true_count[i];
 }
 
-// "r1" in one trace, "r1 (t.csv)" when several traces are read.
+// "r1" in one trace, "r1 (t.csv)" (the file's name, not its folder) when several are read.
 std::string robot_label(const std::vector<run_trace>& traces, std::size_t t, std::size_t r) {
-  return traces.size() == 1 ? traces[t].robots[r] : fmt::format("{} ({})", traces[t].robots[r], traces[t].file);
+  return traces.size() == 1 ? traces[t].robots[r]
+                            : fmt::format("{} ({})", traces[t].robots[r], std::filesystem::path(traces[t].file).filename().string());
 }
 
 // The distance from robot r's centre at cycle q to the nearest other robot's then, mm;
