@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include "build_commit.hpp"
 #include "command.hpp"
 #include "sbs_version.hpp"
 
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sbs: situated behavior sets for adaptive multirobot box-pushing "
                "(after Yamada and Saito, 2001)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", fmt::format("sbs {}", sbs::version));
+  app.set_version_flag("--version", fmt::format("sbs {} (commit {})", sbs::version, sbs::build_commit));
   int result = exit_ok;
   auto& r = registry();
   std::sort(r.begin(), r.end(), [](auto& a, auto& b) { return a.first < b.first; });

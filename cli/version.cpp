@@ -1,6 +1,7 @@
-// `sbs version`: the version and the libraries it was built with.
+// `sbs version`: the version and the commit it was built from, as `sbs --version`.
 #include <fmt/core.h>
 
+#include "build_commit.hpp"
 #include "command.hpp"
 #include "sbs_version.hpp"
 
@@ -8,7 +9,7 @@ namespace {
 const sbs::cli::command_registration version_command{"version", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("version", "print the version of sbs");
   cmd->callback([&result] {
-    fmt::print("sbs {}\n", sbs::version);
+    fmt::print("sbs {} (commit {})\n", sbs::version, sbs::build_commit);
     result = sbs::cli::exit_ok;
   });
 }};

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -183,16 +184,44 @@ TEST_CASE("sbs fmt --check: every shipped rule file is in the canonical layout; 
   CHECK(sbs_run("fmt --check " + messy).code == 0);
 }
 
-TEST_CASE("the version comes from CMake's project(VERSION), everywhere it is printed") {
+TEST_CASE("the version comes from CMake's project(VERSION), everywhere it is printed, with the commit") {
   auto cmake = sbs::test::read_text(std::string(SBS_SOURCE_DIR) + "/CMakeLists.txt");
   auto at = cmake.find("VERSION ", cmake.find("project("));
   REQUIRE(at != std::string::npos);
   auto version = cmake.substr(at + 8, cmake.find_first_of(")\n ", at + 8) - (at + 8));
-  CHECK(sbs_run("--version").out == "sbs " + version + "\n");
-  CHECK(sbs_run("version").out == "sbs " + version + "\n");
+  // The commit the tree is at, as git gives it ("unknown" where it gives none): what --version says.
+  auto commit_file = scratch_dir() / "commit.txt";
+  std::string git = "git -C " + std::string(SBS_SOURCE_DIR) + " rev-parse --short=12 HEAD >" + commit_file.string() + " 2>/dev/null";
+  std::string commit = std::system(git.c_str()) == 0 ? sbs::test::read_text(commit_file.string()) : "unknown\n";
+  if (commit.empty()) commit = "unknown\n";
+  commit.pop_back();
+  CHECK(commit.size() >= 7);
+  CHECK(sbs_run("--version").out == "sbs " + version + " (commit " + commit + ")\n");
+  CHECK(sbs_run("version").out == "sbs " + version + " (commit " + commit + ")\n");
   auto sarif = sbs_run("lint --format sarif " + paper());
   auto j = nlohmann::json::parse(sarif.out);
   CHECK(j["runs"][0]["tool"]["driver"]["version"] == version);
+}
+
+TEST_CASE("the build's commit file: the checkout's commit, \"unknown\" outside one, rewritten only on a change") {
+  auto dir = scratch_dir() / "not_a_checkout";
+  std::filesystem::create_directories(dir);
+  auto out = scratch_dir() / "commit.cpp";
+  std::filesystem::remove(out);
+  auto generate = [&](const std::filesystem::path& source) {
+    std::string cmd = "cmake -DSOURCE_DIR=" + source.string() + " -DOUT=" + out.string() + " -P " +
+                      std::string(SBS_SOURCE_DIR) + "/cmake/build_commit.cmake";
+    return std::system(cmd.c_str());
+  };
+  // /tmp is no git checkout (a folder inside one is not the checkout either).
+  REQUIRE(generate(dir) == 0);
+  CHECK(sbs::test::read_text(out.string()).find("build_commit = \"unknown\";") != std::string::npos);
+  auto written = std::filesystem::last_write_time(out);
+  std::filesystem::last_write_time(out, written - std::chrono::hours(1));
+  REQUIRE(generate(dir) == 0);  // same commit: the file is left alone, so nothing recompiles
+  CHECK(std::filesystem::last_write_time(out) == written - std::chrono::hours(1));
+  REQUIRE(generate(std::filesystem::path(SBS_SOURCE_DIR) / "lang") == 0);  // a folder of the checkout
+  CHECK(sbs::test::read_text(out.string()).find("build_commit = \"unknown\";") != std::string::npos);
 }
 
 TEST_CASE("fmt and lint read files through the one reader: a directory is said to be one, exit 2") {
