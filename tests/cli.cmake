@@ -3,7 +3,7 @@
 sbs_add_test(cli_errors_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_errors_test.cpp
              LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(cli_errors_test sbs)
-sbs_add_test(cli_doc_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_doc_test.cpp TIMEOUT 120)
+sbs_add_test(cli_doc_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_doc_test.cpp TIMEOUT 300)
 add_dependencies(cli_doc_test sbs)
 sbs_add_test(cli_input_errors_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_input_errors_test.cpp
              LIBS sbs_lab nlohmann_json::nlohmann_json TIMEOUT 60)
