@@ -1,6 +1,6 @@
 // `sbs generate-docs` (hidden, run by the build): man pages sbs(1), sbs-SUBCOMMAND(1) and bash
 // and zsh completions from the CLI11 app itself, so the help texts are written once (in each
-// subcommand's file); sbs(5) from the language page (rules/README.md) turned into roff.
+// subcommand's file); sbs(5) from the language page (docs/language.md) turned into roff.
 #include <filesystem>
 #include <memory>
 #include <regex>
@@ -261,7 +261,7 @@ const command_registration docgen_command{"generate-docs", [](CLI::App& app, int
   cmd->group("");  // hidden: the build runs it
   auto o = std::make_shared<docgen_options>();
   add_output_option(cmd, "--man-dir", o->man_dir, "write man1/sbs.1, man1/sbs-COMMAND.1 (and man5/sbs.5) here", "DIR");
-  cmd->add_option("--language", o->language_md, "the language page (rules/README.md) for sbs(5)");
+  cmd->add_option("--language", o->language_md, "the language page (docs/language.md) for sbs(5)");
   add_output_option(cmd, "--bash", o->bash, "write the bash completion here");
   add_output_option(cmd, "--zsh", o->zsh, "write the zsh completion here");
   cmd->add_option("--version-text", o->version, "the version the pages carry");

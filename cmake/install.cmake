@@ -12,10 +12,10 @@ file(GLOB sbs_cli_help_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp
 add_custom_command(
   OUTPUT ${sbs_gen}/man/man1/sbs.1.gz ${sbs_gen}/man/man5/sbs.5.gz ${sbs_gen}/sbs.bash ${sbs_gen}/_sbs
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${sbs_gen}/man
-  COMMAND sbs generate-docs --man-dir ${sbs_gen}/man --language ${PROJECT_SOURCE_DIR}/rules/README.md
+  COMMAND sbs generate-docs --man-dir ${sbs_gen}/man --language ${PROJECT_SOURCE_DIR}/docs/language.md
           --bash ${sbs_gen}/sbs.bash --zsh ${sbs_gen}/_sbs --version-text ${PROJECT_VERSION}
   COMMAND gzip -9nf ${sbs_gen}/man/man1/*.1 ${sbs_gen}/man/man5/sbs.5  # Debian ships pages gzipped
-  DEPENDS sbs ${PROJECT_SOURCE_DIR}/rules/README.md
+  DEPENDS sbs ${PROJECT_SOURCE_DIR}/docs/language.md
   COMMENT "man pages and completions from sbs's help texts")
 add_custom_target(sbs_docs ALL DEPENDS ${sbs_gen}/man/man1/sbs.1.gz ${sbs_gen}/_sbs)
 
