@@ -1,6 +1,6 @@
 // What runtime coverage costs: the default experiment batch (4 situations x 30 trials + the 12
 // changes, as `sbs experiment FILE` runs it) with coverage off and on, alternating, and the
-// medians and their ratio (evidence.md allows at most 10% more wall time). Usage:
+// medians and their ratio (docs/evidence.md allows at most 10% more wall time). Usage:
 //   bench_coverage_bench [RULES] [REPEATS] [JOBS]   (defaults: rules/yamada-saito.sbs 3 2)
 // Run from the source tree.
 #include <algorithm>

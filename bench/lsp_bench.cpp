@@ -1,5 +1,5 @@
 // `sbs lsp` as an editor sees it: from sending a didChange to receiving the publishDiagnostics
-// of that version, over pipes to the real `build/sbs lsp`. The paper's file (lsp.md: under
+// of that version, over pipes to the real `build/sbs lsp`. The paper's file (docs/lsp.md: under
 // 50 ms) and a 64-state, 1000-behavior file (under 1 s); each change keeps the file valid, so
 // every one is a full `sbs lint`. Beside each, `sbs lint`'s analyses in-process on the same
 // text, and the ratio. Usage: bench_lsp_bench [PATH/TO/sbs] [CHANGES]

@@ -1,7 +1,7 @@
 // The studio's cost to the run: simulated seconds per wall second at `speed 0` (as fast as the
 // machine goes) with no page and with one page's stream attached (an HTTP client reading
 // /api/events, as the page's EventSource does: every `state` event, up to 30 a second).
-// studio.md allows 10% loss. Whole runs of the paper's file on the shipped S3 (4 robots,
+// docs/studio.md allows 10% loss. Whole runs of the paper's file on the shipped S3 (4 robots,
 // 1800 s), restarted through the session's own control, rounds alternating between the two
 // cases; prints the medians and their ratio.
 //
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   fmt::print("  one page: {:9.0f}x real time (median; range {:.0f}-{:.0f}); {} events received\n", b,
              *std::min_element(with_page.begin(), with_page.end()), *std::max_element(with_page.begin(), with_page.end()),
              events);
-  fmt::print("  with a page / without: {:.3f} (studio.md allows >= 0.90)\n", b / a);
+  fmt::print("  with a page / without: {:.3f} (docs/studio.md allows >= 0.90)\n", b / a);
   double ca = median(alone_cpu), cb = median(with_page_cpu);
   fmt::print("  per CPU second of the process (run + server threads): {:.0f}x and {:.0f}x, ratio {:.3f}\n", ca, cb,
              cb / ca);

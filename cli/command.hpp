@@ -6,7 +6,7 @@
 
 namespace sbs::cli {
 
-/// Exit codes (cli.md): 0 success; 1 the input has errors or a run failed its task; 2 usage.
+/// Exit codes (docs/commands.md): 0 success; 1 the input has errors or a run failed its task; 2 usage.
 enum exit_code : int { exit_ok = 0, exit_failure = 1, exit_usage = 2 };
 
 /// Adds a subcommand to `app`; the subcommand's callback stores its exit code in `result`.

@@ -1,6 +1,6 @@
 // `sbs compare A B [--situation S|all] [--trials N] [--seed N] [--jobs N] [--shard K/N]
 // [--json OUT] [--time S] [--scenarios DIR]`: both rule files on the same worlds, paired trial
-// by trial (evidence.md). A and B are .sbs files, or the JSON results of `sbs experiment` /
+// by trial (docs/evidence.md). A and B are .sbs files, or the JSON results of `sbs experiment` /
 // `sbs merge` for them (a batch run elsewhere, e.g. sharded on a cluster).
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the subcommands that compile a file: compile it, print its diagnostics to
-// standard error GCC style (cli.md), say whether it compiled.
+// standard error GCC style (docs/commands.md), say whether it compiled.
 #include <optional>
 #include <string>
 
@@ -9,7 +9,7 @@
 namespace sbs::cli {
 
 /// Compiles `path`, printing every diagnostic to stderr. The rules when there was no error;
-/// otherwise `*code` (when given) is exit_usage if the file could not be read (cli.md: a
+/// otherwise `*code` (when given) is exit_usage if the file could not be read (docs/commands.md: a
 /// missing file is wrong usage) and exit_failure if it has errors.
 /// `source`, when given, receives the very text compiled (its hash is the batch's provenance).
 std::optional<compiled_rules> compile_and_report(const std::string& path, int* code = nullptr,

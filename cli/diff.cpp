@@ -1,6 +1,6 @@
 // `sbs diff OLD.sbs NEW.sbs [--set NAME] [--format text|json]`: the feasible states whose
 // decision (behavior or action) changed, per set, and every definition that differs (actions,
-// states, groups, recognizer parameters, situations, initial, default). Exit codes as cli.md:
+// states, groups, recognizer parameters, situations, initial, default). Exit codes as docs/commands.md:
 // 0 nothing differs, 1 something differs or a file has errors, 2 usage.
 #include <fmt/core.h>
 
@@ -44,7 +44,7 @@ int run_diff(const diff_args& a) {
       for (auto& d : out.diagnostics) unreadable |= d.code == "file";
       if (unreadable) return sbs::cli::exit_usage;
       fmt::print(stderr, "sbs diff: '{}' has errors\n", *paths[i]);
-      return sbs::cli::exit_failure;  // cli.md: the input has errors
+      return sbs::cli::exit_failure;  // docs/commands.md: the input has errors
     }
     rules[i] = std::move(out.rules);
   }

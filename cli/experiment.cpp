@@ -1,7 +1,7 @@
 // `sbs experiment FILE [--situation S1|S2|S3|S4|all] [--trials N] [--seed N] [--jobs N]
 // [--shard K/N] [--json OUT] [--csv OUT] [--time S] [--scenarios DIR] [--svg-dir DIR]`: the paper's
 // experiments (section IV) as one batch; the table on stdout, progress on stderr (a terminal
-// only), the JSON (cli.md) to OUT.
+// only), the JSON (docs/experiments.md) to OUT.
 #include <unistd.h>
 
 #include <chrono>

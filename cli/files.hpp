@@ -1,6 +1,6 @@
 #pragma once
 // The files a subcommand reads and writes, judged before any work starts: an input that cannot
-// be read gets the project's `[file]` diagnostic with the OS reason (exit 2, cli.md: usage);
+// be read gets the project's `[file]` diagnostic with the OS reason (exit 2, docs/commands.md: usage);
 // an output is opened (as a temporary beside it, lang/output_file.hpp) before the run, so a bad
 // path is refused before a long run, and committed after it (a failed write: exit 1).
 #include <memory>

@@ -1,6 +1,6 @@
 // `sbs improve FILE [--situation S|all] [--budget RUNS] [--seed N] [--jobs N] [--out NEW.sbs]
 // [--json REPORT] [--keep-conditions | --own-set] [--held-out N] [--time S] [--scenarios DIR] [--block N]
-// [--candidates N] [--dispatch CMD --shards N --work-dir DIR]` (evidence.md): a racing search
+// [--candidates N] [--dispatch CMD --shards N --work-dir DIR]` (docs/evidence.md): a racing search
 // for a better rule file, then a held-out comparison with FILE (lab/improve.hpp).
 // `sbs improve --run-batch BATCH [--shard K/N] [--jobs N]` runs one shard of one racing step on
 // another machine (a Slurm array task, a GNU parallel job; docs/experiments.md).

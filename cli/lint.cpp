@@ -1,5 +1,5 @@
 // `sbs lint FILE... [--format text|json|sarif] [--werror] [--max-cubes N] [--budget SECONDS]
-// [--model NAME|FILE]`: check, then the analyses of language.md and the robot model's limits
+// [--model NAME|FILE]`: check, then the analyses of docs/language.md and the robot model's limits
 // (speeds, proximity curve; the Khepera by default). Text goes to stderr, json and sarif to stdout.
 #include <fmt/core.h>
 
@@ -32,7 +32,7 @@ struct lint_args {
   std::size_t max_cubes = 1000;
   std::vector<std::string> runs;  ///< --runs: experiment results (JSON) or run traces (CSV)
   double budget = sbs::lint_options{}.budget_seconds;
-  std::string model;  ///< --model; empty = the built-in Khepera (cli.md's default)
+  std::string model;  ///< --model; empty = the built-in Khepera (docs/commands.md's default)
 };
 
 int run_lint(const lint_args& a) {
@@ -48,7 +48,7 @@ int run_lint(const lint_args& a) {
   bool errors = false, warnings = false;
   sbs::lint_options opt;
   opt.max_cubes = a.max_cubes;
-  // A file that cannot be read gets the `[file]` diagnostic (exit 2, cli.md: usage) and the
+  // A file that cannot be read gets the `[file]` diagnostic (exit 2, docs/commands.md: usage) and the
   // others are still linted; in json/sarif it is reported in the log, so a CI upload still
   // gets a valid one (SARIF: the invocation's notifications, executionSuccessful false).
   sbs::diagnostics unreadable;

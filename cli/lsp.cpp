@@ -1,4 +1,4 @@
-// `sbs lsp`: the language server on standard input and output (lsp.md). Wiring only.
+// `sbs lsp`: the language server on standard input and output (docs/lsp.md). Wiring only.
 #include <unistd.h>
 
 #include "command.hpp"

@@ -66,7 +66,7 @@ int run_on_simulator(const run_options& o) {
   std::uint64_t seed = o.seed.value_or(scen.seed);
 
   // Every output is opened before the run (a bad path is refused before a long run) and
-  // committed after it; a failed write is exit 1 (cli.md: the run failed), a path that cannot
+  // committed after it; a failed write is exit 1 (docs/commands.md: the run failed), a path that cannot
   // be created exit 2 (usage), on both paths.
   std::unique_ptr<output_file> trace_file, svg_file, html_file;
   if (!o.trace.empty() && !(trace_file = open_output("run", o.trace))) return exit_usage;

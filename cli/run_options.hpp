@@ -1,5 +1,5 @@
 #pragma once
-// The options of `sbs run` (cli.md), shared by the simulator path (cli/run.cpp) and the serial
+// The options of `sbs run` (docs/commands.md), shared by the simulator path (cli/run.cpp) and the serial
 // robot path (cli/run_robot.cpp, run_on_robot()).
 #include <cstdint>
 #include <optional>
@@ -34,7 +34,7 @@ struct run_options {
 };
 
 /// `sbs run FILE --robot DEVICE [--model M] [--baud B] [--time S] [--trace CSV] [--watch]`: runs
-/// the rules on a real Khepera or e-puck (cli/run_robot.cpp). Returns the exit code (cli.md).
+/// the rules on a real Khepera or e-puck (cli/run_robot.cpp). Returns the exit code (docs/commands.md).
 int run_on_robot(const run_options& options);
 
 }  // namespace sbs::cli

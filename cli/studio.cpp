@@ -1,5 +1,5 @@
 // `sbs studio FILE [--scenario SCEN] [--seed N] [--host H] [--port P] [--speed X]`: the live
-// page (studio.md). Wiring only: the run and the server are studio/'s.
+// page (docs/studio.md). Wiring only: the run and the server are studio/'s.
 #include <atomic>
 #include <charconv>
 #include <chrono>

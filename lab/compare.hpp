@@ -1,5 +1,5 @@
 #pragma once
-// `sbs compare A B` (evidence.md): two rule files' batches on the same worlds, paired trial by
+// `sbs compare A B` (docs/evidence.md): two rule files' batches on the same worlds, paired trial by
 // trial. Per situation: successes of each, the difference B - A with Newcombe's interval for
 // paired proportions, the exact McNemar p-value, median times to success, a verdict; the 12
 // changes as counts. Text and JSON.
@@ -51,7 +51,7 @@ comparison compare_batches(const experiment_data& a, const experiment_data& b);
 
 /// The text report (stdout of `sbs compare`).
 std::string format_comparison(const comparison& c);
-/// The JSON document (evidence.md's shape), pretty-printed.
+/// The JSON document (docs/evidence.md's shape), pretty-printed.
 std::string comparison_json(const comparison& c);
 
 }  // namespace sbs::sim

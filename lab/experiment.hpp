@@ -82,7 +82,7 @@ struct experiment_config {
   double time_limit_s = 0;
   std::string scenario_dir;               ///< folder with s1.toml .. s4-to-s3.toml
   int shard_index = 0, shard_count = 1;   ///< run tasks j with j % count == index
-  /// Count robot-cycles per set and state in the static trials (evidence.md, runtime coverage).
+  /// Count robot-cycles per set and state in the static trials (docs/evidence.md, runtime coverage).
   bool coverage = true;
   /// --physics KEY=VALUE: set in every scenario of the batch, after its file (sim/scenario.hpp).
   std::vector<physics_override> physics_overrides;

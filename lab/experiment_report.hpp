@@ -2,7 +2,7 @@
 // What a batch's raw results say: per situation success rate with its Wilson interval, time to
 // success, the share of robot-time in the true situation, behavior firing counts and the
 // behaviors that never fired; per change whether every robot recognized it and how fast.
-// As a text table (stdout of `sbs experiment` and `sbs merge`) and as JSON (cli.md shape),
+// As a text table (stdout of `sbs experiment` and `sbs merge`) and as JSON (docs/experiments.md shape),
 // which also carries the raw trials so that shards merge into exactly the unsharded result.
 #include <optional>
 #include <stdexcept>
@@ -46,7 +46,7 @@ double median(std::vector<double> v);
 /// The text table: situations, behaviors fired / never fired, changes.
 std::string format_table(const experiment_data& d);
 
-/// The JSON document (cli.md: {"situations": [...], "transitions": [...], ...}), pretty-printed.
+/// The JSON document (docs/experiments.md: {"situations": [...], "transitions": [...], ...}), pretty-printed.
 std::string to_json_text(const experiment_data& d);
 
 /// One CSV row per static trial (RFC 4180, a header line; docs/experiments.md "--csv"):

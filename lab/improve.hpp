@@ -1,5 +1,5 @@
 #pragma once
-// `sbs improve` (evidence.md): a search for a better rule file in the spirit of automatic
+// `sbs improve` (docs/evidence.md): a search for a better rule file in the spirit of automatic
 // design for robot swarms (AutoMoDe with irace). Candidates are edits of FILE (a number of an
 // action or of the recognizer, a behavior's action, a behavior added for a coverage gap the
 // runs spend time in); each round races the incumbent and its mutants on the same trial

@@ -26,7 +26,7 @@ std::pair<double, double> newcombe_paired_interval(const paired_counts& t);
 /// Binomial(k, 1/2), p = min(1, 2 P(X <= min(a_only, b_only))); 1 without discordant trials.
 double mcnemar_exact_p(int a_only, int b_only);
 
-/// The verdict of `sbs compare` (evidence.md): "B better" or "B worse" when the exact McNemar
+/// The verdict of `sbs compare` (docs/evidence.md): "B better" or "B worse" when the exact McNemar
 /// test rejects equal rates at 5%, else "no difference found at N trials".
 std::string paired_verdict(const paired_counts& t);
 

@@ -26,7 +26,7 @@ struct diagnostic_estimate {
   std::uint64_t hits = 0;       ///< of those, states with the property
 };
 
-/// One finding. `code` is the bracketed code of language.md: syntax, unknown-name, duplicate,
+/// One finding. `code` is the bracketed code of docs/language.md: syntax, unknown-name, duplicate,
 /// unit, cycle, situation-gap, situation-overlap, unsatisfiable, dead-rule, coverage-gap,
 /// unused, tie.
 struct diagnostic {

@@ -1,5 +1,5 @@
 #pragma once
-// Diagnostics as GCC and Clang print them (cli.md):
+// Diagnostics as GCC and Clang print them (docs/commands.md):
 //   rules.sbs:12:5: error: unknown state `forwrd-object`; did you mean `forward-object`? [unknown-name]
 //   B-1: if forwrd-object then stop
 //           ^

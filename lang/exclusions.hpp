@@ -1,5 +1,5 @@
 #pragma once
-// The built-in exclusions (language.md, "states"): the one place that says which states
+// The built-in exclusions (docs/language.md, "states"): the one place that says which states
 // exclude each other without a `never`. The reference evaluator, the disassembler (`sbs
 // table`, `sbs explain`) and lint's feasible-state BDD all build their check from this.
 #include <utility>

@@ -31,7 +31,7 @@ struct explanation {
 /// Explains state `s` in set `set` (an index of rules.model.sets).
 explanation explain(const compiled_rules& rules, int set, state_vector s);
 
-/// cli.md's `sbs explain --format json` shape: set, state, feasible, (infeasible_because),
+/// docs/commands.md's `sbs explain --format json` shape: set, state, feasible, (infeasible_because),
 /// winner, action, applicable, and ranking [{id, propositions, number, action, why}].
 nlohmann::json explanation_json(const compiled_rules& rules, const explanation& e);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The PEGTL grammar of the .sbs language (language.md). Rules only: the error messages keyed
+// The PEGTL grammar of the .sbs language (docs/language.md). Rules only: the error messages keyed
 // on these rules live in grammar_errors.hpp, the actions that build the AST in parser.cpp.
 //
 // Error recovery is part of the grammar: every line-level construct (an item of a section)

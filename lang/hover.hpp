@@ -1,5 +1,5 @@
 #pragma once
-// What an editor shows when the cursor rests on a name (lsp.md, hover): a state's percept and
+// What an editor shows when the cursor rests on a name (docs/lsp.md, hover): a state's percept and
 // threshold, a behavior's sets, rank and the feasible states it wins, an action's steps, a
 // situation's condition and set, a recognizer parameter's value, unit, default and meaning.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// `sbs lint`'s analyses on a checked model (language.md, "What sbs lint finds"): unsatisfiable
+// `sbs lint`'s analyses on a checked model (docs/language.md, "What sbs lint finds"): unsatisfiable
 // IF parts, dead rules (also dead by union), coverage gaps as cubes, unused declarations, ties.
 // Exact: all reasoning is on BDDs over the declared states (lint_bdd.hpp), never on 2^n states.
 #include <cstdint>
@@ -24,7 +24,7 @@ inline constexpr double lint_nodes_per_second = 5e5;  ///< about 40 MB of diagra
 
 /// Knobs of the analyses.
 struct lint_options {
-  /// Most cubes listed per set in a coverage report (cli.md: default 1000); counts stay exact.
+  /// Most cubes listed per set in a coverage report (docs/commands.md: default 1000); counts stay exact.
   std::size_t max_cubes = 1000;
   /// Most cubes quoted in a coverage-gap message (the rest are in the JSON report).
   std::size_t message_cubes = 3;

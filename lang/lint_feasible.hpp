@@ -1,5 +1,5 @@
 #pragma once
-// The feasible states of a model as a BDD: the built-in exclusions of language.md and every
+// The feasible states of a model as a BDD: the built-in exclusions of docs/language.md and every
 // `never`. Same definition as reference_feasible() (reference.cpp), symbolically.
 #include "lint_bdd.hpp"
 #include "model.hpp"

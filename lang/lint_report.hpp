@@ -1,5 +1,5 @@
 #pragma once
-// The JSON report of lint (cli.md). Text is diagnostic_printer.hpp's, SARIF is sarif.hpp's.
+// The JSON report of lint (docs/lint.md). Text is diagnostic_printer.hpp's, SARIF is sarif.hpp's.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -8,7 +8,7 @@
 
 namespace sbs {
 
-/// One lint result (one file) as cli.md's JSON entries: appends to `diagnostics` and
+/// One lint result (one file) as docs/lint.md's JSON entries: appends to `diagnostics` and
 /// `coverage` arrays. Counts are JSON integers, except 2^64, which is written as a double
 /// (exact: a power of two).
 void append_lint_json(const lint_result& r, const std::string& file, nlohmann::json& diagnostics,

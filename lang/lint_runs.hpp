@@ -1,5 +1,5 @@
 #pragma once
-// `sbs lint FILE --runs RESULTS...` (evidence.md): the static coverage gaps ranked by the
+// `sbs lint FILE --runs RESULTS...` (docs/evidence.md): the static coverage gaps ranked by the
 // robot-time the runs spent in them, and `never-fired` notes for behaviors that never won a
 // cycle. Works on lint's result after the fact, so the analyses stay as they are.
 #include <string>

@@ -20,7 +20,7 @@ struct sensor_group {
   source_pos pos;
 };
 
-/// The built-in percept kinds a state can be bound to (language.md, "states").
+/// The built-in percept kinds a state can be bound to (docs/language.md, "states").
 enum class percept_kind { object, light, no_light, no_rotation, robot, robot_leaving };
 
 /// A proposition computed every cycle from the sensors.
@@ -37,7 +37,7 @@ struct never_decl {
   source_pos pos;
 };
 
-/// Motor primitives (language.md, "actions").
+/// Motor primitives (docs/language.md, "actions").
 enum class primitive { drive, turn, turn_toward_robot, stop };
 
 /// The longest duration a file may give (`for D`, a recognizer time), s: a day. Robots run in
@@ -70,13 +70,13 @@ struct proximity_distance {
   source_pos pos;  ///< where the quantity is written, for messages
 };
 
-/// The recognizer's parameters (language.md, "recognizer"), in base units. Defaults are the
+/// The recognizer's parameters (docs/language.md, "recognizer"), in base units. Defaults are the
 /// paper's where it gives them, else measured choices documented in docs/.
 struct recognizer_params {
   double cycle_s = 0.1;             ///< control cycle, s (paper: 100 ms)
   double t_M_s = 300;               ///< not-M after this long without M, s (paper: 300 s)
   int t_T = 10;                     ///< not-T after this many unmovable collisions in a row (paper: 10)
-  double object_threshold = 450;    ///< raw proximity: object present (450 ~ 20 mm, khepera.md)
+  double object_threshold = 450;    ///< raw proximity: object present (450 ~ 20 mm, docs/khepera.md)
   double presence_threshold = 200;  ///< raw proximity: a sensed robot is still there
   /// object-threshold / presence-threshold written in mm: when set, the raw field above is
   /// not used; the robot's curve gives it (runtime/proximity_levels.hpp, raw_params).

@@ -46,10 +46,10 @@ struct name_index {
 /// `never`, `then` and `default`, `extends` and `->`, `initial`).
 name_index index_names(const ast::file& file);
 
-/// True when `text` is an identifier of language.md and not a keyword.
+/// True when `text` is an identifier of docs/language.md and not a keyword.
 bool is_identifier(std::string_view text);
 
-/// The keywords of language.md (not usable as names).
+/// The keywords of docs/language.md (not usable as names).
 const std::vector<std::string>& keywords();
 
 }  // namespace sbs

@@ -14,7 +14,7 @@ std::vector<int> reference_applicable(const model& m, int set, state_vector s);
 /// The winning behavior (index into m.behaviors) of `set` in `s`, or -1: the default runs.
 int reference_decide(const model& m, int set, state_vector s);
 
-/// True when `s` respects the built-in exclusions and every `never` (language.md).
+/// True when `s` respects the built-in exclusions and every `never` (docs/language.md).
 bool reference_feasible(const model& m, state_vector s);
 
 }  // namespace sbs

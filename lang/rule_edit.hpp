@@ -1,5 +1,5 @@
 #pragma once
-// Edits of a rule file as text (`sbs improve`, evidence.md): the places a search may change
+// Edits of a rule file as text (`sbs improve`, docs/evidence.md): the places a search may change
 // (an action's numbers, a recognizer parameter, a behavior's action, a set's members), and the
 // application of a list of edits to the original text, each marked by a comment on its own
 // line, the result laid out like `sbs fmt`. Works on the parser's syntax tree, so every

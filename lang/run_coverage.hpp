@@ -1,5 +1,5 @@
 #pragma once
-// Runtime coverage (evidence.md): how many robot-cycles the robots spent in each set and
+// Runtime coverage (docs/evidence.md): how many robot-cycles the robots spent in each set and
 // state, and which behavior the set's decision table picks there (or the default). Counted by
 // `sbs experiment` (lab/experiment.cpp) and from an `sbs run --trace` CSV; read by
 // `sbs lint --runs` (lint_runs.hpp). Keyed by names, not indices, so that counts from
@@ -61,7 +61,7 @@ class coverage_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// evidence.md's shape: [{"set", "cycles", "states": [{"true", "cycles", "winner"}],
+/// docs/evidence.md's shape: [{"set", "cycles", "states": [{"true", "cycles", "winner"}],
 /// "behaviors": [{"id", "cycles"}]}], sets by name, states by cycles (most first).
 nlohmann::json coverage_to_json(const run_coverage& c);
 /// Reads coverage_to_json's shape; `file` names it in errors.

@@ -11,7 +11,7 @@ struct rule_info {
   const char* level;
   const char* text;
 };
-// language.md, "What sbs lint finds".
+// docs/language.md, "What sbs lint finds".
 constexpr rule_info rules[] = {
     {"syntax", "error", "The text does not parse."},
     {"unknown-name", "error", "A state, action, set, group, situation or primitive that is not declared."},

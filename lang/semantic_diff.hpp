@@ -36,7 +36,7 @@ struct set_diff {
   bool truncated = false;                ///< more than max_cubes cubes were needed
 };
 
-/// A definition that differs (language.md's sections other than the sets' behaviors): an
+/// A definition that differs (docs/language.md's sections other than the sets' behaviors): an
 /// action's steps, a state's percept, a sensor group, a recognizer parameter, a `never`, a
 /// situation, `initial` or `default`. Each text is the definition as a file would write it.
 struct definition_change {

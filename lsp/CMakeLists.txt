@@ -1,4 +1,4 @@
-# sbs_lsp: the language server (lsp.md): JSON-RPC framing, the dispatcher, the document store
+# sbs_lsp: the language server (docs/lsp.md): JSON-RPC framing, the dispatcher, the document store
 # and the handlers. Every analysis is lang/'s; this library only speaks the protocol.
 file(GLOB sbs_lsp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sbs_lsp STATIC ${sbs_lsp_sources})

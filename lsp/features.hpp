@@ -1,6 +1,6 @@
 #pragma once
 // The LSP requests on one document, as functions of its text and lang/'s analyses: each takes
-// the request's params and gives the result (lsp.md, "Capabilities"). No protocol state here.
+// the request's params and gives the result (docs/lsp.md, "Capabilities"). No protocol state here.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// `sbs lsp`: the Language Server Protocol 3.17 on two file descriptors (lsp.md). One thread
+// `sbs lsp`: the Language Server Protocol 3.17 on two file descriptors (docs/lsp.md). One thread
 // reads and answers requests; one analyses changed documents (lint, coalesced: the newest text
 // of a document is the one diagnosed); one writes (framing.hpp, bounded).
 #include <cstddef>

@@ -1,7 +1,7 @@
 #pragma once
 // The Khepera serial protocol as text, with no I/O: commands to bytes, reply lines to values
 // (both directions, so the driver and the emulator share one definition). See
-// /work/shared/spec/khepera.md and docs/khepera.md.
+// docs/khepera.md.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -31,7 +31,7 @@ inline constexpr std::size_t max_line_length = 128;
 /// Seconds a serial line at `baud` needs for `chars` characters (11 bits each).
 double line_time_s(std::size_t chars, int baud);
 
-// ---- commands (host -> robot); each ends with "\n", as the spec's drivers send ----
+// ---- commands (host -> robot); each ends with "\n", as the drivers of docs/khepera.md send ----
 
 /// "D,l,r\n": set wheel speeds, Khepera units (clamped to +-127).
 std::string set_speeds_command(int left_units, int right_units);

@@ -32,7 +32,7 @@ serial_codec khepera_codec() {
   c.set_speeds = khepera::set_speeds_command;
   c.parse_speeds_ack = [](std::string_view l) { return khepera::parse_ack(l, 'd'); };
   // The longest exchange: "N\n" and "n,1023,...,1023\r\n" = 2 + 43 characters; N+O+H+D of one
-  // cycle with typical values about 110 (spec), of which O "O\n" and "o,480,...,497\r\n" 37.
+  // cycle with typical values about 110 (docs/khepera.md), of which O "O\n" and "o,480,...,497\r\n" 37.
   c.longest_exchange_chars = 45;
   c.cycle_chars = 110;
   c.light_chars = 37;

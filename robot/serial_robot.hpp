@@ -33,7 +33,7 @@ struct serial_robot_options {
   /// Wait for one reply, s; 0 = automatic: 0.1 s plus the line time of the longest exchange
   /// (about 0.11 s at 38400 baud, 0.15 s at 9600).
   double timeout_s = 0;
-  /// Extra attempts after a timeout or a bad reply (the spec's drivers use up to 3). With the
+  /// Extra attempts after a timeout or a bad reply (the drivers docs/khepera.md names use up to 3). With the
   /// automatic timeout a silent robot is reported after about 0.5-0.6 s.
   int retries = 3;
   /// A drain ends after this much silence on the line, s.

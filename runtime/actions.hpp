@@ -1,6 +1,6 @@
 #pragma once
 // Stage 4 of a control cycle: an action (a sequence of motor primitives) -> wheel commands,
-// one per cycle, until the action ends (language.md, "actions"). A durative action runs to
+// one per cycle, until the action ends (docs/language.md, "actions"). A durative action runs to
 // its end; the controller keeps the recognizer watching meanwhile.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 1 of a control cycle: a sensor frame -> the declared states (language.md, "states").
+// Stage 1 of a control cycle: a sensor frame -> the declared states (docs/language.md, "states").
 // Also what the recognizer needs from the same frame (wheel travel, a robot appearing).
 #include <array>
 #include <optional>

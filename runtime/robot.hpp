@@ -10,7 +10,7 @@ namespace sbs {
 
 /// One reading of everything a Khepera senses, taken at the start of a control cycle.
 struct sensor_frame {
-  /// Reflected IR, sensors 0..7 (khepera.md numbering): 0 = nothing, 1023 = touching.
+  /// Reflected IR, sensors 0..7 (docs/khepera.md numbering): 0 = nothing, 1023 = touching.
   /// About 450 at 20 mm, 150 at 50 mm against a white wall.
   std::array<int, 8> proximity{};
   /// Ambient light, sensors 0..7: LOWER is BRIGHTER; about 500 in the dark, 20-50 under a lamp.

@@ -1,6 +1,6 @@
 #pragma once
 // The one robot model: a Khepera's body, drive, sensors and control cycle as the simulator,
-// the controller and the serial driver all see them (khepera.md). Built once (sim: from the
+// the controller and the serial driver all see them (docs/khepera.md). Built once (sim: from the
 // scenario's physics keys, sim/scenario.cpp; real robot: the driver's defaults, which are the
 // defaults here) and handed to the world, the controller and the Khepera driver, so that a
 // scenario's `physics.wheel_base_mm = 45` is also the wheel base the controller turns with.
@@ -18,7 +18,7 @@ struct sensor_mount {
   double facing_deg = 0;      ///< direction it faces, deg counterclockwise from forward
 };
 
-/// Which serial protocol the robot speaks: the Khepera's (khepera.md) or the e-puck's ASCII
+/// Which serial protocol the robot speaks: the Khepera's (docs/khepera.md) or the e-puck's ASCII
 /// "advanced sercom" (docs/khepera.md, "The e-puck").
 enum class serial_dialect { khepera, epuck };
 
@@ -28,7 +28,7 @@ struct response_curve {
   std::vector<double> reading;      ///< raw counts at those distances; 0 beyond the last
 };
 
-/// A two-wheeled round robot. The defaults are the Khepera I (khepera.md); robots/*.toml hold
+/// A two-wheeled round robot. The defaults are the Khepera I (docs/khepera.md); robots/*.toml hold
 /// it as data (runtime/robot_model_file.hpp), robots/khepera.toml these very values.
 struct robot_model {
   /// Name of the robot ("khepera", "e-puck"), for messages.
@@ -82,13 +82,13 @@ struct robot_model {
   /// The drive's strength: the traction limit of ONE wheel, the most the motor and tyre push
   /// with when the wheel is held, N (the robot pushes at most twice this). Khepera 0.15: one
   /// robot pushes a light box (0.08 N of table friction) but stalls against the heavy one
-  /// (0.39 N), two move it (khepera.md: a Khepera stalls against what it cannot move; AS-2).
+  /// (0.39 N), two move it (docs/khepera.md: a Khepera stalls against what it cannot move; AS-2).
   double wheel_force_max_n = 0.15;
-  /// Proximity (reflected IR) against distance to a white wall (khepera.md, Khepera II), raw
+  /// Proximity (reflected IR) against distance to a white wall (docs/khepera.md, Khepera II), raw
   /// 0..ir_reading_max; beyond the last distance 0 (nothing sensed).
   response_curve proximity_curve{{0, 8, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120},
                                  {1023, 1023, 1000, 450, 275, 190, 150, 125, 110, 100, 90, 80, 0}};
-  /// Ambient light facing the lamp against distance to it, 50 W lamp (khepera.md); LOWER is
+  /// Ambient light facing the lamp against distance to it, 50 W lamp (docs/khepera.md); LOWER is
   /// brighter.
   response_curve light_curve{{0, 75, 100, 200, 400, 550, 750, 900, 1500},
                              {20, 75, 100, 250, 375, 400, 425, 450, 500}};

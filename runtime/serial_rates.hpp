@@ -8,7 +8,7 @@
 
 namespace sbs {
 
-/// d's rates, baud: the Khepera's RS-232 at 9600, 19200 or 38400 (khepera.md), the e-puck's
+/// d's rates, baud: the Khepera's RS-232 at 9600, 19200 or 38400 (docs/khepera.md), the e-puck's
 /// Bluetooth link at 115200 (robots/e-puck.toml says where the figure comes from).
 std::span<const int> dialect_bauds(serial_dialect d);
 /// `baud` is one of d's rates.

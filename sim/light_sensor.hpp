@@ -2,7 +2,7 @@
 // The Khepera's ambient light response, as simulated. LOWER is BRIGHTER.
 //
 // Curve: facing the lamp at distance d, the reading is piecewise linear through
-// physics.light_distance_mm / physics.light_reading (default, khepera.md's 50 W lamp):
+// physics.light_distance_mm / physics.light_reading (default, docs/khepera.md's 50 W lamp):
 // 20 at 0, 75 at 75 mm, 100 at 100, 250 at 200, 375 at 400, 400 at 550, 425 at 750,
 // 450 at 900, 500 (dark) from 1500 mm on.
 // Angle: the light reaching a sensor follows the cosine of the angle between its axis and the

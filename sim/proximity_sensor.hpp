@@ -3,7 +3,7 @@
 //
 // Curve: piecewise linear through the points physics.proximity_distance_mm /
 // physics.proximity_reading (default: the Khepera II measured against a white wall,
-// khepera.md): 1023 at 0-8 mm, 1000 at 10, 450 at 20, 275 at 30, 190 at 40, 150 at 50,
+// docs/khepera.md): 1023 at 0-8 mm, 1000 at 10, 450 at 20, 275 at 30, 190 at 40, 150 at 50,
 // 125 at 60, 110 at 70, 100 at 80, 90 at 90, 80 at 100, then down to 0 at 120 mm; 0 beyond.
 // Every object reflects alike (walls, boxes, robots).
 // Geometry: each sensor casts 3 rays from its mount, at -a, 0, +a around its axis

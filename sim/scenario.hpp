@@ -138,7 +138,7 @@ struct physics_params {
 /// Where the lamp stands (a point; the walls are low and do not hide it).
 struct lamp_spec {
   double x_mm = 1250, y_mm = 450;  ///< default: 150 mm past the right wall, centred
-  /// Lamp power, W. The light curve (physics.light_distance_mm) is khepera.md's table for a
+  /// Lamp power, W. The light curve (physics.light_distance_mm) is docs/khepera.md's table for a
   /// 50 W lamp; another power scales its distances by sqrt(power_w / 50) (inverse square).
   double power_w = 50;
 };

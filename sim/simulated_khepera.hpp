@@ -2,7 +2,7 @@
 // The simulated Khepera: a disc on the table driven through a force-capped velocity constraint
 // (a b2FrictionJoint to a kinematic "drive" body that moves as the wheels command), with no
 // sideways slip below the traction limit, and encoders that count the real travel of each
-// wheel's contact point (simulation.md, AS-2). Its body, wheel base, speed step and limit,
+// wheel's contact point (docs/simulator.md, AS-2). Its body, wheel base, speed step and limit,
 // encoder scale and sensor mounts come from the scenario's robot model
 // (runtime/robot_model.hpp). What it senses is in sim/simulated_khepera_sensors.cpp; the world
 // (sim/world.cpp) creates it, and calls, every Box2D step: drive, Box2D's step, count_encoders.

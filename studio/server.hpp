@@ -1,5 +1,5 @@
 #pragma once
-// The studio's HTTP interface (studio.md) over a session, with cpp-httplib: the page, the
+// The studio's HTTP interface (docs/studio.md) over a session, with cpp-httplib: the page, the
 // state, Server-Sent Events, explain, controls, scenarios. A local server that a web page
 // elsewhere must not drive: it binds loopback only (alone: a taken port is an error), refuses a Host that is not its own address or is given twice (DNS rebinding) and an
 // Origin of another site (403), bodies over max_body_bytes however they are sent (413) and

@@ -1,7 +1,7 @@
 #pragma once
 // What the page sees of the run: one immutable picture of the world taken at a cycle boundary
 // by the simulation thread and handed to any number of HTTP threads (shared_ptr). Its JSON
-// (studio.md's /api/state shape) is made once, by the first reader that asks for it, so the
+// (docs/studio.md's /api/state shape) is made once, by the first reader that asks for it, so the
 // simulation thread never pays for serializing.
 #include <array>
 #include <cstdint>
@@ -30,7 +30,7 @@ struct robot_view {
   int action = -1;           ///< index into rules->model.actions, -1 in a pause
   bool pause = false;        ///< the recognizer's own pause
   state_vector states = 0;   ///< the declared states that held
-  std::array<int, 8> proximity{}, light{};  ///< the frame's raw readings (khepera.md)
+  std::array<int, 8> proximity{}, light{};  ///< the frame's raw readings (docs/khepera.md)
   recognizer_state recognizer;              ///< M, T and its counters after the update
   std::array<double, 2> command_mm_s{};     ///< wheel speeds sent, mm/s [left, right]
   std::shared_ptr<const compiled_rules> rules;  ///< the rules its indices refer to
@@ -92,7 +92,7 @@ class snapshot {
  public:
   explicit snapshot(snapshot_data d) : d_(std::move(d)) {}
   const snapshot_data& data() const { return d_; }
-  /// studio.md's /api/state JSON (more keys beside the spec's: arena, recognizer, readings).
+  /// docs/studio.md's /api/state JSON (the keys it lists).
   const std::string& json() const;
   /// The `rules` event's JSON: file, version, refused, diagnostics, diagnostics_text, lint.
   static nlohmann::json rules_json(const rules_status& r);

@@ -1,6 +1,6 @@
 // Every subcommand's error paths, run as a user runs them: the real `sbs` binary, one row per
 // mistake (bad flag, out-of-range number, missing or unreadable input, unwritable output, a
-// full disk), each with the exit code of cli.md and a piece of the message that names the flag
+// full disk), each with the exit code of docs/commands.md and a piece of the message that names the flag
 // or the file. Then lint, fmt, diff, experiment and merge as processes on good input.
 #include <doctest/doctest.h>
 

@@ -101,7 +101,7 @@ TEST_CASE("coverage of a trial equals the count made from sbs run --trace of tha
     const std::string csv = std::string(SBS_BINARY_DIR) + "/evidence_trace_" + situation + ".csv";
     std::string scen = src("sim/scenarios/" + std::string(1, char(std::tolower(situation[0]))) +
                            situation.substr(1) + ".toml");
-    // Exit 0 when the boxes reached the goal, 1 when the time ran out (cli.md): both a run.
+    // Exit 0 when the boxes reached the goal, 1 when the time ran out (docs/commands.md): both a run.
     const int status = sbs_cli("run " + src("rules/yamada-saito.sbs") + " --scenario " + scen +
                                    " --seed " + std::to_string(t.seed) + " --time 60 --trace " + csv,
                                csv + ".out");

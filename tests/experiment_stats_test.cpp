@@ -171,7 +171,7 @@ TEST_CASE("summary: rate, interval, times, share, never fired") {
   CHECK(table.find("80.0%") != std::string::npos);
 }
 
-TEST_CASE("JSON has the cli.md shape and round-trips") {
+TEST_CASE("JSON has the docs/experiments.md shape and round-trips") {
   auto d = synthetic(small_config());
   auto text = to_json_text(d);
   auto j = nlohmann::json::parse(text);

@@ -1,4 +1,4 @@
-// `sbs improve` (evidence.md): the rule edits as text (lang/rule_edit.hpp), the Khepera's limits
+// `sbs improve` (docs/evidence.md): the rule edits as text (lang/rule_edit.hpp), the Khepera's limits
 // on a number (from runtime/robot_model.hpp), and the search as a user runs it with tiny
 // budgets: deterministic for a seed for any --jobs and any split over shards, within its
 // budget, held-out seeds apart from the search's, --keep-conditions and --own-set keeping to

@@ -182,7 +182,7 @@ TEST_CASE("proximity thresholds in mm: kept as mm with their place; other units 
   REQUIRE(raw.rules);
   CHECK_FALSE(raw.rules->model.params.object_threshold_mm);
   CHECK(raw.rules->model.params.object_threshold == 300);
-  // Wrong units, at the quantity, in the spec's words.
+  // Wrong units, at the quantity, in docs/language.md's words.
   auto d = only(errors_of(with("  presence-threshold = 30 mm/s")));
   CHECK(d.code == "unit");
   CHECK(d.message == "`presence-threshold` takes a bare raw proximity reading or a distance in mm, not `mm/s`");

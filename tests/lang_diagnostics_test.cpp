@@ -1,4 +1,4 @@
-// Diagnostics as cli.md says: FILE:LINE:COL: error: MESSAGE [code], the line, a caret; notes.
+// Diagnostics as docs/commands.md says: FILE:LINE:COL: error: MESSAGE [code], the line, a caret; notes.
 #include <doctest/doctest.h>
 #include <unistd.h>  // getpid: scratch names of this process (two runs may share /tmp)
 

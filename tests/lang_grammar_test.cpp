@@ -1,4 +1,4 @@
-// The grammar: PEGTL's analysis finds no problem; lexical rules of language.md.
+// The grammar: PEGTL's analysis finds no problem; lexical rules of docs/language.md.
 #include <doctest/doctest.h>
 
 #include <tao/pegtl/contrib/analyze.hpp>

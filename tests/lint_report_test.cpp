@@ -125,7 +125,7 @@ TEST_CASE("json and sarif shapes") {
   CHECK(run["tool"]["driver"]["name"] == "sbs");
   std::vector<std::string> ids;
   for (auto& rule : run["tool"]["driver"]["rules"]) ids.push_back(rule["id"]);
-  // language.md's 12 codes, never-fired (sbs lint --runs, evidence.md) and the robot model's
+  // docs/language.md's 12 codes, never-fired (sbs lint --runs, docs/evidence.md) and the robot model's
   // speed-limit, sensor-range and proximity-range (sbs lint --model, docs/lint.md)
   CHECK(ids.size() == 16);
   CHECK(ids[12] == "never-fired");

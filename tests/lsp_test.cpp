@@ -1,5 +1,5 @@
 // `sbs lsp` driven over pipes the way an editor drives it: a whole session on the paper's file,
-// then every robustness case of lsp.md. Deadlines only guard against hangs; no verdict depends
+// then every robustness case of docs/lsp.md. Deadlines only guard against hangs; no verdict depends
 // on how fast the machine is.
 #include <doctest/doctest.h>
 

@@ -48,7 +48,7 @@ timespec mtime_of(const std::string& path) {
 }
 }  // namespace
 
-TEST_CASE("the Khepera model: 8 mm/s steps, 127 of them, sensors as khepera.md's table") {
+TEST_CASE("the Khepera model: 8 mm/s steps, 127 of them, sensors as docs/khepera.md's table") {
   robot_model k;
   CHECK(k.speed_step_mm_s == 8);
   CHECK(k.max_speed_steps() == 127);

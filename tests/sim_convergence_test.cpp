@@ -1,4 +1,4 @@
-// The simulator's answer must not depend on its Box2D step (simulation.md): fixed scenes with
+// The simulator's answer must not depend on its Box2D step (docs/simulator.md): fixed scenes with
 // every noise off, each observable measured at steps of 50 ms down to 0.5 ms. The shipped step
 // must be within tolerance of the 0.5 ms answer, and 1 ms and 0.5 ms within the same tolerance
 // of each other (the answer has settled). The table this prints is docs/simulator.md's.
@@ -55,7 +55,7 @@ std::string box(const char* kind, double x, double y) {
   return fmt::format("[[boxes]]\nkind = \"{}\"\nx_mm = {}\ny_mm = {}\n", kind, x, y);
 }
 
-/// The scenes of simulation.md's convergence test.
+/// The scenes of docs/simulator.md's convergence test.
 std::vector<scene> scenes() {
   const double r = 27.5;  // the Khepera's radius, mm
   return {

@@ -1,4 +1,4 @@
-// The simulated sensors against khepera.md's measured tables (sim/proximity_sensor.hpp,
+// The simulated sensors against docs/khepera.md's measured tables (sim/proximity_sensor.hpp,
 // sim/light_sensor.hpp).
 #include <doctest/doctest.h>
 
@@ -31,7 +31,7 @@ sbs::sensor_frame frame_of(const std::string& text, std::size_t i = 0) {
 }  // namespace
 
 TEST_CASE("proximity against a wall follows the measured table") {
-  // khepera.md: (1000, 10) (450, 20) (275, 30) (190, 40) (150, 50) (110, 70) (80, 100).
+  // docs/khepera.md: (1000, 10) (450, 20) (275, 30) (190, 40) (150, 50) (110, 70) (80, 100).
   const std::pair<double, int> table[] = {{10, 1000}, {20, 450}, {30, 275}, {40, 190},
                                           {50, 150},  {70, 110}, {100, 80}};
   for (auto [d, reading] : table) {

@@ -1,4 +1,4 @@
-// The studio's HTTP interface (studio.md) through a real HTTP client: every endpoint, the
+// The studio's HTTP interface (docs/studio.md) through a real HTTP client: every endpoint, the
 // security answers (403, 404, 413), eight streams at once, a stream that stops reading (the
 // run goes on), and hot reload good / broken / fixed as /api/state shows it. No assertion
 // depends on timing: every wait polls for a condition with a generous bound.
@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 
 using namespace sbs::test;
 
-TEST_CASE("the page and the state: every key of studio.md") {
+TEST_CASE("the page and the state: every key of docs/studio.md") {
   studio_fixture f;
   auto page = f.client->Get("/");
   REQUIRE(page);

@@ -1,4 +1,4 @@
-// The studio page (studio.md): the run live from /api/events, drawn by the shared player
+// The studio page (docs/studio.md): the run live from /api/events, drawn by the shared player
 // (SbsPlayer, view/replay_player.js); controls through POST /api/control; a robot's panel with
 // its readings, states, recognizer and the explain ranking of its present decision.
 'use strict';
