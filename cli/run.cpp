@@ -151,7 +151,7 @@ int run_on_simulator(const run_options& o) {
 
   fmt::print("{}", run_summary(scen.name, seed, res, o.verbose));
   // Ctrl-C or SIGTERM is the user's way to end a run, not a failure: exit 0 on both paths
-  // (README, "Exit codes"); the summary above says "(interrupted)".
+  // (docs/commands.md, "Exit codes"); the summary above says "(interrupted)".
   if (res.interrupted) return exit_ok;
   return res.success ? exit_ok : exit_failure;
 }

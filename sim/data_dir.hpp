@@ -1,6 +1,6 @@
 #pragma once
 // Where sbs finds a scenario, a rule file or a robot model by name: one search, in one order,
-// for every command and for a scenario's `model = "NAME"` (README, "Installing"):
+// for every command and for a scenario's `model = "NAME"` (docs/commands.md, "Scenarios and robot models by name"):
 //   1. for a scenario's model: robots/ in the scenario's folder and in each folder above it;
 //   2. for scenarios: $SBS_SCENARIOS;
 //   3. $SBS_DATA_DIR (scenarios/, rules/, robots/);
