@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
 #include <map>
 #include <stdexcept>
@@ -66,10 +67,11 @@ std::vector<std::string> title_lines(const sweep_data& d, const std::string& wha
   for (std::size_t f = 0; f < c.rules_files.size(); ++f)
     out.push_back(fmt::format("{} = {}{}", file_label(f), c.rules_files[f],
                               f == 0 && c.rules_files.size() > 1 ? " (the reference)" : ""));
-  std::string info = fmt::format("{} trials per situation, point and file, seed {}: trial i is the same world at every "
-                                 "point{}", c.trials, c.seed, c.rules_files.size() > 1 ? " and for every file" : "");
-  info += c.time_limit_s > 0 ? fmt::format("; time limit {:g} s", c.time_limit_s) : "; the scenario's time limit";
-  out.push_back(info);
+  out.push_back(fmt::format("{} trials per situation, point and file, seed {}; {}", c.trials, c.seed,
+                            c.time_limit_s > 0 ? fmt::format("time limit {:g} s", c.time_limit_s)
+                                               : std::string("the scenario's time limit")));
+  out.push_back(fmt::format("trial i is the same world at every point{}",
+                            c.rules_files.size() > 1 ? " and for every file" : ""));
   std::string set;
   for (const auto& p : c.physics) set += fmt::format("{}{}={}", set.empty() ? "set: " : ", ", p.key, p.value);
   if (!set.empty()) out.push_back(set);
@@ -92,6 +94,11 @@ void header(canvas& k, double width, double height, const std::vector<std::strin
 
 double title_height(const std::vector<std::string>& title) { return 24 + 20 + 16.0 * (title.size() - 1) + 10; }
 
+/// A file's letter and its name without folder and extension, as the legend shows it: "A yamada-saito".
+std::string legend_name(const sweep_config& c, std::size_t f) {
+  return fmt::format("{} {}", file_label(f), std::filesystem::path(c.rules_files[f]).stem().string());
+}
+
 /// One key: per situation a panel, success rate (0..100%) against the key, a line per file.
 void line_figure(canvas& k, const sweep_data& d) {
   const auto& c = d.config;
@@ -100,17 +107,29 @@ void line_figure(canvas& k, const sweep_data& d) {
   const auto title = title_lines(d, fmt::format("Success rate against {}, 95% Wilson intervals", key_with_unit(axis.key)));
   const double pw = 420, ph = 260, ml = 60, mr = 20, mt = 34, mb = 50;
   const std::size_t n = c.situations.size(), cols = n > 1 ? 2 : 1, rows = (n + cols - 1) / cols;
-  const double top = title_height(title) + 22;  // the file legend's row below the title
-  const double width = std::max(cols * (ml + pw + mr) + 20, 720.0), height = top + rows * (mt + ph + mb) + 10;
+  const double width = std::max(cols * (ml + pw + mr) + 20, 720.0);
+  // The file legend: one line sample and the file's name per file, in rows that fit the width.
+  std::vector<std::pair<double, int>> at;  // each entry's x and row
+  {
+    double lx = 20;
+    int row = 0;
+    for (std::size_t f = 0; f < c.rules_files.size(); ++f) {
+      const double w = 30 + 7.0 * double(legend_name(c, f).size()) + 24;
+      if (lx > 20 && lx + w > width - 20) lx = 20, ++row;
+      at.emplace_back(lx, row);
+      lx += w;
+    }
+  }
+  const int legend_rows = at.empty() ? 1 : at.back().second + 1;
+  const double top = title_height(title) + 22 + 18.0 * (legend_rows - 1);  // below the legend
+  const double height = top + rows * (mt + ph + mb) + 10;
   header(k, width, height, title);
-  // The file legend: one line sample per file.
-  double lx = 20;
   for (std::size_t f = 0; f < c.rules_files.size(); ++f) {
+    const double lx = at[f].first, ly = title_height(title) + 22 + 18.0 * at[f].second;
     k.put("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"2.5\"/>\n", lx,
-          top - 16, lx + 24, top - 16, file_colour(f));
-    k.put("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>\n", lx + 12, top - 16, file_colour(f));
-    k.text(lx + 30, top - 12, fmt::format("file {}", file_label(f)));
-    lx += 90;
+          ly - 16, lx + 24, ly - 16, file_colour(f));
+    k.put("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>\n", lx + 12, ly - 16, file_colour(f));
+    k.text(lx + 30, ly - 12, legend_name(c, f));
   }
   auto [mn, mx] = std::minmax_element(axis.values.begin(), axis.values.end());
   double lo = *mn, hi = *mx;
@@ -210,7 +229,7 @@ void heat_figure(canvas& k, const sweep_data& d) {
       const std::size_t row = si * rows_per_situation + f / cols;
       const double ox = 20 + (f % cols) * (ml + pw + mr) + ml, oy = top + row * (mt + ph + mb) + mt;
       k.put("<g class=\"panel\" data-situation=\"{}\" data-file=\"{}\">\n", xml_escape(s), file_label(f));
-      k.text(ox, oy - 12, fmt::format("{}  file {}", s, file_label(f)), "start", " font-size=\"14\" font-weight=\"bold\"");
+      k.text(ox, oy - 12, fmt::format("{}  {}", s, legend_name(c, f)), "start", " font-size=\"14\" font-weight=\"bold\"");
       k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#bbbbbb\"/>\n", ox, oy, pw, ph);
       for (const auto& cell : cells) {
         if (cell.file != f || cell.stats.name != s) continue;
