@@ -13,6 +13,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SBS_FUZZ "build the libFuzzer targets (needs clang)" OFF)
+# CI's test build turns it off (script/test): -g does not change the code, and a fresh build
+# is then faster.
+option(SBS_DEBUG_INFO "compile with debug information (-g)" ON)
+if(NOT SBS_DEBUG_INFO)
+  string(REGEX REPLACE "(^| )-g( |$)" " " CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+  string(REGEX REPLACE "(^| )-g( |$)" " " CMAKE_C_FLAGS_RELWITHDEBINFO "${CMAKE_C_FLAGS_RELWITHDEBINFO}")
+endif()
 
 # Debian's packages; pegtl installs its config under /usr/share/pegtl/cmake.
 find_package(pegtl 3.2 REQUIRED CONFIG PATHS /usr/share/pegtl/cmake)
