@@ -20,3 +20,5 @@ else()
   target_compile_definitions(bench_sim_bench PRIVATE SBS_HAVE_ENKI=0)
 endif()
 target_compile_definitions(bench_sim_bench PRIVATE SBS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The world-range scans share their scenes with tests/sim_world_ranges_test.cpp.
+target_compile_definitions(bench_world_ranges_bench PRIVATE SBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
