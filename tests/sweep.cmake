@@ -4,3 +4,7 @@
 sbs_add_test(sweep_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/sweep_test.cpp
              LIBS sbs_lab sbs_view nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(sweep_test sbs)
+# script/figures (every figure of docs/img) end to end on a scratch folder, one short trial a point.
+add_test(NAME script_figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/script_figures_test.sh ${PROJECT_SOURCE_DIR}
+                                     ${PROJECT_BINARY_DIR})
+set_tests_properties(script_figures PROPERTIES TIMEOUT 300)
