@@ -2,14 +2,20 @@
 // sim/simulated_khepera.hpp). Its sensing: sim/simulated_khepera_sensors.cpp.
 #include "sim/simulated_khepera.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "runtime/angles.hpp"
-#include "sim/world_impl.hpp"
+#include "sim/robot_scene.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/state_hash.hpp"
+#include "sim/units.hpp"
 
 namespace sbs::sim {
 
-simulated_khepera::simulated_khepera(world::impl& w, const sim_model& model, std::size_t index, std::string name,
+simulated_khepera::simulated_khepera(robot_scene& scene, const sim_model& model, std::size_t index, std::string name,
                                      b2Body* body, std::uint64_t seed)
-    : w_(w), model_(model), index_(index), name_(std::move(name)), body_(body), noise_(seed),
+    : scene_(scene), model_(model), index_(index), name_(std::move(name)), body_(body), noise_(seed),
       wheel_rng_(seed ^ 0x77686565'6c6e6f69ULL) {
   make_drive();
 }
@@ -30,12 +36,12 @@ void simulated_khepera::make_drive() {
   bd.type = b2_kinematicBody;
   bd.position = body_->GetPosition();
   bd.angle = body_->GetAngle();
-  drive_body_ = w_.w.CreateBody(&bd);
+  drive_body_ = scene_.box2d.CreateBody(&bd);
   // The tyre's friction circle (tyre_friction x the wheel's share of the weight) holds the
   // motor's push along the heading and what is left of it across: the most a wheel can push
   // with in any direction is the circle's radius, whatever the two caps share (the corners of
   // the caps' rectangle lie on it).
-  const double grip_n = w_.p.tyre_friction * units::kg(model_.m.body_mass_g) * w_.p.gravity_m_s2 / 2;
+  const double grip_n = scene_.p.tyre_friction * units::kg(model_.m.body_mass_g) * scene_.p.gravity_m_s2 / 2;
   const double push_n = std::min(model_.m.wheel_force_max_n, grip_n);
   lateral_max_force_ = static_cast<float>(units::force(std::sqrt(grip_n * grip_n - push_n * push_n)));
   push_max_force_ = static_cast<float>(units::force(push_n));
@@ -49,14 +55,14 @@ void simulated_khepera::make_drive() {
     jd.maxForce = static_cast<float>(units::force(push_n));
     jd.maxTorque = 0;
     jd.lateralMaxForce = lateral_max_force_;
-    wheel_joints_[wheel] = static_cast<b2FrictionJoint*>(w_.w.CreateJoint(&jd));
+    wheel_joints_[wheel] = static_cast<b2FrictionJoint*>(scene_.box2d.CreateJoint(&jd));
   }
 }
 
 sensor_frame simulated_khepera::read_sensors() {
-  if (cache_cycle_ != w_.cycle) {
+  if (cache_cycle_ != scene_.cycle) {
     compute_frame();
-    cache_cycle_ = w_.cycle;
+    cache_cycle_ = scene_.cycle;
   }
   return frame_;
 }
@@ -69,9 +75,9 @@ void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
 
 // Each wheel's speed u follows its command c as du/dt = (c - u) / tau: over a step,
 // u1 = c + (u0 - c) a with a = exp(-dt / tau), and the step's mean is c + (u0 - c) k with
-// k = tau (1 - a) / dt (world::impl::lag_*; exact for any dt, the command being constant).
+// k = tau (1 - a) / dt (robot_scene::lag_*; exact for any dt, the command being constant).
 void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
-  const double a = w_.lag_end, k = w_.lag_mean;
+  const double a = scene_.lag_end, k = scene_.lag_mean;
   for (int i = 0; i < 2; ++i) {
     const double c = cmd_[i] * (1 + wheel_err_[i]);
     mean[i] = c + (wheel[i] - c) * k;
@@ -95,9 +101,9 @@ void simulated_khepera::drive([[maybe_unused]] double dt) {
 // Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
 // Its own stream, so sensor noise is the same with or without it; none drawn at 0.
 void simulated_khepera::drift_wheels() {
-  const auto& p = w_.p;
+  const auto& p = scene_.p;
   if (p.wheel_speed_noise_relative <= 0) return;
-  const double a = w_.wheel_drift_a, k = w_.wheel_drift_k;
+  const double a = scene_.wheel_drift_a, k = scene_.wheel_drift_k;
   for (auto& e : wheel_err_) e = std::clamp(a * e + k * wheel_rng_.normal(), -0.9, 0.9);
 }
 
@@ -216,8 +222,8 @@ void simulated_khepera::remove() {
   last_ = current_pose();
   state_ = robot_state::removed;
   cmd_ = {0, 0};
-  w_.w.DestroyBody(body_);  // also destroys the drive joint
-  w_.w.DestroyBody(drive_body_);
+  scene_.box2d.DestroyBody(body_);  // also destroys the drive joint
+  scene_.box2d.DestroyBody(drive_body_);
   body_ = nullptr;
   drive_body_ = nullptr;
   cache_cycle_ = -1;

@@ -6,7 +6,7 @@
 // encoder scale and sensor mounts come from the scenario's robot model
 // (runtime/robot_model.hpp). What it senses is in sim/simulated_khepera_sensors.cpp; the world
 // (sim/world.cpp) creates it, and calls, every Box2D step: drive, Box2D's step, count_encoders.
-// Internal to sim/ (included by world_impl.hpp).
+// Internal to sim/: it sees the world only through its robot_scene (sim/robot_scene.hpp).
 #include <box2d/box2d.h>
 
 #include <array>
@@ -21,13 +21,14 @@
 namespace sbs::sim {
 
 struct sim_model;
+struct robot_scene;
 
 /// One simulated Khepera, an sbs::robot (read_sensors / set_wheel_speeds).
 class simulated_khepera final : public sbs::robot {
  public:
-  /// Drives `body` in world `w`; `seed` seeds its sensor noise and (a derived stream) its
+  /// Drives `body` in `scene`; `seed` seeds its sensor noise and (a derived stream) its
   /// wheel speed drift.
-  simulated_khepera(world::impl& w, const sim_model& model, std::size_t index, std::string name, b2Body* body,
+  simulated_khepera(robot_scene& scene, const sim_model& model, std::size_t index, std::string name, b2Body* body,
                     std::uint64_t seed);
   ~simulated_khepera() override;
 
@@ -94,7 +95,7 @@ class simulated_khepera final : public sbs::robot {
   void compute_frame();
   void gather_near(double reach_u) const;
 
-  world::impl& w_;
+  robot_scene& scene_;
   const sim_model& model_;
   std::size_t index_;
   std::string name_;

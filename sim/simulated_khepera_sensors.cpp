@@ -2,13 +2,21 @@
 // small table, else the world's grid), then analytic rays against the nearby walls, boxes and
 // robots (sim/proximity_sensor.hpp), and the lamp through
 // everything but robots (sim/light_sensor.hpp). Its drive: sim/simulated_khepera.cpp.
-#include "sim/world_impl.hpp"
-
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
+
+#include "sim/robot_scene.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/simulated_khepera.hpp"
+#include "sim/units.hpp"
 
 namespace sbs::sim {
 
 namespace {
+
+using std::numbers::pi;
 
 /// Distance along a ray (origin o, unit direction d) to a disc; -1 if missed within max.
 inline double ray_disc(b2Vec2 o, b2Vec2 d, b2Vec2 c, double r, double max) {
@@ -51,7 +59,7 @@ void simulated_khepera::gather_near(double reach) const {
   b2AABB box;
   box.lowerBound = c - b2Vec2(rf, rf);
   box.upperBound = c + b2Vec2(rf, rf);
-  if (w_.robots.size() + w_.boxes.size() <= world::impl::scan_bodies_max) {
+  if (scene_.robots.size() + scene_.boxes.size() <= robot_scene::scan_bodies_max) {
     // A small table: test every robot and box against the box directly, by its fixture's
     // swept AABB (which holds the shape now); cheaper than the broad-phase tree walk. The rays
     // can only hit shapes inside the box, and they take the nearest hit, so the set's order
@@ -61,14 +69,14 @@ void simulated_khepera::gather_near(double reach) const {
       b2Fixture* f = b->GetFixtureList();
       if (f && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
     };
-    for (auto& r : w_.robots) consider(r->body());
-    for (auto& b : w_.boxes) consider(b.body);
+    for (auto& r : scene_.robots) consider(r->body());
+    for (auto& b : scene_.boxes) consider(b.body);
   } else {
     // The same test against the robots and boxes whose centres lie within reach + the largest
     // half extent (every fixture whose AABB meets the box), from the cycle's grid; the walls,
     // which the tree query would add, are tested as planes below.
-    w_.build_grid();
-    const auto& g = w_.grid;
+    scene_.build_grid();
+    const auto& g = scene_.grid;
     const double pad = rf + g.pad;
     const long x0 = g.cx(c.x - pad), x1 = g.cx(c.x + pad), y0 = g.cy(c.y - pad), y1 = g.cy(c.y + pad);
     for (long y = y0; y <= y1; ++y)
@@ -82,7 +90,7 @@ void simulated_khepera::gather_near(double reach) const {
   }
   walls_near_ = 0;
   for (b2Fixture* f : fixtures_) {
-    if (f->GetBody() == w_.walls) continue;  // the table's edges: tested as planes below
+    if (f->GetBody() == scene_.walls) continue;  // the table's edges: tested as planes below
     near_body n;
     const b2Shape* s = f->GetShape();
     n.xf = f->GetBody()->GetTransform();
@@ -104,14 +112,14 @@ void simulated_khepera::gather_near(double reach) const {
   }
   // Which of the table's inner faces are within reach (bit 0 left, 1 right, 2 bottom, 3 top).
   if (c.x - rf < 0) walls_near_ |= 1;
-  if (c.x + rf > w_.width_u) walls_near_ |= 2;
+  if (c.x + rf > scene_.width_u) walls_near_ |= 2;
   if (c.y - rf < 0) walls_near_ |= 4;
-  if (c.y + rf > w_.height_u) walls_near_ |= 8;
+  if (c.y + rf > scene_.height_u) walls_near_ |= 8;
 }
 
 void simulated_khepera::compute_frame() {
-  const auto& p = w_.p;
-  frame_.time_s = w_.time_s();
+  const auto& p = scene_.p;
+  frame_.time_s = scene_.time_s();
   frame_.encoders = {wrap(travel_[0]), wrap(travel_[1])};
   if (!body_) {  // removed: nothing to sense
     frame_.proximity.fill(0);
@@ -126,8 +134,8 @@ void simulated_khepera::compute_frame() {
   gather_near(model_.radius_u + max_u);
   const double back_u = units::len(back_mm);
 
-  w_.build_bearings();
-  const b2Vec2 lamp = w_.lamp_u;
+  scene_.build_bearings();
+  const b2Vec2 lamp = scene_.lamp_u;
   const b2Vec2 c = xf.p;
   const double my_rho = (c - lamp).Length();
   // The candidates that can shade this robot's sensors: not itself, not farther from the lamp.
@@ -137,7 +145,7 @@ void simulated_khepera::compute_frame() {
   // a robot whose centre is farther than radius + mount_reach_u from it shades none of them.
   const double lx = static_cast<double>(lamp.x) - c.x, ly = static_cast<double>(lamp.y) - c.y;
   const double ll = lx * lx + ly * ly;
-  auto consider = [&](const world::impl::bearing& b) {
+  auto consider = [&](const robot_scene::bearing& b) {
     if (b.index == index_ || b.rho > my_rho + b.r) return;
     const double fx = static_cast<double>(b.c.x) - c.x, fy = static_cast<double>(b.c.y) - c.y;
     const double t = ll > 0 ? std::clamp((fx * lx + fy * ly) / ll, 0.0, 1.0) : 0.0;
@@ -147,38 +155,38 @@ void simulated_khepera::compute_frame() {
   };
   // The robots of bearings[first, last) whose bearing is within [from, to].
   auto take = [&](std::size_t first, std::size_t last, double from, double to) {
-    const auto begin = w_.bearings.begin() + static_cast<std::ptrdiff_t>(first);
-    const auto finish = w_.bearings.begin() + static_cast<std::ptrdiff_t>(last);
-    auto lo = std::lower_bound(begin, finish, from, [](const world::impl::bearing& b, double v) { return b.phi < v; });
-    auto hi = std::upper_bound(lo, finish, to, [](double v, const world::impl::bearing& b) { return v < b.phi; });
+    const auto begin = scene_.bearings.begin() + static_cast<std::ptrdiff_t>(first);
+    const auto finish = scene_.bearings.begin() + static_cast<std::ptrdiff_t>(last);
+    auto lo = std::lower_bound(begin, finish, from, [](const robot_scene::bearing& b, double v) { return b.phi < v; });
+    auto hi = std::upper_bound(lo, finish, to, [](double v, const robot_scene::bearing& b) { return v < b.phi; });
     // Whole blocks of robots all farther from the lamp than consider() admits are skipped.
-    const double rho_max = my_rho + w_.radius_max_u;
-    constexpr std::size_t B = world::impl::bearing_block;
-    std::size_t k = static_cast<std::size_t>(lo - w_.bearings.begin());
-    const std::size_t end = static_cast<std::size_t>(hi - w_.bearings.begin());
+    const double rho_max = my_rho + scene_.radius_max_u;
+    constexpr std::size_t B = robot_scene::bearing_block;
+    std::size_t k = static_cast<std::size_t>(lo - scene_.bearings.begin());
+    const std::size_t end = static_cast<std::size_t>(hi - scene_.bearings.begin());
     while (k < end) {
       const std::size_t block_end = std::min(end, (k / B + 1) * B);
-      if (!(w_.block_rho_min[k / B] > rho_max))
-        for (; k < block_end; ++k) consider(w_.bearings[k]);
+      if (!(scene_.block_rho_min[k / B] > rho_max))
+        for (; k < block_end; ++k) consider(scene_.bearings[k]);
       k = block_end;
     }
   };
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Otherwise robots nearer the lamp whose bearing from it is close to ours: in each tier, the
   // largest angle a robot of it subtends plus our sensors' spread.
-  const double my_r = model_.radius_u, r_max = w_.radius_max_u;
-  if (w_.bearings_all || !(w_.rho_min > 2 * r_max && my_rho > 1.05 * my_r)) {
-    for (const auto& b : w_.bearings) consider(b);
+  const double my_r = model_.radius_u, r_max = scene_.radius_max_u;
+  if (scene_.bearings_all || !(scene_.rho_min > 2 * r_max && my_rho > 1.05 * my_r)) {
+    for (const auto& b : scene_.bearings) consider(b);
   } else {
     const double my_phi = std::atan2(c.y - lamp.y, c.x - lamp.x);
     const double spread = std::asin(std::min(1.0, 1.05 * my_r / my_rho));
-    for (std::size_t t = 0; t + 1 < w_.tier_start.size(); ++t) {
-      const std::size_t first = w_.tier_start[t], last = w_.tier_start[t + 1];
-      const double tier_rho = w_.rho_min * std::exp2(w_.bearings[first].tier);  // its nearest possible
+    for (std::size_t t = 0; t + 1 < scene_.tier_start.size(); ++t) {
+      const std::size_t first = scene_.tier_start[t], last = scene_.tier_start[t + 1];
+      const double tier_rho = scene_.rho_min * std::exp2(scene_.bearings[first].tier);  // its nearest possible
       if (tier_rho > my_rho + r_max) break;  // it and the tiers after it are farther than us
       const double window = std::asin(std::min(1.0, r_max / tier_rho)) + spread + 1e-6;
       if (window >= pi) {
-        for (std::size_t k = first; k < last; ++k) consider(w_.bearings[k]);
+        for (std::size_t k = first; k < last; ++k) consider(scene_.bearings[k]);
         continue;
       }
       take(first, last, my_phi - window, my_phi + window);
@@ -213,13 +221,13 @@ void simulated_khepera::compute_frame() {
           // The inner faces of the walls: x = 0, x = W, y = 0, y = H.
           double tw = -1;
           if ((walls_near_ & 1) && dir.x < 0) tw = std::max(0.0, -static_cast<double>(origin.x) / dir.x);
-          if ((walls_near_ & 2) && dir.x > 0) tw = std::max(0.0, (w_.width_u - origin.x) / dir.x);
+          if ((walls_near_ & 2) && dir.x > 0) tw = std::max(0.0, (scene_.width_u - origin.x) / dir.x);
           if ((walls_near_ & 4) && dir.y < 0) {
             const double ty = std::max(0.0, -static_cast<double>(origin.y) / dir.y);
             tw = tw < 0 ? ty : std::min(tw, ty);
           }
           if ((walls_near_ & 8) && dir.y > 0) {
-            const double ty = std::max(0.0, (w_.height_u - origin.y) / dir.y);
+            const double ty = std::max(0.0, (scene_.height_u - origin.y) / dir.y);
             tw = tw < 0 ? ty : std::min(tw, ty);
           }
           if (tw >= 0 && tw <= max_u && (t < 0 || tw < t)) t = tw;
@@ -251,7 +259,7 @@ void simulated_khepera::compute_frame() {
       }
       // light_response (sim/sensor_curves.cpp), with the curve's bucket index.
       if (!occluded && cosang > 1e-9) {
-        const double d_eq = (units::mm(dist_u) / w_.light_scale) / std::sqrt(std::min(1.0, cosang));
+        const double d_eq = (units::mm(dist_u) / scene_.light_scale) / std::sqrt(std::min(1.0, cosang));
         light = std::min(model_.m.light_dark_reading, model_.light_curve(d_eq));
       }
     }

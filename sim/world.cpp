@@ -7,70 +7,9 @@
 
 #include "runtime/angles.hpp"
 #include "sim/box2d_step_timer.hpp"
+#include "sim/simulated_khepera.hpp"
 
 namespace sbs::sim {
-
-void world::impl::build_bearings() {
-  if (bearings_cycle == cycle) return;
-  bearings_cycle = cycle;
-  bearings.clear();
-  const double lx = units::len(sc.lamp.x_mm), ly = units::len(sc.lamp.y_mm);
-  rho_min = 1e300;
-  // A few robots: every sensor tests them all (no bearings, no sort, no atan2).
-  bearings_all = robots.size() <= bearings_all_max;
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    b2Body* b = robots[i]->body();
-    if (!b) continue;
-    const b2Vec2 c = b->GetPosition();
-    const double rho = std::hypot(c.x - lx, c.y - ly);
-    bearings.push_back({bearings_all ? 0.0 : std::atan2(c.y - ly, c.x - lx), rho, c, i, 0, robots[i]->model().radius_u});
-    rho_min = std::min(rho_min, rho);
-  }
-  tier_start.assign({0, bearings.size()});
-  if (bearings_all) return;
-  auto tier = [&](const bearing& b) { return static_cast<int>(std::floor(std::log2(b.rho / rho_min))); };
-  for (auto& b : bearings) b.tier = std::max(0, tier(b));
-  std::sort(bearings.begin(), bearings.end(), [](const bearing& a, const bearing& b) {
-    return a.tier < b.tier || (a.tier == b.tier && (a.phi < b.phi || (a.phi == b.phi && a.index < b.index)));
-  });
-  tier_start.assign(1, 0);
-  for (std::size_t k = 1; k < bearings.size(); ++k)
-    if (bearings[k].tier != bearings[k - 1].tier) tier_start.push_back(k);
-  tier_start.push_back(bearings.size());
-  block_rho_min.assign((bearings.size() + bearing_block - 1) / bearing_block, 1e300);
-  for (std::size_t k = 0; k < bearings.size(); ++k)
-    block_rho_min[k / bearing_block] = std::min(block_rho_min[k / bearing_block], bearings[k].rho);
-}
-
-void world::impl::build_grid() {
-  if (grid_cycle == cycle) return;
-  grid_cycle = cycle;
-  std::vector<b2Fixture*> all;
-  for (auto& r : robots)
-    if (r->body()) all.push_back(r->body()->GetFixtureList());
-  for (auto& b : boxes)
-    if (b.body) all.push_back(b.body->GetFixtureList());
-  auto& g = grid;
-  g.cell = 25.6;  // units (256 mm): a read's reach (about 150 mm) plus a box spans 3 x 3 cells
-  g.x0 = -g.cell, g.y0 = -g.cell;
-  g.nx = static_cast<long>(width_u / g.cell) + 3;
-  g.ny = static_cast<long>(height_u / g.cell) + 3;
-  g.pad = 0;
-  std::vector<std::size_t> cell_of(all.size());
-  g.start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    const b2AABB& a = all[k]->GetAABB(0);
-    const b2Vec2 c = all[k]->GetBody()->GetPosition();
-    g.pad = std::max({g.pad, static_cast<double>(c.x - a.lowerBound.x), static_cast<double>(a.upperBound.x - c.x),
-                      static_cast<double>(c.y - a.lowerBound.y), static_cast<double>(a.upperBound.y - c.y)});
-    cell_of[k] = static_cast<std::size_t>(g.cy(c.y) * g.nx + g.cx(c.x));
-    ++g.start[cell_of[k] + 1];
-  }
-  for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.start[c + 1] += g.start[c];
-  g.items.resize(all.size());
-  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
-  for (std::size_t k = 0; k < all.size(); ++k) g.items[fill[cell_of[k]]++] = all[k];
-}
 
 // The broad-phase margin of a moved body's AABB (b2World::SetAABBMargin), units: 10 mm. At
 // Box2D's 0.1 unit (1 mm here) a moving Khepera was re-filed nearly every substep; 5 mm cost 1%
@@ -86,7 +25,7 @@ void world::impl::build_table() {
   w.SetAutoClearForces(false);
   b2BodyDef gd;
   ground = w.CreateBody(&gd);
-  walls = w.CreateBody(&gd);
+  scene.walls = w.CreateBody(&gd);  // its own body: joint partners never collide with each other
   const float W = static_cast<float>(units::len(sc.arena.width_mm));
   const float H = static_cast<float>(units::len(sc.arena.height_mm));
   const float t = 10;  // wall thickness, units (10 cm): nothing fast enough to cross it
@@ -97,7 +36,7 @@ void world::impl::build_table() {
     fd.shape = &s;
     fd.friction = static_cast<float>(p.wall_friction);
     fd.userData.pointer = static_cast<std::uintptr_t>(tag::wall);
-    walls->CreateFixture(&fd);
+    scene.walls->CreateFixture(&fd);
   };
   wall(-t / 2, H / 2, t / 2, H / 2 + t);      // left
   wall(W + t / 2, H / 2, t / 2, H / 2 + t);   // right: the goal
@@ -266,7 +205,7 @@ void world::impl::add_robot(const robot_spec& spec) {
   note_placed(body, model.m.body_radius_mm());
   const std::size_t i = robots.size();
   std::uint64_t sub = seed ^ (0xa5a5a5a5ULL + i * fnv_prime);
-  robots.push_back(std::make_unique<simulated_khepera>(*this, model, i, spec.name, body, splitmix64(sub)));
+  robots.push_back(std::make_unique<simulated_khepera>(scene, model, i, spec.name, body, splitmix64(sub)));
   robot_index[spec.name] = i;
 }
 
@@ -307,26 +246,6 @@ void world::impl::fire(const event_spec& e) {
   fired.push_back(std::move(f));
 }
 
-sim_model::sim_model(const robot_model& model, double half) : m(model) {
-  radius_u = units::len(m.body_radius_mm());
-  half_base_u = units::len(m.wheel_base_mm / 2);
-  for (std::size_t k = 0; k < 8; ++k) {
-    const auto& src = m.sensors[k];
-    auto& mt = mounts[k];
-    mt.pos.Set(static_cast<float>(units::len(src.x_mm)), static_cast<float>(units::len(src.y_mm)));
-    mount_reach_u = std::max(mount_reach_u, static_cast<double>(mt.pos.Length()));
-    const double a = units::rad(src.facing_deg);
-    mt.axis.Set(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
-    for (int j = 0; j < 3; ++j) {
-      const double aj = a + (j - 1) * half;
-      mt.ray[j].Set(static_cast<float>(std::cos(aj)), static_cast<float>(std::sin(aj)));
-      mt.ray_cos[j] = std::cos((j - 1) * half);
-    }
-  }
-  proximity_curve.build(m.proximity_curve.distance_mm, m.proximity_curve.reading, 0.0);
-  light_curve.build(m.light_curve.distance_mm, m.light_curve.reading, m.light_dark_reading);
-}
-
 world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<impl>(s, seed)) {
   auto& m = *impl_;
   // The scenario's own model with its [physics] keys, then the others robots name.
@@ -335,25 +254,27 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.model_by_name[""] = &m.models.front();
   for (const auto& [name, model] : m.sc.models) m.model_by_name[name] = &m.models.emplace_back(model, half);
   for (const auto& sm : m.models) {
-    m.radius_max_u = std::max(m.radius_max_u, sm.radius_u);
+    m.scene.radius_max_u = std::max(m.scene.radius_max_u, sm.radius_u);
     if (std::abs(sm.m.control_cycle_s - m.p.robot.control_cycle_s) > 1e-9)
       throw scenario_error(fmt::format("{}: robot model '{}' has a {} s control cycle, the scenario {} s: one world, one cycle",
                                        m.sc.path.empty() ? m.sc.name : m.sc.path, sm.m.name, sm.m.control_cycle_s,
                                        m.p.robot.control_cycle_s));
   }
-  m.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
-  m.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
+  m.scene.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
+  m.scene.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
                         ? std::exp(-m.p.robot.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
-  m.wheel_drift_k = std::sqrt(1 - m.wheel_drift_a * m.wheel_drift_a) * m.p.wheel_speed_noise_relative;
+  m.scene.wheel_drift_k = std::sqrt(1 - m.scene.wheel_drift_a * m.scene.wheel_drift_a) * m.p.wheel_speed_noise_relative;
   m.steps_per_cycle = m.p.steps_per_cycle();
   m.step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
   const double tau = m.p.wheel_response_time_s;
-  m.lag_end = tau > 0 ? std::exp(-m.step_s / tau) : 0.0;
-  m.lag_mean = tau > 0 ? tau * (1 - m.lag_end) / m.step_s : 0.0;
+  m.scene.lag_end = tau > 0 ? std::exp(-m.step_s / tau) : 0.0;
+  m.scene.lag_mean = tau > 0 ? tau * (1 - m.scene.lag_end) / m.step_s : 0.0;
   m.build_table();
-  m.width_u = units::len(m.sc.arena.width_mm);
-  m.height_u = units::len(m.sc.arena.height_mm);
-  m.lamp_u.Set(static_cast<float>(units::len(m.sc.lamp.x_mm)), static_cast<float>(units::len(m.sc.lamp.y_mm)));
+  m.scene.width_u = units::len(m.sc.arena.width_mm);
+  m.scene.height_u = units::len(m.sc.arena.height_mm);
+  m.scene.lamp_x_u = units::len(m.sc.lamp.x_mm);
+  m.scene.lamp_y_u = units::len(m.sc.lamp.y_mm);
+  m.scene.lamp_u.Set(static_cast<float>(m.scene.lamp_x_u), static_cast<float>(m.scene.lamp_y_u));
   // Random poses keep clear of the fixed ones, whatever the file order.
   auto reserve = [&](const auto& spec, double half) {
     if (spec.x_mm && spec.y_mm) m.reserved.push_back({*spec.x_mm, *spec.y_mm, half});
@@ -364,7 +285,7 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   for (auto& r : m.sc.robots) reserve(r, m.model_by_name.at(r.model)->m.body_radius_mm());
   // Many bodies: place() looks up its neighbours in cells (the same test, the same draws).
   m.placing_grid = m.sc.boxes.size() + m.sc.robots.size() > 64;
-  m.placed_half_max = std::max({units::mm(m.radius_max_u), 0.5 * std::hypot(m.p.heavy_box_size_x_mm, m.p.heavy_box_size_y_mm),
+  m.placed_half_max = std::max({units::mm(m.scene.radius_max_u), 0.5 * std::hypot(m.p.heavy_box_size_x_mm, m.p.heavy_box_size_y_mm),
                                 0.5 * std::hypot(m.p.light_box_size_x_mm, m.p.light_box_size_y_mm)});
   m.placed_cell_mm = 2 * m.placed_half_max + m.sc.placement.clearance_mm;
   for (auto& b : m.sc.boxes) m.add_box(b);
@@ -422,7 +343,7 @@ void world::impl::start_free_robots() {
     v_max = std::max(v_max, b.body->GetLinearVelocity().Length() + std::abs(b.body->GetAngularVelocity()) * half);
   }
   const double others_u = v_max * p.robot.control_cycle_s + units::len(free_margin_mm);
-  if (robots.size() + boxes.size() > scan_bodies_max) build_grid();
+  if (robots.size() + boxes.size() > robot_scene::scan_bodies_max) scene.build_grid();
   // Each robot's choice reads the world at the cycle's start and plans only its own path.
   free_pick.assign(robots.size(), 0);
   for_each_robot([&](std::size_t i) {
@@ -438,8 +359,8 @@ void world::impl::start_free_robots() {
     const double to_wall = travel_u + units::len(free_margin_mm);  // walls stay put
     const b2Vec2 c = body->GetPosition();
     const double radius_u = r.model().radius_u;
-    if (c.x - radius_u < to_wall || c.y - radius_u < to_wall || width_u - c.x - radius_u < to_wall ||
-        height_u - c.y - radius_u < to_wall)
+    if (c.x - radius_u < to_wall || c.y - radius_u < to_wall || scene.width_u - c.x - radius_u < to_wall ||
+        scene.height_u - c.y - radius_u < to_wall)
       return;
     if (!clear_of_bodies(r, reach) || !r.plan_free_cycle(steps_per_cycle, step_s)) return;
     free_pick[i] = 1;
@@ -468,14 +389,14 @@ bool world::impl::clear_of_bodies(const simulated_khepera& r, double reach_u) {
     const double dy = std::max({0.0, static_cast<double>(a.lowerBound.y - c.y), static_cast<double>(c.y - a.upperBound.y)});
     return std::hypot(dx, dy) - radius_u >= reach_u;
   };
-  if (robots.size() + boxes.size() <= scan_bodies_max) {
+  if (robots.size() + boxes.size() <= robot_scene::scan_bodies_max) {
     for (auto& o : robots)
       if (o->body() && !clear(o->body()->GetFixtureList())) return false;
     for (auto& b : boxes)
       if (b.body && !clear(b.body->GetFixtureList())) return false;
     return true;
   }
-  const auto& g = grid;
+  const auto& g = scene.grid;
   const double q = reach_u + radius_u + g.pad;
   for (long y = g.cy(c.y - q); y <= g.cy(c.y + q); ++y)
     for (long x = g.cx(c.x - q); x <= g.cx(c.x + q); ++x) {
@@ -502,8 +423,8 @@ bool world::time_up() const { return impl_->time_s() >= impl_->sc.time_limit_s -
 std::size_t world::robot_count() const { return impl_->robots.size(); }
 sbs::robot& world::robot(std::size_t i) { return *impl_->robots.at(i); }
 void world::prepare_reads() {
-  impl_->build_bearings();
-  if (impl_->robots.size() + impl_->boxes.size() > impl::scan_bodies_max) impl_->build_grid();
+  impl_->scene.build_bearings();
+  if (impl_->robots.size() + impl_->boxes.size() > robot_scene::scan_bodies_max) impl_->scene.build_grid();
 }
 const std::string& world::robot_name(std::size_t i) const { return impl_->robots.at(i)->name(); }
 robot_state world::state(std::size_t i) const { return impl_->robots.at(i)->state(); }
