@@ -33,12 +33,14 @@ install(FILES ${sbs_gen}/sbs.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-comp
         RENAME sbs)
 install(FILES ${sbs_gen}/_sbs DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
 
-# The libraries. Installed headers: lang/ and runtime/ minus the grammar (PEGTL's rules).
+# The libraries. Installed headers: lang/ and runtime/ minus the grammar (PEGTL's rules) and
+# the TOML reader (toml++).
 install(TARGETS sbs_lang sbs_runtime EXPORT sbs_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB sbs_lang_headers ${PROJECT_SOURCE_DIR}/lang/*.hpp)
 list(FILTER sbs_lang_headers EXCLUDE REGEX "/grammar[^/]*\\.hpp$")
 file(GLOB sbs_runtime_headers ${PROJECT_SOURCE_DIR}/runtime/*.hpp)
+list(FILTER sbs_runtime_headers EXCLUDE REGEX "/toml_reader\\.hpp$")  # the project's own: includes toml++
 install(FILES ${sbs_lang_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sbs/lang)
 install(FILES ${sbs_runtime_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sbs/runtime)
 set_target_properties(sbs_lang PROPERTIES EXPORT_NAME lang)

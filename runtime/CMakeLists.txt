@@ -11,7 +11,8 @@ endif()
 target_include_directories(sbs_runtime ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                $<INSTALL_INTERFACE:include/sbs>)
 target_link_libraries(sbs_runtime ${scope} sbs_lang fmt::fmt)
-# robot_model_file.cpp reads TOML; no installed header includes toml++.
+# toml_reader.cpp reads TOML (the robot model files here, scenarios in sim/); no installed
+# header includes toml++ (cmake/install.cmake leaves toml_reader.hpp out).
 if(sbs_runtime_sources)
   target_link_libraries(sbs_runtime PRIVATE tomlplusplus::tomlplusplus)
 endif()

@@ -1,7 +1,7 @@
 #pragma once
 // The one robot model: a Khepera's body, drive, sensors and control cycle as the simulator,
 // the controller and the serial driver all see them (khepera.md). Built once (sim: from the
-// scenario's physics keys, sim/scenario.cpp; real robot: the driver's defaults, which are the
+// scenario's physics keys, sim/physics_key_table.hpp; real robot: the driver's defaults, which are the
 // defaults here) and handed to the world, the controller and the Khepera driver, so that a
 // scenario's `physics.wheel_base_mm = 45` is also the wheel base the controller turns with.
 #include <algorithm>
@@ -74,7 +74,7 @@ struct robot_model {
   std::array<int, 8> sensor_channels{{0, 1, 2, 3, 4, 5, 6, 7}};
 
   // --- the body as physics sees it (a scenario's [physics] keys robot_mass_g, wheel_force_max_n,
-  // the proximity_* and light_* curves and light_dark_reading set these, sim/scenario.cpp) ---
+  // the proximity_* and light_* curves and light_dark_reading set these, sim/physics_key_table.hpp) ---
   /// Whole robot, g (Khepera: about 70).
   double body_mass_g = 70;
   /// Wheel diameter, mm (Khepera: about 15.5).

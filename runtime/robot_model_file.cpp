@@ -1,6 +1,6 @@
 // Robot model files: TOML -> sbs::robot_model, every error naming file, line, column and key
-// (the same style as sim/scenario.cpp). Every fact of the body is required: a file that leaves
-// one out would silently get the Khepera's value.
+// (runtime/toml_reader.hpp, which reads scenario files too). Every fact of the body is
+// required: a file that leaves one out would silently get the Khepera's value.
 #include "runtime/robot_model_file.hpp"
 
 #include <fmt/format.h>
@@ -12,92 +12,23 @@
 
 #include "lang/file_reader.hpp"
 #include "runtime/serial_rates.hpp"
-#include "runtime/toml_keys.hpp"
+#include "runtime/toml_reader.hpp"
 
 namespace sbs {
 namespace {
 
 namespace fs = std::filesystem;
 
-class reader {
+/// Reads a robot model file; its errors are robot_model_errors.
+class reader : public toml_reader {
  public:
-  explicit reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
-    if (n && n->source().begin.line > 0)
-      throw robot_model_error(fmt::format("{}:{}:{}: key '{}': {}", file_, n->source().begin.line,
-                                          n->source().begin.column, key, msg));
-    throw robot_model_error(fmt::format("{}: key '{}': {}", file_, key, msg));
-  }
-
-
-
-  /// Every key of `t` must be in `allowed`: a misspelt key must not fall back to a default.
-  void only(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
-    for (auto&& [k, v] : t)
-      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end())
-        fail(&v, toml_key(prefix, k.str()), fmt::format("unknown key (known here: {})", fmt::join(allowed, ", ")));
-  }
-
-  /// The node of a required key; `where` is the table's node for the message.
-  const toml::node& need(const toml::table& t, const std::string& prefix, std::string_view k) const {
-    if (auto* n = t.get(k)) return *n;
-    fail(&t, toml_key(prefix, k), "missing");
-  }
-
-  const toml::table& table(const toml::node& n, const std::string& key) const {
-    if (auto* t = n.as_table()) return *t;
-    fail(&n, key, fmt::format("expected a table, found {}", toml_type_name(n)));
-  }
-  const toml::table& sub(const toml::table& t, const std::string& prefix, std::string_view k) const {
-    return table(need(t, prefix, k), toml_key(prefix, k));
-  }
-
-  double number(const toml::node& n, const std::string& key, double lo, double hi) const {
-    double v = 0;
-    if (auto i = n.as_integer()) v = static_cast<double>(i->get());
-    else if (auto f = n.as_floating_point()) v = f->get();
-    else fail(&n, key, fmt::format("expected a number, found {}", toml_type_name(n)));
-    if (!std::isfinite(v)) fail(&n, key, "must be a finite number");
-    if (v < lo || v > hi) fail(&n, key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
-    return v;
-  }
-  double num(const toml::table& t, const std::string& prefix, std::string_view k, double lo, double hi) const {
-    return number(need(t, prefix, k), toml_key(prefix, k), lo, hi);
-  }
-  void opt_num(const toml::table& t, const std::string& prefix, std::string_view k, double& out, double lo,
-               double hi) const {
-    if (auto* n = t.get(k)) out = number(*n, toml_key(prefix, k), lo, hi);
-  }
-  int integer(const toml::node& n, const std::string& key, long long lo, long long hi) const {
-    auto i = n.as_integer();
-    if (!i) fail(&n, key, fmt::format("expected an integer, found {}", toml_type_name(n)));
-    if (i->get() < lo || i->get() > hi) fail(&n, key, fmt::format("{} is out of range [{}, {}]", i->get(), lo, hi));
-    return static_cast<int>(i->get());
-  }
-  std::string str(const toml::table& t, const std::string& prefix, std::string_view k) const {
-    auto& n = need(t, prefix, k);
-    auto s = n.as_string();
-    if (!s) fail(&n, toml_key(prefix, k), fmt::format("expected a string, found {}", toml_type_name(n)));
-    return s->get();
-  }
-
-  std::vector<double> numbers(const toml::table& t, const std::string& prefix, std::string_view k, double lo,
-                              double hi) const {
-    auto& n = need(t, prefix, k);
-    const std::string key = toml_key(prefix, k);
-    auto a = n.as_array();
-    if (!a) fail(&n, key, fmt::format("expected an array of numbers, found {}", toml_type_name(n)));
-    std::vector<double> v;
-    for (std::size_t i = 0; i < a->size(); ++i) v.push_back(number((*a)[i], fmt::format("{}[{}]", key, i), lo, hi));
-    return v;
-  }
+  using toml_reader::toml_reader;
 
   /// distance_mm and reading of one curve: same length, at least 2 points, distances increasing.
   response_curve curve(const toml::table& t, const std::string& prefix, double max_reading) const {
     response_curve c;
-    c.distance_mm = numbers(t, prefix, "distance_mm", 0, 1e6);
-    c.reading = numbers(t, prefix, "reading", 0, max_reading);
+    c.distance_mm = nums(t, prefix, "distance_mm", 0, 1e6);
+    c.reading = nums(t, prefix, "reading", 0, max_reading);
     const toml::node* d = t.get("distance_mm");
     if (c.distance_mm.size() != c.reading.size())
       fail(d, toml_key(prefix, "distance_mm"), fmt::format("distance_mm and reading differ in length ({} vs {})",
@@ -112,19 +43,19 @@ class reader {
   robot_model read(const toml::table& root) const {
     robot_model m;
     only(root, "", {"name", "description", "body", "wheels", "speed", "encoders", "control", "serial", "ir",
-                    "controller"});
+                    "controller"}, true);
     m.name = str(root, "", "name");
     if (m.name.empty()) fail(root.get("name"), "name", "must not be empty");
     if (auto* n = root.get("description"); n && !n->is_string())
       fail(n, "description", fmt::format("expected a string, found {}", toml_type_name(*n)));
 
     auto& body = sub(root, "", "body");
-    only(body, "body", {"diameter_mm", "mass_g"});
+    only(body, "body", {"diameter_mm", "mass_g"}, true);
     m.body_diameter_mm = num(body, "body", "diameter_mm", 5, 1000);
     m.body_mass_g = num(body, "body", "mass_g", 1, 1e5);
 
     auto& wheels = sub(root, "", "wheels");
-    only(wheels, "wheels", {"base_mm", "diameter_mm", "force_max_n"});
+    only(wheels, "wheels", {"base_mm", "diameter_mm", "force_max_n"}, true);
     m.wheel_base_mm = num(wheels, "wheels", "base_mm", 1, 1000);
     m.wheel_diameter_mm = num(wheels, "wheels", "diameter_mm", 1, 1000);
     m.wheel_force_max_n = num(wheels, "wheels", "force_max_n", 0, 1000);
@@ -134,7 +65,7 @@ class reader {
                        m.body_diameter_mm));
 
     auto& speed = sub(root, "", "speed");
-    only(speed, "speed", {"step_mm_s", "limit_steps"});
+    only(speed, "speed", {"step_mm_s", "limit_steps"}, true);
     // A serial robot counts speeds in whole steps: 0 (not quantized) is for simulation only.
     m.speed_step_mm_s = num(speed, "speed", "step_mm_s", 1e-4, 1000);
     const int limit = integer(need(speed, "speed", "limit_steps"), "speed.limit_steps", 1, 1000000);
@@ -144,24 +75,24 @@ class reader {
            fmt::format("a limit of {} mm/s is out of range [0, 10000]", m.max_wheel_speed_mm_s));
 
     auto& enc = sub(root, "", "encoders");
-    only(enc, "encoders", {"mm_per_pulse"});
+    only(enc, "encoders", {"mm_per_pulse"}, true);
     m.mm_per_pulse = num(enc, "encoders", "mm_per_pulse", 1e-4, 100);
 
     if (auto* n = root.get("control")) {
       auto& c = table(*n, "control");
-      only(c, "control", {"cycle_s"});
+      only(c, "control", {"cycle_s"}, true);
       opt_num(c, "control", "cycle_s", m.control_cycle_s, 1e-3, 10);
     }
     if (auto* n = root.get("controller")) {
       auto& c = table(*n, "controller");
-      only(c, "controller", {"turn_speed_mm_s", "turn_timeout_factor", "turn_timeout_extra_s"});
+      only(c, "controller", {"turn_speed_mm_s", "turn_timeout_factor", "turn_timeout_extra_s"}, true);
       opt_num(c, "controller", "turn_speed_mm_s", m.default_turn_speed_mm_s, 1, 1e4);
       opt_num(c, "controller", "turn_timeout_factor", m.turn_timeout_factor, 1, 100);
       opt_num(c, "controller", "turn_timeout_extra_s", m.turn_timeout_extra_s, 0, 100);
     }
 
     auto& serial = sub(root, "", "serial");
-    only(serial, "serial", {"dialect", "baud"});
+    only(serial, "serial", {"dialect", "baud"}, true);
     const std::string dialect = str(serial, "serial", "dialect");
     if (dialect == "khepera") m.dialect = serial_dialect::khepera;
     else if (dialect == "e-puck") m.dialect = serial_dialect::epuck;
@@ -175,14 +106,14 @@ class reader {
                        m.dialect == serial_dialect::epuck ? "an e-puck" : "a Khepera", dialect_bauds_text(m.dialect)));
 
     auto& ir = sub(root, "", "ir");
-    only(ir, "ir", {"max_reading", "mounts", "proximity", "light"});
+    only(ir, "ir", {"max_reading", "mounts", "proximity", "light"}, true);
     m.ir_reading_max = integer(need(ir, "ir", "max_reading"), "ir.max_reading", 1, 65535);
     mounts(ir, m);
     auto& prox = sub(ir, "ir", "proximity");
-    only(prox, "ir.proximity", {"distance_mm", "reading"});
+    only(prox, "ir.proximity", {"distance_mm", "reading"}, true);
     m.proximity_curve = curve(prox, "ir.proximity", m.ir_reading_max);
     auto& light = sub(ir, "ir", "light");
-    only(light, "ir.light", {"distance_mm", "reading", "dark_reading"});
+    only(light, "ir.light", {"distance_mm", "reading", "dark_reading"}, true);
     m.light_curve = curve(light, "ir.light", m.ir_reading_max);
     m.light_dark_reading = num(light, "ir.light", "dark_reading", 0, m.ir_reading_max);
     return m;
@@ -198,7 +129,7 @@ class reader {
     for (std::size_t i = 0; i < 8; ++i) {
       const std::string prefix = fmt::format("ir.mounts[{}]", i);
       auto& t = table((*a)[i], prefix);
-      only(t, prefix, {"x_mm", "y_mm", "facing_deg", "channel"});
+      only(t, prefix, {"x_mm", "y_mm", "facing_deg", "channel"}, true);
       auto& s = m.sensors[i];
       s.x_mm = num(t, prefix, "x_mm", -m.body_diameter_mm, m.body_diameter_mm);
       s.y_mm = num(t, prefix, "y_mm", -m.body_diameter_mm, m.body_diameter_mm);
@@ -214,21 +145,15 @@ class reader {
     }
   }
 
- private:
-  std::string file_;
+ protected:
+  [[noreturn]] void raise(const std::string& message) const override { throw robot_model_error(message); }
 };
 
 }  // namespace
 
 robot_model parse_robot_model(const std::string& text, const std::string& file) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw robot_model_error(fmt::format("{}:{}:{}: {}", file, e.source().begin.line, e.source().begin.column,
-                                        e.description()));
-  }
-  return reader(file).read(root);
+  const reader r(file);
+  return r.read(r.parse(text));
 }
 
 robot_model load_robot_model(const std::string& path) {

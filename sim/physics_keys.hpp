@@ -1,7 +1,7 @@
 #pragma once
 // What the [physics] keys are, for tools that take a key by name (`sbs sweep --vary`): the
 // list, which are curves, and each key's unit. The keys themselves, their members and ranges
-// are the tables of sim/scenario.cpp; these read those tables.
+// are the tables of sim/physics_key_table.hpp; these read those tables.
 #include <string>
 #include <vector>
 
