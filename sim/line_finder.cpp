@@ -39,47 +39,33 @@ void line_finder::build(const world& w) {
     xlo = std::min(xlo, poses_[k].x_mm), xhi = std::max(xhi, poses_[k].x_mm);
     ylo = std::min(ylo, poses_[k].y_mm), yhi = std::max(yhi, poses_[k].y_mm);
   }
-  nx_ = ny_ = 0;
+  gridded_ = false;
   if (n <= scan_max || !(xhi >= xlo)) return;
   // One queue step (2 r + gap, the largest r) a cell, at most 2 n cells a side.
-  cell_mm_ = 2 * r_max_mm_ + spec_.gap_mm;
-  x0_ = xlo, y0_ = ylo;
-  nx_ = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm_) + 1, 2L * static_cast<long>(n)));
-  ny_ = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm_) + 1, 2L * static_cast<long>(n)));
-  const auto cells = static_cast<std::size_t>(nx_ * ny_);
-  auto cell_of = [&](const pose& p) {
-    const long cx = std::clamp(static_cast<long>((p.x_mm - x0_) / cell_mm_), 0L, nx_ - 1);
-    const long cy = std::clamp(static_cast<long>((p.y_mm - y0_) / cell_mm_), 0L, ny_ - 1);
-    return static_cast<std::size_t>(cy * nx_ + cx);
-  };
-  start_.assign(cells + 1, 0);
-  for (std::size_t k = 0; k < n; ++k)
-    if (active_[k]) ++start_[cell_of(poses_[k]) + 1];
-  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-  members_.resize(start_[cells]);
-  std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+  const double cell_mm = 2 * r_max_mm_ + spec_.gap_mm;
+  const long nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm) + 1, 2L * static_cast<long>(n)));
+  const long ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm) + 1, 2L * static_cast<long>(n)));
+  grid_.reset(xlo, ylo, cell_mm, nx, ny);
   for (std::size_t k = 0; k < n; ++k)  // in index order: each cell's list is sorted
-    if (active_[k]) members_[fill[cell_of(poses_[k])]++] = k;
+    if (active_[k]) grid_.add(k, poses_[k].x_mm, poses_[k].y_mm);
+  grid_.finish();
+  gridded_ = true;
 }
 
 void line_finder::near(double x, double y, double reach, std::vector<std::size_t>& out) const {
   out.clear();
   auto close = [&](std::size_t k) { return std::hypot(poses_[k].x_mm - x, poses_[k].y_mm - y) <= reach; };
-  if (nx_ == 0) {
+  if (!gridded_) {
     for (std::size_t k = 0; k < poses_.size(); ++k)
       if (active_[k] && close(k)) out.push_back(k);
     return;
   }
   // Cells are clamped at the grid's edges, so a robot within reach lies in the cells the
   // reach's square covers (clamped the same way).
-  auto cx = [&](double v) { return std::clamp(static_cast<long>(std::floor((v - x0_) / cell_mm_)), 0L, nx_ - 1); };
-  auto cy = [&](double v) { return std::clamp(static_cast<long>(std::floor((v - y0_) / cell_mm_)), 0L, ny_ - 1); };
-  for (long yy = cy(y - reach); yy <= cy(y + reach); ++yy)
-    for (long xx = cx(x - reach); xx <= cx(x + reach); ++xx) {
-      const auto c = static_cast<std::size_t>(yy * nx_ + xx);
-      for (std::size_t m = start_[c]; m < start_[c + 1]; ++m)
-        if (close(members_[m])) out.push_back(members_[m]);
-    }
+  grid_.find_near(x, y, reach, [&](std::size_t k) {
+    if (close(k)) out.push_back(k);
+    return false;
+  });
   std::sort(out.begin(), out.end());
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim/cell_grid.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 
@@ -40,11 +41,10 @@ class line_finder {
   std::vector<double> r_mm_;   ///< per robot: its body radius, mm
   std::vector<pose> poses_;
   std::vector<char> active_, used_;
-  // A grid of cells cell_mm wide over the active robots: cell c's robots are
-  // members_[start_[c] .. start_[c + 1]) (none below scan_max robots: a scan is cheaper).
-  double cell_mm_ = 1, x0_ = 0, y0_ = 0;
-  long nx_ = 0, ny_ = 0;
-  std::vector<std::size_t> start_, members_;
+  /// The active robots by cell, a queue step (2 r_max + gap) a cell; unused (gridded_ false)
+  /// below scan_max robots, where a scan is cheaper.
+  cell_grid<std::size_t> grid_;
+  bool gridded_ = false;
   std::vector<std::size_t> near_;
   std::vector<line_chain> found_;
 };

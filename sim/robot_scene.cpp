@@ -42,31 +42,21 @@ void robot_scene::build_bearings() {
 void robot_scene::build_grid() {
   if (grid_cycle == cycle) return;
   grid_cycle = cycle;
-  std::vector<b2Fixture*> all;
+  constexpr double cell = 25.6;  // units (robot_scene::grid)
+  grid.reset(-cell, -cell, cell, static_cast<long>(width_u / cell) + 3, static_cast<long>(height_u / cell) + 3);
+  grid_pad = 0;
+  auto file = [&](b2Fixture* f) {
+    const b2AABB& a = f->GetAABB(0);
+    const b2Vec2 c = f->GetBody()->GetPosition();
+    grid_pad = std::max({grid_pad, static_cast<double>(c.x - a.lowerBound.x), static_cast<double>(a.upperBound.x - c.x),
+                         static_cast<double>(c.y - a.lowerBound.y), static_cast<double>(a.upperBound.y - c.y)});
+    grid.add(f, c.x, c.y);
+  };
   for (auto& r : robots)
-    if (r->body()) all.push_back(r->body()->GetFixtureList());
+    if (r->body()) file(r->body()->GetFixtureList());
   for (auto& b : boxes)
-    if (b.body) all.push_back(b.body->GetFixtureList());
-  auto& g = grid;
-  g.cell = 25.6;  // units (256 mm): a read's reach (about 150 mm) plus a box spans 3 x 3 cells
-  g.x0 = -g.cell, g.y0 = -g.cell;
-  g.nx = static_cast<long>(width_u / g.cell) + 3;
-  g.ny = static_cast<long>(height_u / g.cell) + 3;
-  g.pad = 0;
-  std::vector<std::size_t> cell_of(all.size());
-  g.start.assign(static_cast<std::size_t>(g.nx * g.ny) + 1, 0);
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    const b2AABB& a = all[k]->GetAABB(0);
-    const b2Vec2 c = all[k]->GetBody()->GetPosition();
-    g.pad = std::max({g.pad, static_cast<double>(c.x - a.lowerBound.x), static_cast<double>(a.upperBound.x - c.x),
-                      static_cast<double>(c.y - a.lowerBound.y), static_cast<double>(a.upperBound.y - c.y)});
-    cell_of[k] = static_cast<std::size_t>(g.cy(c.y) * g.nx + g.cx(c.x));
-    ++g.start[cell_of[k] + 1];
-  }
-  for (std::size_t c = 0; c + 1 < g.start.size(); ++c) g.start[c + 1] += g.start[c];
-  g.items.resize(all.size());
-  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
-  for (std::size_t k = 0; k < all.size(); ++k) g.items[fill[cell_of[k]]++] = all[k];
+    if (b.body) file(b.body->GetFixtureList());
+  grid.finish();
 }
 
 }  // namespace sbs::sim

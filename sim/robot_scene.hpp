@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/cell_grid.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 
@@ -92,16 +93,10 @@ struct robot_scene {
   /// Above scan_bodies_max, a sensor read finds the robots and boxes near it in this grid of
   /// their centres, built once per cycle, instead of Box2D's broad-phase tree (whose walls'
   /// huge AABBs make every query walk much of it: 22k instructions a query at 10,000 robots).
-  struct body_grid {
-    double x0 = 0, y0 = 0, cell = 1;  ///< units
-    long nx = 1, ny = 1;              ///< cells across and up
-    double pad = 0;  ///< the largest half extent of a body's AABB about its centre, units
-    std::vector<std::uint32_t> start;  ///< cell c's fixtures: items[start[c] .. start[c+1])
-    std::vector<b2Fixture*> items;     ///< the robots' and boxes' fixtures, by cell
-    /// The column and row of x, y units, clamped to the grid.
-    long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / cell)), 0L, nx - 1); }
-    long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / cell)), 0L, ny - 1); }
-  } grid;
+  /// Cells 25.6 units (256 mm) wide from one cell outside the table's corner, clamped: a read's
+  /// reach (about 150 mm) plus a box spans 3 x 3 cells.
+  cell_grid<b2Fixture*> grid;
+  double grid_pad = 0;  ///< the largest half extent of a body's AABB about its centre, units
   std::int64_t grid_cycle = -1;  ///< the cycle the grid is of
   /// Builds the grid of this cycle (once a cycle).
   void build_grid();

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/cell_grid.hpp"
 #include "sim/rng.hpp"
 
 namespace sbs::sim {
@@ -39,21 +40,16 @@ void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules)
 /// robot's body is its own model's (a world may mix robots).
 struct near_index {
   double gap_mm;
-  double cell_mm = 1;             ///< the largest centre-to-centre reach: 2 r_max + gap
   std::vector<pose> poses;        ///< per robot index, world::robot_pose
   std::vector<double> r_mm;       ///< per robot index: its body radius
   std::vector<char> present;      ///< not removed
-  std::vector<std::size_t> cell;  ///< per robot: its cell (present ones)
-  std::vector<std::size_t> start, members;  ///< cell c's robots: members[start[c] .. start[c+1])
-  long nx = 1, ny = 1;
-  double x0 = 0, y0 = 0;
+  /// The present robots by cell, cells of the largest centre-to-centre reach (2 r_max + gap),
+  /// above scan_max robots.
+  cell_grid<std::size_t> grid;
   /// Up to this many robots, the scan of them all is cheaper than the grid.
   static constexpr std::size_t scan_max = 32;
 
   explicit near_index(double gap) : gap_mm(gap) {}
-
-  long cx(double x) const { return std::clamp(static_cast<long>(std::floor((x - x0) / cell_mm)), 0L, nx - 1); }
-  long cy(double y) const { return std::clamp(static_cast<long>(std::floor((y - y0) / cell_mm)), 0L, ny - 1); }
 
   void build(const world& w, std::size_t n) {
     poses.resize(n);
@@ -69,23 +65,16 @@ struct near_index {
       xlo = std::min(xlo, poses[k].x_mm), xhi = std::max(xhi, poses[k].x_mm);
       ylo = std::min(ylo, poses[k].y_mm), yhi = std::max(yhi, poses[k].y_mm);
     }
-    cell_mm = 2 * r_max + gap_mm;
+    const double cell_mm = 2 * r_max + gap_mm;
     if (n <= scan_max || !(xhi >= xlo) || !(yhi >= ylo)) return;
     // Cells of the largest reach (clamped at the edges: a robot within reach is still in one
     // of the 3 x 3 cells around), at most about 4 per robot.
-    x0 = xlo, y0 = ylo;
-    nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm) + 1, 2L * static_cast<long>(n)));
-    ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm) + 1, 2L * static_cast<long>(n)));
-    const std::size_t cells = static_cast<std::size_t>(nx * ny);
-    start.assign(cells + 1, 0);
-    cell.resize(n);
+    const long nx = std::max(1L, std::min(static_cast<long>((xhi - xlo) / cell_mm) + 1, 2L * static_cast<long>(n)));
+    const long ny = std::max(1L, std::min(static_cast<long>((yhi - ylo) / cell_mm) + 1, 2L * static_cast<long>(n)));
+    grid.reset(xlo, ylo, cell_mm, nx, ny);
     for (std::size_t k = 0; k < n; ++k)
-      if (present[k]) ++start[(cell[k] = static_cast<std::size_t>(cy(poses[k].y_mm) * nx + cx(poses[k].x_mm))) + 1];
-    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-    members.resize(start[cells]);
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t k = 0; k < n; ++k)
-      if (present[k]) members[fill[cell[k]]++] = k;
+      if (present[k]) grid.add(k, poses[k].x_mm, poses[k].y_mm);
+    grid.finish();
   }
 
   bool close(std::size_t i, std::size_t k) const {
@@ -106,14 +95,8 @@ struct near_index {
         if (k != i && present[k] && close(i, k)) return true;
       return false;
     }
-    const long x = cx(poses[i].x_mm), y = cy(poses[i].y_mm);
-    for (long yy = std::max(0L, y - 1); yy <= std::min(ny - 1, y + 1); ++yy)
-      for (long xx = std::max(0L, x - 1); xx <= std::min(nx - 1, x + 1); ++xx) {
-        const std::size_t c = static_cast<std::size_t>(yy * nx + xx);
-        for (std::size_t m = start[c]; m < start[c + 1]; ++m)
-          if (members[m] != i && close(i, members[m])) return true;
-      }
-    return false;
+    const auto [x, y] = grid.cell_of(poses[i].x_mm, poses[i].y_mm);
+    return grid.find_in_cells(x - 1, x + 1, y - 1, y + 1, [&](std::size_t k) { return k != i && close(i, k); });
   }
 };
 

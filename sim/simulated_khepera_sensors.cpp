@@ -76,17 +76,10 @@ void simulated_khepera::gather_near(double reach) const {
     // half extent (every fixture whose AABB meets the box), from the cycle's grid; the walls,
     // which the tree query would add, are tested as planes below.
     scene_.build_grid();
-    const auto& g = scene_.grid;
-    const double pad = rf + g.pad;
-    const long x0 = g.cx(c.x - pad), x1 = g.cx(c.x + pad), y0 = g.cy(c.y - pad), y1 = g.cy(c.y + pad);
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x) {
-        const std::size_t cell = static_cast<std::size_t>(y * g.nx + x);
-        for (std::uint32_t k = g.start[cell]; k < g.start[cell + 1]; ++k) {
-          b2Fixture* f = g.items[k];
-          if (f->GetBody() != body_ && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
-        }
-      }
+    scene_.grid.find_near(c.x, c.y, rf + scene_.grid_pad, [&](b2Fixture* f) {
+      if (f->GetBody() != body_ && b2TestOverlap(f->GetAABB(0), box)) fixtures_.push_back(f);
+      return false;
+    });
   }
   walls_near_ = 0;
   for (b2Fixture* f : fixtures_) {

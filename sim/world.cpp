@@ -396,15 +396,8 @@ bool world::impl::clear_of_bodies(const simulated_khepera& r, double reach_u) {
       if (b.body && !clear(b.body->GetFixtureList())) return false;
     return true;
   }
-  const auto& g = scene.grid;
-  const double q = reach_u + radius_u + g.pad;
-  for (long y = g.cy(c.y - q); y <= g.cy(c.y + q); ++y)
-    for (long x = g.cx(c.x - q); x <= g.cx(c.x + q); ++x) {
-      const std::size_t cell = static_cast<std::size_t>(y * g.nx + x);
-      for (std::uint32_t k = g.start[cell]; k < g.start[cell + 1]; ++k)
-        if (!clear(g.items[k])) return false;
-    }
-  return true;
+  return !scene.grid.find_near(c.x, c.y, reach_u + radius_u + scene.grid_pad,
+                               [&](const b2Fixture* f) { return !clear(f); });
 }
 
 void world::impl::for_each_robot(const std::function<void(std::size_t)>& f) {
