@@ -40,7 +40,9 @@ struct emulate_args {
   bool seed_given = false;
   double clock = 1;
   int baud = 0;
-  std::optional<double> step_s;  ///< --step, s; nullopt: sim::default_emulated_step_s
+  /// --step, s: the emulated world's step, which becomes its robots' control cycle; nullopt:
+  /// sim::default_emulated_step_s.
+  std::optional<double> world_step_s;
   bool stop_on_eof = false;
   std::string model;  ///< --model NAME|FILE; "" = the scenario's robot (a Khepera)
 };
@@ -61,7 +63,7 @@ int emulate(const emulate_args& a) {
     auto scen = sbs::sim::load_scenario(path);
     if (model) scen.physics.robot = *model;
     try {
-      sbs::sim::step_for_emulation(scen, a.step_s);  // sim/emulation.hpp: finer than the cycle
+      sbs::sim::step_for_emulation(scen, a.world_step_s);  // sim/emulation.hpp: finer than the cycle
     } catch (const sbs::sim::emulated_step_error& e) {
       fmt::print(stderr, "sbs emulate: error: --step {}\n", e.what());
       return sbs::cli::exit_usage;
@@ -201,7 +203,7 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
                   "default 0 = answer at once)")
       ->check(CLI::IsMember({0, 9600, 19200, 38400, 115200}));
   cmd->add_option_function<std::string>(
-         "--step", [args](const std::string& ms) { args->step_s = sbs::cli::parse_positive("--step", ms) / 1000; },
+         "--step", [args](const std::string& ms) { args->world_step_s = sbs::cli::parse_positive("--step", ms) / 1000; },
          "world step, simulated ms (default 10; at most the scenario's control cycle, at least physics.step_s's "
          "minimum)")
       ->type_name("MS");

@@ -1,6 +1,6 @@
 #pragma once
-// The robot as the runtime sees it: a small interface (after Enki). The simulated Khepera
-// (sim/) and the serial Khepera (robot/) implement it; the runtime knows neither.
+// The robot as the runtime sees it: a small interface (after Enki). The simulated robot
+// (sim/) and the serial Khepera or e-puck (robot/) implement it; the runtime knows neither.
 #include <array>
 #include <cstdint>
 #include <stdexcept>

@@ -53,7 +53,11 @@ struct physics_int_key { std::string_view name; int physics_params::*m; int lo, 
 inline constexpr physics_int_key physics_int_keys[] = {
     {"velocity_iterations", &physics_params::velocity_iterations, 1, 100},
     {"position_iterations", &physics_params::position_iterations, 0, 100},
-    {"robots_outside_solver", &physics_params::robots_outside_solver, 0, 1},
+};
+/// Switches: name, member; written 0 or 1 (read and printed as the integers).
+struct physics_switch_key { std::string_view name; bool physics_params::*m; };
+inline constexpr physics_switch_key physics_switch_keys[] = {
+    {"robots_outside_solver", &physics_params::robots_outside_solver},
 };
 /// Curve keys: distances, readings, the robot model's curve they set.
 struct physics_curve_key { std::string_view x, y; response_curve robot_model::*curve; };

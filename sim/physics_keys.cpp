@@ -21,6 +21,7 @@ const std::set<std::string>& physics_key_names() {
     for (auto& k : physics_keys) n.insert(std::string(k.name));
     for (auto& k : robot_keys) n.insert(std::string(k.name));
     for (auto& k : physics_int_keys) n.insert(std::string(k.name));
+    for (auto& k : physics_switch_keys) n.insert(std::string(k.name));
     for (auto& k : physics_curve_keys) n.insert(std::string(k.x)), n.insert(std::string(k.y));
     return n;
   }();
@@ -64,6 +65,7 @@ std::string physics_json(const physics_params& p) {
   for (auto& k : physics_keys) v[std::string(k.name)] = num(p.*(k.m));
   for (auto& k : robot_keys) v[std::string(k.name)] = num(p.robot.*(k.m));
   for (auto& k : physics_int_keys) v[std::string(k.name)] = fmt::format("{}", p.*(k.m));
+  for (auto& k : physics_switch_keys) v[std::string(k.name)] = p.*(k.m) ? "1" : "0";
   auto list = [&](const std::vector<double>& xs) {
     std::string out = "[";
     for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + num(xs[i]);

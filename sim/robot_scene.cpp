@@ -3,7 +3,7 @@
 #include "sim/robot_scene.hpp"
 
 #include "sim/sim_model.hpp"
-#include "sim/simulated_khepera.hpp"
+#include "sim/simulated_robot.hpp"
 
 namespace sbs::sim {
 

@@ -2,7 +2,7 @@
 // The scene as a simulated robot senses and drives it: the Box2D world its bodies live in, the
 // physics, the cycle, the table and lamp, the other robots and the boxes, and the indexes over
 // them that every read of a cycle shares (the lamp's bearings, the bodies' grid). The world
-// (sim/world.cpp) owns it and fills it in; the robots (sim/simulated_khepera*.cpp) see the world
+// (sim/world.cpp) owns it and fills it in; the robots (sim/simulated_robot*.cpp) see the world
 // only through it. Internal to sim/.
 #include <box2d/box2d.h>
 
@@ -19,7 +19,7 @@
 
 namespace sbs::sim {
 
-class simulated_khepera;
+class simulated_robot;
 
 /// A box on the table as the world keeps it.
 struct sim_box {
@@ -34,13 +34,13 @@ struct sim_box {
 struct robot_scene {
   /// A view of the world's Box2D world, physics, cycle count, robots and boxes (all outlive it).
   robot_scene(b2World& box2d_world, const physics_params& physics, const std::int64_t& cycle_count,
-              const std::vector<std::unique_ptr<simulated_khepera>>& all_robots, const std::vector<sim_box>& all_boxes)
+              const std::vector<std::unique_ptr<simulated_robot>>& all_robots, const std::vector<sim_box>& all_boxes)
       : box2d(box2d_world), p(physics), cycle(cycle_count), robots(all_robots), boxes(all_boxes) {}
 
   b2World& box2d;           ///< where a robot's body, drive body and wheel joints live
   const physics_params& p;  ///< the scenario's physics
   const std::int64_t& cycle;  ///< control cycles stepped so far (world::step counts them)
-  const std::vector<std::unique_ptr<simulated_khepera>>& robots;  ///< every robot, by index
+  const std::vector<std::unique_ptr<simulated_robot>>& robots;  ///< every robot, by index
   const std::vector<sim_box>& boxes;                              ///< every box, by index
   /// Simulated time, s.
   double time_s() const { return static_cast<double>(cycle) * p.robot.control_cycle_s; }
@@ -52,9 +52,9 @@ struct robot_scene {
   /// Light curve distance scale: sqrt(lamp.power_w / 50), the curve being for 50 W.
   double light_scale = 1;
   double radius_max_u = 0;  ///< the largest robot radius of any model, units
-  /// Wheel speed drift, AR(1) per control cycle: e = a * e + k * N(0, 1) (simulated_khepera::drift_wheels).
+  /// Wheel speed drift, AR(1) per control cycle: e = a * e + k * N(0, 1) (simulated_robot::drift_wheels).
   double wheel_drift_a = 0, wheel_drift_k = 0;
-  /// The speed PID's lag over one step (simulated_khepera::drive): a wheel's speed error keeps
+  /// The speed PID's lag over one step (simulated_robot::drive): a wheel's speed error keeps
   /// lag_end of itself by the step's end, lag_mean of it on average over the step.
   double lag_end = 0, lag_mean = 0;
 
@@ -88,7 +88,7 @@ struct robot_scene {
   void build_bearings();
 
   /// Up to this many robots + boxes a sensor read tests them all instead of querying Box2D's
-  /// broad-phase tree (simulated_khepera::gather_near).
+  /// broad-phase tree (simulated_robot::gather_near).
   static constexpr std::size_t scan_bodies_max = 32;
   /// Above scan_bodies_max, a sensor read finds the robots and boxes near it in this grid of
   /// their centres, built once per cycle, instead of Box2D's broad-phase tree (whose walls'

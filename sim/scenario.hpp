@@ -55,12 +55,12 @@ struct physics_params {
   int steps_per_cycle() const {
     return std::max(1, static_cast<int>(std::lround(robot.control_cycle_s / step_s)));
   }
-  /// 1: a robot that touches nothing, stays clear of every body for the whole control cycle
+  /// true (1 in a file): a robot that touches nothing, stays clear of every body for the whole control cycle
   /// and whose wheels' forces stay well within their caps moves outside Box2D's solver, its
   /// steps as the solver would give them with only the wheels acting
-  /// (simulated_khepera::plan_free_cycle; the same answer, tests/sim_convergence_test.cpp).
-  /// 0: every robot is solved by Box2D every step. A numerical choice, like step_s.
-  int robots_outside_solver = 1;
+  /// (simulated_robot::plan_free_cycle; the same answer, tests/sim_convergence_test.cpp).
+  /// false (0): every robot is solved by Box2D every step. A numerical choice, like step_s.
+  bool robots_outside_solver = true;
   /// Box2D solver iterations per step (velocity, position).
   int velocity_iterations = 4;
   int position_iterations = 2;

@@ -186,6 +186,8 @@ class scenario_reader : public toml_reader {
     for (auto& k : physics_keys) opt_num(t, pre, k.name, p.*(k.m), k.lo, k.hi);
     for (auto& k : robot_keys) opt_num(t, pre, k.name, p.robot.*(k.m), k.lo, k.hi);
     for (auto& k : physics_int_keys) opt_int(t, pre, k.name, p.*(k.m), k.lo, k.hi);
+    for (auto& k : physics_switch_keys)
+      if (int on = 0; opt_int(t, pre, k.name, on, 0, 1)) p.*(k.m) = on != 0;
     for (auto& k : physics_curve_keys) curve(t, k.x, k.y, (p.robot.*(k.curve)).distance_mm, (p.robot.*(k.curve)).reading);
     // Name the key this table wrote: the other figure may be the robot model's (robots/NAME.toml).
     if (p.robot.wheel_base_mm > p.robot.body_diameter_mm) {

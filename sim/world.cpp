@@ -1,5 +1,5 @@
 // The Box2D arena: table, walls, boxes with table friction, timed events and stepping. The
-// robots are sim/simulated_khepera.hpp; Box2D's own behaviour is adjusted by the patches in
+// robots are sim/simulated_robot.hpp; Box2D's own behaviour is adjusted by the patches in
 // third_party/box2d/patches (cmake/box2d.cmake). Scale and unit conversions: sim/units.hpp.
 #include "sim/world_impl.hpp"
 
@@ -7,7 +7,7 @@
 
 #include "runtime/angles.hpp"
 #include "sim/box2d_step_timer.hpp"
-#include "sim/simulated_khepera.hpp"
+#include "sim/simulated_robot.hpp"
 
 namespace sbs::sim {
 
@@ -205,7 +205,7 @@ void world::impl::add_robot(const robot_spec& spec) {
   note_placed(body, model.m.body_radius_mm());
   const std::size_t i = robots.size();
   std::uint64_t sub = seed ^ (0xa5a5a5a5ULL + i * fnv_prime);
-  robots.push_back(std::make_unique<simulated_khepera>(scene, model, i, spec.name, body, splitmix64(sub)));
+  robots.push_back(std::make_unique<simulated_robot>(scene, model, i, spec.name, body, splitmix64(sub)));
   robot_index[spec.name] = i;
 }
 
@@ -224,7 +224,7 @@ void world::impl::fire(const event_spec& e) {
       if (e.action == event_action::remove_robot)
         r.remove();
       else
-        r.brake();
+        r.break_down();
       break;
     }
     case event_action::add_box:
@@ -265,10 +265,10 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
                         ? std::exp(-m.p.robot.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
   m.scene.wheel_drift_k = std::sqrt(1 - m.scene.wheel_drift_a * m.scene.wheel_drift_a) * m.p.wheel_speed_noise_relative;
   m.steps_per_cycle = m.p.steps_per_cycle();
-  m.step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
+  m.box2d_step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
   const double tau = m.p.wheel_response_time_s;
-  m.scene.lag_end = tau > 0 ? std::exp(-m.step_s / tau) : 0.0;
-  m.scene.lag_mean = tau > 0 ? tau * (1 - m.scene.lag_end) / m.step_s : 0.0;
+  m.scene.lag_end = tau > 0 ? std::exp(-m.box2d_step_s / tau) : 0.0;
+  m.scene.lag_mean = tau > 0 ? tau * (1 - m.scene.lag_end) / m.box2d_step_s : 0.0;
   m.build_table();
   m.scene.width_u = units::len(m.sc.arena.width_mm);
   m.scene.height_u = units::len(m.sc.arena.height_mm);
@@ -303,7 +303,7 @@ void world::step() {
   const double now = m.time_s();
   while (m.next_event < m.sc.events.size() && m.sc.events[m.next_event].time_s <= now + 1e-9)
     m.fire(m.sc.events[m.next_event++]);
-  const double dt = m.step_s;
+  const double dt = m.box2d_step_s;
   box2d_clock_off clock_off;  // Box2D's step profile is never read: skip its clock reads
   for (auto& r : m.robots) r->drift_wheels();
   m.start_free_robots();
@@ -334,7 +334,7 @@ void world::step() {
 // meets no other body and no wall. Decided on the poses at the cycle's start, in robot order.
 void world::impl::start_free_robots() {
   free_now.clear();
-  if (p.robots_outside_solver == 0) return;
+  if (!p.robots_outside_solver) return;
   double v_max = 0;
   for (auto& r : robots) v_max = std::max(v_max, r->speed_bound_u());
   for (auto& b : boxes) {
@@ -347,14 +347,14 @@ void world::impl::start_free_robots() {
   // Each robot's choice reads the world at the cycle's start and plans only its own path.
   free_pick.assign(robots.size(), 0);
   for_each_robot([&](std::size_t i) {
-    simulated_khepera& r = *robots[i];
+    simulated_robot& r = *robots[i];
     b2Body* body = r.body();
     if (!body) return;
     bool touching = false;
     for (b2ContactEdge* e = body->GetContactList(); e && !touching; e = e->next) touching = e->contact->IsTouching();
     if (touching) return;
     // The cheap tests first: the path's length is known without planning it.
-    const double travel_u = r.free_cycle_travel_u(steps_per_cycle, step_s);
+    const double travel_u = r.free_cycle_travel_u(steps_per_cycle, box2d_step_s);
     const double reach = travel_u + others_u;
     const double to_wall = travel_u + units::len(free_margin_mm);  // walls stay put
     const b2Vec2 c = body->GetPosition();
@@ -362,7 +362,7 @@ void world::impl::start_free_robots() {
     if (c.x - radius_u < to_wall || c.y - radius_u < to_wall || scene.width_u - c.x - radius_u < to_wall ||
         scene.height_u - c.y - radius_u < to_wall)
       return;
-    if (!clear_of_bodies(r, reach) || !r.plan_free_cycle(steps_per_cycle, step_s)) return;
+    if (!clear_of_bodies(r, reach) || !r.plan_free_cycle(steps_per_cycle, box2d_step_s)) return;
     free_pick[i] = 1;
   });
   for (std::size_t i = 0; i < robots.size(); ++i)
@@ -374,7 +374,7 @@ void world::impl::start_free_robots() {
   free_cycles += free_now.size();
 }
 
-bool world::impl::clear_of_bodies(const simulated_khepera& r, double reach_u) {
+bool world::impl::clear_of_bodies(const simulated_robot& r, double reach_u) {
   const b2Vec2 c = r.body()->GetPosition();
   const double radius_u = r.model().radius_u;
   // The gap from the robot's disc to a body: a robot's disc, or the box's AABB at the cycle's start.

@@ -63,7 +63,7 @@ class world {
   /// Number of robots ever in the world, removed ones included. Grows when an add_robot
   /// event fires: the runner must check after each step and start a controller for the new.
   std::size_t robot_count() const;
-  /// The simulated Khepera i (0-based): sbs::robot's read_sensors() / set_wheel_speeds().
+  /// The simulated robot i (0-based): sbs::robot's read_sensors() / set_wheel_speeds().
   /// Sensors are computed lazily, once per cycle, on the first read. Valid for the world's
   /// life, also once removed (then it reads zeros/dark and ignores commands).
   sbs::robot& robot(std::size_t i);

@@ -1,6 +1,6 @@
 #pragma once
 // Internals of the Box2D world: the table, bodies, events and stepping (sim/world.cpp). Not part
-// of the API: only the world's own files include it. Its robots (sim/simulated_khepera*.cpp) see
+// of the API: only the world's own files include it. Its robots (sim/simulated_robot*.cpp) see
 // it only through the robot_scene it keeps (sim/robot_scene.hpp).
 
 #include "sim/world.hpp"
@@ -39,7 +39,7 @@ struct world::impl {
   b2Body* ground = nullptr;  ///< anchors the table-friction joints; no fixtures
   rng placement_rng;
   std::uint64_t seed;
-  std::vector<std::unique_ptr<simulated_khepera>> robots;
+  std::vector<std::unique_ptr<simulated_robot>> robots;
   std::vector<sim_box> boxes;
   std::map<std::string, std::size_t> robot_index, box_index;
   std::size_t next_event = 0;
@@ -54,7 +54,7 @@ struct world::impl {
   std::map<std::string, const sim_model*> model_by_name;
   /// Box2D steps per control cycle (physics_params::steps_per_cycle).
   int steps_per_cycle = 1;
-  double step_s = 0.1;  ///< one Box2D step, s
+  double box2d_step_s = 0.1;  ///< one Box2D step, s
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   /// While the constructor places many bodies: the placed ones by cell (centre mm, half extent
   /// mm), so that a try tests its neighbours, not every body (swarm-10k: 10^8 tests). Empty
@@ -69,7 +69,7 @@ struct world::impl {
   /// float rounding and Box2D's skin (0.1 mm) with room to spare.
   static constexpr double free_margin_mm = 2;
   std::size_t free_cycles = 0, free_interrupted = 0;
-  std::vector<simulated_khepera*> free_now;  ///< the robots moving outside the solver this cycle
+  std::vector<simulated_robot*> free_now;  ///< the robots moving outside the solver this cycle
   std::vector<char> free_pick;               ///< by robot: picked this cycle (filled on any thread)
   world::parallel_for parallel;              ///< world::set_parallel_for's
   /// Runs f(i) for every robot index, through `parallel` when set and the world is big enough.
@@ -77,7 +77,7 @@ struct world::impl {
   /// Picks this cycle's free robots (physics.robots_outside_solver) and puts them to sleep.
   void start_free_robots();
   /// Whether nothing but the table's walls is within `reach_u` of robot `r`'s disc, units.
-  bool clear_of_bodies(const simulated_khepera& r, double reach_u);
+  bool clear_of_bodies(const simulated_robot& r, double reach_u);
 
   impl(const scenario& s, std::uint64_t seed_)
       : sc(s), p(sc.physics), placement_rng(seed_ ^ 0x5eed5eed5eedULL), seed(seed_) {}

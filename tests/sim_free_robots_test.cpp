@@ -78,7 +78,7 @@ TEST_CASE("with robots outside the solver the same seed gives the same run") {
   CHECK(wander(a, 400, 9) == wander(b, 400, 9));
   CHECK(a.free_robot_cycles() > 0);
   auto solved = scen;
-  solved.physics.robots_outside_solver = 0;
+  solved.physics.robots_outside_solver = false;
   world c(solved, 5);
   CHECK(wander(c, 400, 9) != wander(a, 400, 9));  // the option is real (a different run)
 }

@@ -1,10 +1,10 @@
 #pragma once
-// The simulated Khepera: a disc on the table driven through a force-capped velocity constraint
-// (a b2FrictionJoint to a kinematic "drive" body that moves as the wheels command), with no
-// sideways slip below the traction limit, and encoders that count the real travel of each
-// wheel's contact point (simulation.md, AS-2). Its body, wheel base, speed step and limit,
-// encoder scale and sensor mounts come from the scenario's robot model
-// (runtime/robot_model.hpp). What it senses is in sim/simulated_khepera_sensors.cpp; the world
+// The simulated robot (a Khepera, an e-puck: whichever its robot model is): a disc on the table
+// driven through a force-capped velocity constraint (a b2FrictionJoint to a kinematic "drive"
+// body that moves as the wheels command), with no sideways slip below the traction limit, and
+// encoders that count the real travel of each wheel's contact point (simulation.md, AS-2). Its
+// body, wheel base, speed step and limit, encoder scale and sensor mounts come from its robot
+// model (runtime/robot_model.hpp). What it senses is in sim/simulated_robot_sensors.cpp; the world
 // (sim/world.cpp) creates it, and calls, every Box2D step: drive, Box2D's step, count_encoders.
 // Internal to sim/: it sees the world only through its robot_scene (sim/robot_scene.hpp).
 #include <box2d/box2d.h>
@@ -23,14 +23,14 @@ namespace sbs::sim {
 struct sim_model;
 struct robot_scene;
 
-/// One simulated Khepera, an sbs::robot (read_sensors / set_wheel_speeds).
-class simulated_khepera final : public sbs::robot {
+/// One simulated robot of any model, an sbs::robot (read_sensors / set_wheel_speeds).
+class simulated_robot final : public sbs::robot {
  public:
   /// Drives `body` in `scene`; `seed` seeds its sensor noise and (a derived stream) its
   /// wheel speed drift.
-  simulated_khepera(robot_scene& scene, const sim_model& model, std::size_t index, std::string name, b2Body* body,
+  simulated_robot(robot_scene& scene, const sim_model& model, std::size_t index, std::string name, b2Body* body,
                     std::uint64_t seed);
-  ~simulated_khepera() override;
+  ~simulated_robot() override;
 
   /// The frame of the present cycle; computed once a cycle, on the first read.
   sensor_frame read_sensors() override;
@@ -71,8 +71,8 @@ class simulated_khepera final : public sbs::robot {
   pose current_pose() const;
   /// Takes it off the table (its body is destroyed; it reads zeros/dark from now on).
   void remove();
-  /// Broken: it stays as an obstacle, wheels held still, commands ignored.
-  void brake();
+  /// Breaks it (a break_robot event): it stays as an obstacle, wheels held still, commands ignored.
+  void break_down();
   /// Mixes its whole state into `h` (world::state_hash).
   void hash(std::uint64_t& h) const;
 

@@ -1,7 +1,7 @@
-// What a simulated Khepera senses: one look-up of the bodies near it per read (all of them on a
+// What a simulated robot senses: one look-up of the bodies near it per read (all of them on a
 // small table, else the world's grid), then analytic rays against the nearby walls, boxes and
 // robots (sim/proximity_sensor.hpp), and the lamp through
-// everything but robots (sim/light_sensor.hpp). Its drive: sim/simulated_khepera.cpp.
+// everything but robots (sim/light_sensor.hpp). Its drive: sim/simulated_robot.cpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +9,7 @@
 
 #include "sim/robot_scene.hpp"
 #include "sim/sim_model.hpp"
-#include "sim/simulated_khepera.hpp"
+#include "sim/simulated_robot.hpp"
 #include "sim/units.hpp"
 
 namespace sbs::sim {
@@ -51,7 +51,7 @@ inline double ray_rect(b2Vec2 o, b2Vec2 d, const b2Transform& xf, b2Vec2 lo, b2V
 
 }  // namespace
 
-void simulated_khepera::gather_near(double reach) const {
+void simulated_robot::gather_near(double reach) const {
   near_.clear();
   fixtures_.clear();
   const b2Vec2 c = body_->GetPosition();
@@ -110,7 +110,7 @@ void simulated_khepera::gather_near(double reach) const {
   if (c.y + rf > scene_.height_u) walls_near_ |= 8;
 }
 
-void simulated_khepera::compute_frame() {
+void simulated_robot::compute_frame() {
   const auto& p = scene_.p;
   frame_.time_s = scene_.time_s();
   frame_.encoders = {wrap(travel_[0]), wrap(travel_[1])};

@@ -1,6 +1,6 @@
-// The simulated Khepera's drive: the speed PID's response, the drive joint, encoders, speed drift (see
-// sim/simulated_khepera.hpp). Its sensing: sim/simulated_khepera_sensors.cpp.
-#include "sim/simulated_khepera.hpp"
+// The simulated robot's drive: the speed PID's response, the drive joint, encoders, speed drift (see
+// sim/simulated_robot.hpp). Its sensing: sim/simulated_robot_sensors.cpp.
+#include "sim/simulated_robot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,14 +13,14 @@
 
 namespace sbs::sim {
 
-simulated_khepera::simulated_khepera(robot_scene& scene, const sim_model& model, std::size_t index, std::string name,
+simulated_robot::simulated_robot(robot_scene& scene, const sim_model& model, std::size_t index, std::string name,
                                      b2Body* body, std::uint64_t seed)
     : scene_(scene), model_(model), index_(index), name_(std::move(name)), body_(body), noise_(seed),
       wheel_rng_(seed ^ 0x77686565'6c6e6f69ULL) {
   make_drive();
 }
 
-simulated_khepera::~simulated_khepera() = default;  // the world destroys every body with itself
+simulated_robot::~simulated_robot() = default;  // the world destroys every body with itself
 
 // The drive (ARGoS's control body, in Box2D's terms): a kinematic body with no fixtures that
 // moves as the wheels command, put on the robot at each step's start, and a friction joint at
@@ -31,7 +31,7 @@ simulated_khepera::~simulated_khepera() = default;  // the world destroys every 
 // lateralMaxForce caps the two axes apart, third_party/box2d/patches).
 // The impulses are capped at step x force, so a stalled push, a slide and the free response do
 // not depend on the step: the solver meets the drive and the contacts in one solve.
-void simulated_khepera::make_drive() {
+void simulated_robot::make_drive() {
   b2BodyDef bd;
   bd.type = b2_kinematicBody;
   bd.position = body_->GetPosition();
@@ -59,7 +59,7 @@ void simulated_khepera::make_drive() {
   }
 }
 
-sensor_frame simulated_khepera::read_sensors() {
+sensor_frame simulated_robot::read_sensors() {
   if (cache_cycle_ != scene_.cycle) {
     compute_frame();
     cache_cycle_ = scene_.cycle;
@@ -67,7 +67,7 @@ sensor_frame simulated_khepera::read_sensors() {
   return frame_;
 }
 
-void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
+void simulated_robot::set_wheel_speeds(double left_mm_s, double right_mm_s) {
   if (state_ != robot_state::active) return;
   cmd_[0] = model_.m.quantize(left_mm_s);
   cmd_[1] = model_.m.quantize(right_mm_s);
@@ -76,7 +76,7 @@ void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
 // Each wheel's speed u follows its command c as du/dt = (c - u) / tau: over a step,
 // u1 = c + (u0 - c) a with a = exp(-dt / tau), and the step's mean is c + (u0 - c) k with
 // k = tau (1 - a) / dt (robot_scene::lag_*; exact for any dt, the command being constant).
-void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
+void simulated_robot::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
   const double a = scene_.lag_end, k = scene_.lag_mean;
   for (int i = 0; i < 2; ++i) {
     const double c = cmd_[i] * (1 + wheel_err_[i]);
@@ -85,7 +85,7 @@ void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]
   }
 }
 
-void simulated_khepera::drive([[maybe_unused]] double dt) {
+void simulated_robot::drive([[maybe_unused]] double dt) {
   if (!body_) return;
   double mean[2];
   lag_step(wheel_, mean);
@@ -100,7 +100,7 @@ void simulated_khepera::drive([[maybe_unused]] double dt) {
 
 // Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
 // Its own stream, so sensor noise is the same with or without it; none drawn at 0.
-void simulated_khepera::drift_wheels() {
+void simulated_robot::drift_wheels() {
   const auto& p = scene_.p;
   if (p.wheel_speed_noise_relative <= 0) return;
   const double a = scene_.wheel_drift_a, k = scene_.wheel_drift_k;
@@ -109,7 +109,7 @@ void simulated_khepera::drift_wheels() {
 
 // Encoders count the real travel of each wheel's contact point during the step
 // (Box2D moves bodies by the post-solve velocity times dt).
-void simulated_khepera::count_encoders(double dt) {
+void simulated_robot::count_encoders(double dt) {
   if (!body_) return;
   const b2Vec2 fwd = body_->GetWorldVector(b2Vec2(1, 0));
   const double vf = b2Dot(body_->GetLinearVelocity(), fwd);
@@ -120,7 +120,7 @@ void simulated_khepera::count_encoders(double dt) {
 }
 
 // The wheels' speeds over the steps as plan_free_cycle has them.
-double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
+double simulated_robot::free_cycle_travel_u(int steps, double dt) const {
   std::array<double, 2> wheel = wheel_;
   double travel_u = 0;
   for (int k = 0; k < steps; ++k) {
@@ -140,7 +140,7 @@ double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
 // (the post-step velocity on the post-step heading). The impulses each wheel would need are
 // checked against 90% of its caps, the push along the heading and the hold across it (all of
 // the sideways impulse on one wheel: the solver may share it out unevenly).
-bool simulated_khepera::plan_free_cycle(int steps, double dt) {
+bool simulated_robot::plan_free_cycle(int steps, double dt) {
   if (!body_) return false;
   const double b = model_.half_base_u;
   const double m = body_->GetMass(), inertia = body_->GetInertia();
@@ -180,12 +180,12 @@ bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   return true;
 }
 
-void simulated_khepera::start_free_cycle() {
+void simulated_robot::start_free_cycle() {
   body_->SetAwake(false);
   drive_body_->SetAwake(false);
 }
 
-bool simulated_khepera::finish_free_cycle() {
+bool simulated_robot::finish_free_cycle() {
   if (body_->IsAwake()) return false;  // a contact began during the steps: Box2D took it over
   const auto& f = plan_;
   body_->SetAwake(true);
@@ -203,7 +203,7 @@ bool simulated_khepera::finish_free_cycle() {
   return true;
 }
 
-double simulated_khepera::speed_bound_u() const {
+double simulated_robot::speed_bound_u() const {
   if (!body_) return 0;
   double v = 0;
   for (int i = 0; i < 2; ++i)
@@ -212,13 +212,13 @@ double simulated_khepera::speed_bound_u() const {
   return std::max(units::len(v), body);
 }
 
-pose simulated_khepera::current_pose() const {
+pose simulated_robot::current_pose() const {
   if (!body_) return last_;
   const b2Vec2 c = body_->GetPosition();
   return {units::mm(c.x), units::mm(c.y), normalize_deg(units::deg(body_->GetAngle()))};
 }
 
-void simulated_khepera::remove() {
+void simulated_robot::remove() {
   last_ = current_pose();
   state_ = robot_state::removed;
   cmd_ = {0, 0};
@@ -229,12 +229,12 @@ void simulated_khepera::remove() {
   cache_cycle_ = -1;
 }
 
-void simulated_khepera::brake() {
+void simulated_robot::break_down() {
   state_ = robot_state::broken;
   cmd_ = {0, 0};  // the servo keeps its wheels still: it stays as an obstacle
 }
 
-void simulated_khepera::hash(std::uint64_t& h) const {
+void simulated_robot::hash(std::uint64_t& h) const {
   mix(h, static_cast<std::uint64_t>(state_));
   if (body_) {
     const b2Vec2 c = body_->GetPosition(), v = body_->GetLinearVelocity();
@@ -257,7 +257,7 @@ void simulated_khepera::hash(std::uint64_t& h) const {
   mix(h, wheel_rng_.state_word());
 }
 
-std::int32_t simulated_khepera::wrap(double pulses) {
+std::int32_t simulated_robot::wrap(double pulses) {
   // Signed 32-bit counter that wraps like the robot's.
   const double f = std::floor(pulses);
   // Within +-2^62 the integer's low 32 bits are fmod's (below); no call.
