@@ -42,7 +42,7 @@ void robot_scene::build_bearings() {
 void robot_scene::build_grid() {
   if (grid_cycle == cycle) return;
   grid_cycle = cycle;
-  constexpr double cell = 25.6;  // units (robot_scene::grid)
+  const double cell = grid_cell_u;
   grid.reset(-cell, -cell, cell, static_cast<long>(width_u / cell) + 3, static_cast<long>(height_u / cell) + 3);
   grid_pad = 0;
   auto file = [&](b2Fixture* f) {

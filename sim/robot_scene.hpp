@@ -93,9 +93,12 @@ struct robot_scene {
   /// Above scan_bodies_max, a sensor read finds the robots and boxes near it in this grid of
   /// their centres, built once per cycle, instead of Box2D's broad-phase tree (whose walls'
   /// huge AABBs make every query walk much of it: 22k instructions a query at 10,000 robots).
-  /// Cells 25.6 units (256 mm) wide from one cell outside the table's corner, clamped: a read's
-  /// reach (about 150 mm) plus a box spans 3 x 3 cells.
+  /// Cells grid_cell_u wide from one cell outside the table's corner, clamped.
   cell_grid<b2Fixture*> grid;
+  /// The grid's cell, units: the farthest read's reach of any robot model (sim_model::read_reach_u)
+  /// plus the largest box's half diagonal, so that a read's square (its reach plus the largest
+  /// half extent of a body) spans at most 3 x 3 cells (Khepera and the paper's boxes: 250 mm).
+  double grid_cell_u = 25.6;
   double grid_pad = 0;  ///< the largest half extent of a body's AABB about its centre, units
   std::int64_t grid_cycle = -1;  ///< the cycle the grid is of
   /// Builds the grid of this cycle (once a cycle).

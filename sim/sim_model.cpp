@@ -23,6 +23,9 @@ sim_model::sim_model(const robot_model& model, double half) : m(model) {
       mt.ray_cos[j] = std::cos((j - 1) * half);
     }
   }
+  const auto& range = m.proximity_curve.distance_mm;
+  ray_max_u = units::len((range.empty() ? 0.0 : range.back()) + proximity_ray_back_mm);
+  read_reach_u = radius_u + ray_max_u;
   proximity_curve.build(m.proximity_curve.distance_mm, m.proximity_curve.reading, 0.0);
   light_curve.build(m.light_curve.distance_mm, m.light_curve.reading, m.light_dark_reading);
 }

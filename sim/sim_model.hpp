@@ -22,6 +22,9 @@ inline int to_count(double v, int max) {
   return static_cast<int>(v + 0.5);
 }
 
+/// How far inside the body a proximity ray starts, mm: an object touching the sensor is still hit.
+inline constexpr double proximity_ray_back_mm = 6;
+
 /// A response curve with a bucket index over its segments: the same points and the same
 /// arithmetic as interpolate_curve (sim/sensor_curves.cpp), so the same value bit for bit,
 /// without the binary search (two readings per sensor per cycle).
@@ -79,6 +82,14 @@ struct sim_model {
   double radius_u = 0;          ///< body radius, units
   double half_base_u = 0;       ///< half the wheel base, units
   double mount_reach_u = 0;     ///< the farthest sensor mount from the centre, units
+  /// A proximity ray's length, units: the proximity curve's last distance (beyond it the
+  /// model's sensors see nothing: 120 mm on the Khepera, 70 on the e-puck) plus
+  /// proximity_ray_back_mm.
+  double ray_max_u = 0;
+  /// A read's reach: how far from the robot's centre its proximity rays can hit, units
+  /// (radius_u + ray_max_u). The one statement of it: the reads and the world's sensing grid
+  /// (robot_scene::grid) derive from it.
+  double read_reach_u = 0;
   std::array<mount, 8> mounts;  ///< the 8 sensors
   fast_curve proximity_curve, light_curve;  ///< the model's response curves (mm -> counts)
   /// Builds it; `half_angle_rad` is the proximity rays' spread (physics), rad.

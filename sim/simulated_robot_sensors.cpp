@@ -120,11 +120,9 @@ void simulated_robot::compute_frame() {
     return;
   }
   const b2Transform xf = body_->GetTransform();
-  const double range_mm = model_.m.proximity_curve.distance_mm.back();
-  // Rays start this far inside the body so an object touching the sensor is still hit.
-  constexpr double back_mm = 6;
-  const double max_u = units::len(range_mm + back_mm);
-  gather_near(model_.radius_u + max_u);
+  constexpr double back_mm = proximity_ray_back_mm;
+  const double max_u = model_.ray_max_u;
+  gather_near(model_.read_reach_u);
   const double back_u = units::len(back_mm);
 
   scene_.build_bearings();

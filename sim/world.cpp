@@ -253,13 +253,17 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.models.emplace_back(m.p.robot, half);
   m.model_by_name[""] = &m.models.front();
   for (const auto& [name, model] : m.sc.models) m.model_by_name[name] = &m.models.emplace_back(model, half);
+  double read_reach_max_u = 0;
   for (const auto& sm : m.models) {
     m.scene.radius_max_u = std::max(m.scene.radius_max_u, sm.radius_u);
+    read_reach_max_u = std::max(read_reach_max_u, sm.read_reach_u);
     if (std::abs(sm.m.control_cycle_s - m.p.robot.control_cycle_s) > 1e-9)
       throw scenario_error(fmt::format("{}: robot model '{}' has a {} s control cycle, the scenario {} s: one world, one cycle",
                                        m.sc.path.empty() ? m.sc.name : m.sc.path, sm.m.name, sm.m.control_cycle_s,
                                        m.p.robot.control_cycle_s));
   }
+  m.scene.grid_cell_u = read_reach_max_u + units::len(std::max(0.5 * std::hypot(m.p.heavy_box_size_x_mm, m.p.heavy_box_size_y_mm),
+                                                                0.5 * std::hypot(m.p.light_box_size_x_mm, m.p.light_box_size_y_mm)));
   m.scene.light_scale = std::sqrt(m.sc.lamp.power_w / 50.0);
   m.scene.wheel_drift_a = m.p.wheel_speed_noise_time_s > 0
                         ? std::exp(-m.p.robot.control_cycle_s / m.p.wheel_speed_noise_time_s) : 0.0;
