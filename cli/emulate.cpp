@@ -26,6 +26,7 @@
 #include "number_options.hpp"
 #include "robot/pty_server.hpp"
 #include "robot/serial_port.hpp"
+#include "runtime/serial_rates.hpp"
 #include "sim/emulation.hpp"
 #include "sim/world.hpp"
 
@@ -201,7 +202,11 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
   cmd->add_option("--baud", args->baud,
                   "hold replies back by the line time at this rate (a pty ignores baud; "
                   "default 0 = answer at once)")
-      ->check(CLI::IsMember({0, 9600, 19200, 38400, 115200}));
+      ->check(CLI::IsMember([] {
+        std::vector<int> rates{0};  // 0: no pacing
+        for (const int b : sbs::every_dialect_baud()) rates.push_back(b);
+        return rates;
+      }()));
   cmd->add_option_function<std::string>(
          "--step", [args](const std::string& ms) { args->world_step_s = sbs::cli::parse_positive("--step", ms) / 1000; },
          "world step, simulated ms (default 10; at most the scenario's control cycle, at least physics.step_s's "

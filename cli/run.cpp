@@ -22,6 +22,7 @@
 #include "run_options.hpp"
 #include "run_summary.hpp"
 #include "runtime/rule_watcher.hpp"
+#include "runtime/serial_rates.hpp"
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -172,8 +173,11 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   add_output_option(cmd, "--trace", o->trace, "write a CSV trace, one row per robot per cycle");
   add_output_option(cmd, "--svg", o->svg, "write a trajectory plot")->needs(scen);
   add_output_option(cmd, "--html", o->replay, "write a replay of the run that a browser plays (one HTML file)")->needs(scen);
-  cmd->add_option("--baud", o->baud, "serial speed (default: the model's; Khepera 9600, 19200 or 38400, e-puck 115200)")
-      ->check(CLI::IsMember({9600, 19200, 38400, 115200}))
+  cmd->add_option("--baud", o->baud,
+                  fmt::format("serial speed (default: the model's; Khepera {}, e-puck {})",
+                              sbs::dialect_bauds_text(sbs::serial_dialect::khepera),
+                              sbs::dialect_bauds_text(sbs::serial_dialect::epuck)))
+      ->check(CLI::IsMember(sbs::every_dialect_baud()))
       ->needs(robot);
   cmd->add_option("--model", o->model,
                   "the robot: a shipped model's name (khepera, e-puck) or a robot model TOML file (default khepera)")

@@ -19,10 +19,11 @@ namespace sbs::khepera {
 /// Largest speed the D and E commands carry, Khepera units: the Khepera's speed limit in
 /// speed steps (127 = 1016 mm/s / 8 mm/s).
 inline constexpr int max_speed_units = robot_model{}.max_speed_steps();
-/// Largest proximity reading (touching).
-inline constexpr int max_proximity = 1023;
-/// Largest ambient light reading we accept (about 500 in the dark; the ADC is 10 bits).
-inline constexpr int max_light = 1023;
+/// Largest proximity reading (touching): the Khepera's 10-bit converters' top, the robot
+/// model's ir_reading_max.
+inline constexpr int max_proximity = robot_model{}.ir_reading_max;
+/// Largest ambient light reading we accept (about 500 in the dark; the same 10-bit converters).
+inline constexpr int max_light = robot_model{}.ir_reading_max;
 /// Bits on the line per character: start, 8 data, 2 stop (8N2).
 inline constexpr int bits_per_char = 11;
 /// The emulator's and the driver's longest accepted line, characters (real ones are < 80).

@@ -13,21 +13,31 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <string>
 #include <thread>
+#include <utility>
 
 namespace sbs {
 
 namespace {
 
+/// The rates a port can be set to, baud, with termios' constants: the one list (serial_port.hpp).
+constexpr std::pair<int, speed_t> port_rates[] = {
+    {9600, B9600}, {19200, B19200}, {38400, B38400}, {57600, B57600}, {115200, B115200}};
+
 speed_t speed_constant(int baud) {
-  switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    default: return 0;
-  }
+  for (const auto& [rate, constant] : port_rates)
+    if (rate == baud) return constant;
+  return 0;
+}
+
+/// The rates for a message: "9600, 19200, 38400, 57600 or 115200".
+std::string port_rates_text() {
+  std::string out;
+  const std::size_t n = std::size(port_rates);
+  for (std::size_t i = 0; i < n; ++i) out += fmt::format("{}{}", i == 0 ? "" : i + 1 == n ? " or " : ", ", port_rates[i].first);
+  return out;
 }
 
 double now_s() {
@@ -83,8 +93,7 @@ bool make_raw(int fd, int baud, int stop_bits) {
 
 serial_port serial_port::open(const std::string& path, int baud, int stop_bits) {
   if (!supported_baud(baud))
-    throw robot_error(fmt::format("{}: {} baud is not a supported rate (9600, 19200, 38400, 57600 or 115200)",
-                                  path, baud));
+    throw robot_error(fmt::format("{}: {} baud is not a supported rate ({})", path, baud, port_rates_text()));
   int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0 && errno == EBUSY) throw busy(path);  // another process set TIOCEXCL
   if (fd < 0)

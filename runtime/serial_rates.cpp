@@ -17,6 +17,15 @@ bool dialect_baud(serial_dialect d, int baud) {
   return std::find(b.begin(), b.end(), baud) != b.end();
 }
 
+std::vector<int> every_dialect_baud() {
+  std::vector<int> all;
+  for (const serial_dialect d : {serial_dialect::khepera, serial_dialect::epuck})
+    for (const int b : dialect_bauds(d)) all.push_back(b);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
 std::string dialect_bauds_text(serial_dialect d) {
   const auto b = dialect_bauds(d);
   std::string out;

@@ -3,6 +3,7 @@
 // `sbs run --robot --baud` and the emulator are checked against.
 #include <span>
 #include <string>
+#include <vector>
 
 #include "runtime/robot_model.hpp"
 
@@ -15,5 +16,7 @@ std::span<const int> dialect_bauds(serial_dialect d);
 bool dialect_baud(serial_dialect d, int baud);
 /// d's rates for a message: "9600, 19200 or 38400".
 std::string dialect_bauds_text(serial_dialect d);
+/// Every rate some dialect talks at, ascending, baud: the rates `--baud` takes.
+std::vector<int> every_dialect_baud();
 
 }  // namespace sbs

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace sbs::sim {
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = std::numbers::pi / 180;
 /// Up to this many robots a scan of them all is cheaper than the grid.
 constexpr std::size_t scan_max = 32;
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <numbers>
 
 #include "sim/rng.hpp"
 #include "sim/robot_scene.hpp"
@@ -23,7 +24,7 @@ namespace sbs::sim {
 /// Helpers of the world; not part of the API.
 namespace detail {
 
-inline constexpr double pi = 3.141592653589793;
+using std::numbers::pi;
 
 /// What a fixture is, kept in its user data (Box2D 2.4.1: a uintptr_t).
 enum class tag : std::uintptr_t { wall = 1, robot = 2, box = 3 };
