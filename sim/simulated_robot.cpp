@@ -1,20 +1,26 @@
-// The simulated Khepera's drive: the speed PID's response, the drive joint, encoders, speed drift (see
-// sim/simulated_khepera.hpp). Its sensing: sim/simulated_khepera_sensors.cpp.
-#include "sim/simulated_khepera.hpp"
+// The simulated robot's drive: the speed PID's response, the drive joint, encoders, speed drift (see
+// sim/simulated_robot.hpp). Its sensing: sim/simulated_robot_sensors.cpp.
+#include "sim/simulated_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 #include "runtime/angles.hpp"
-#include "sim/world_impl.hpp"
+#include "sim/robot_scene.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/state_hash.hpp"
+#include "sim/units.hpp"
 
 namespace sbs::sim {
 
-simulated_khepera::simulated_khepera(world::impl& w, const sim_model& model, std::size_t index, std::string name,
+simulated_robot::simulated_robot(robot_scene& scene, const sim_model& model, std::size_t index, std::string name,
                                      b2Body* body, std::uint64_t seed)
-    : w_(w), model_(model), index_(index), name_(std::move(name)), body_(body), noise_(seed),
+    : scene_(scene), model_(model), index_(index), name_(std::move(name)), body_(body), noise_(seed),
       wheel_rng_(seed ^ 0x77686565'6c6e6f69ULL) {
   make_drive();
 }
 
-simulated_khepera::~simulated_khepera() = default;  // the world destroys every body with itself
+simulated_robot::~simulated_robot() = default;  // the world destroys every body with itself
 
 // The drive (ARGoS's control body, in Box2D's terms): a kinematic body with no fixtures that
 // moves as the wheels command, put on the robot at each step's start, and a friction joint at
@@ -25,17 +31,17 @@ simulated_khepera::~simulated_khepera() = default;  // the world destroys every 
 // lateralMaxForce caps the two axes apart, third_party/box2d/patches).
 // The impulses are capped at step x force, so a stalled push, a slide and the free response do
 // not depend on the step: the solver meets the drive and the contacts in one solve.
-void simulated_khepera::make_drive() {
+void simulated_robot::make_drive() {
   b2BodyDef bd;
   bd.type = b2_kinematicBody;
   bd.position = body_->GetPosition();
   bd.angle = body_->GetAngle();
-  drive_body_ = w_.w.CreateBody(&bd);
+  drive_body_ = scene_.box2d.CreateBody(&bd);
   // The tyre's friction circle (tyre_friction x the wheel's share of the weight) holds the
   // motor's push along the heading and what is left of it across: the most a wheel can push
   // with in any direction is the circle's radius, whatever the two caps share (the corners of
   // the caps' rectangle lie on it).
-  const double grip_n = w_.p.tyre_friction * units::kg(model_.m.body_mass_g) * w_.p.gravity_m_s2 / 2;
+  const double grip_n = scene_.p.tyre_friction * units::kg(model_.m.body_mass_g) * scene_.p.gravity_m_s2 / 2;
   const double push_n = std::min(model_.m.wheel_force_max_n, grip_n);
   lateral_max_force_ = static_cast<float>(units::force(std::sqrt(grip_n * grip_n - push_n * push_n)));
   push_max_force_ = static_cast<float>(units::force(push_n));
@@ -49,19 +55,19 @@ void simulated_khepera::make_drive() {
     jd.maxForce = static_cast<float>(units::force(push_n));
     jd.maxTorque = 0;
     jd.lateralMaxForce = lateral_max_force_;
-    wheel_joints_[wheel] = static_cast<b2FrictionJoint*>(w_.w.CreateJoint(&jd));
+    wheel_joints_[wheel] = static_cast<b2FrictionJoint*>(scene_.box2d.CreateJoint(&jd));
   }
 }
 
-sensor_frame simulated_khepera::read_sensors() {
-  if (cache_cycle_ != w_.cycle) {
+sensor_frame simulated_robot::read_sensors() {
+  if (cache_cycle_ != scene_.cycle) {
     compute_frame();
-    cache_cycle_ = w_.cycle;
+    cache_cycle_ = scene_.cycle;
   }
   return frame_;
 }
 
-void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
+void simulated_robot::set_wheel_speeds(double left_mm_s, double right_mm_s) {
   if (state_ != robot_state::active) return;
   cmd_[0] = model_.m.quantize(left_mm_s);
   cmd_[1] = model_.m.quantize(right_mm_s);
@@ -69,9 +75,9 @@ void simulated_khepera::set_wheel_speeds(double left_mm_s, double right_mm_s) {
 
 // Each wheel's speed u follows its command c as du/dt = (c - u) / tau: over a step,
 // u1 = c + (u0 - c) a with a = exp(-dt / tau), and the step's mean is c + (u0 - c) k with
-// k = tau (1 - a) / dt (world::impl::lag_*; exact for any dt, the command being constant).
-void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
-  const double a = w_.lag_end, k = w_.lag_mean;
+// k = tau (1 - a) / dt (robot_scene::lag_*; exact for any dt, the command being constant).
+void simulated_robot::lag_step(std::array<double, 2>& wheel, double (&mean)[2]) const {
+  const double a = scene_.lag_end, k = scene_.lag_mean;
   for (int i = 0; i < 2; ++i) {
     const double c = cmd_[i] * (1 + wheel_err_[i]);
     mean[i] = c + (wheel[i] - c) * k;
@@ -79,7 +85,7 @@ void simulated_khepera::lag_step(std::array<double, 2>& wheel, double (&mean)[2]
   }
 }
 
-void simulated_khepera::drive([[maybe_unused]] double dt) {
+void simulated_robot::drive([[maybe_unused]] double dt) {
   if (!body_) return;
   double mean[2];
   lag_step(wheel_, mean);
@@ -94,16 +100,16 @@ void simulated_khepera::drive([[maybe_unused]] double dt) {
 
 // Once a control cycle: the wheels' speed errors drift (physics.wheel_speed_noise_*).
 // Its own stream, so sensor noise is the same with or without it; none drawn at 0.
-void simulated_khepera::drift_wheels() {
-  const auto& p = w_.p;
+void simulated_robot::drift_wheels() {
+  const auto& p = scene_.p;
   if (p.wheel_speed_noise_relative <= 0) return;
-  const double a = w_.wheel_drift_a, k = w_.wheel_drift_k;
+  const double a = scene_.wheel_drift_a, k = scene_.wheel_drift_k;
   for (auto& e : wheel_err_) e = std::clamp(a * e + k * wheel_rng_.normal(), -0.9, 0.9);
 }
 
 // Encoders count the real travel of each wheel's contact point during the step
 // (Box2D moves bodies by the post-solve velocity times dt).
-void simulated_khepera::count_encoders(double dt) {
+void simulated_robot::count_encoders(double dt) {
   if (!body_) return;
   const b2Vec2 fwd = body_->GetWorldVector(b2Vec2(1, 0));
   const double vf = b2Dot(body_->GetLinearVelocity(), fwd);
@@ -114,7 +120,7 @@ void simulated_khepera::count_encoders(double dt) {
 }
 
 // The wheels' speeds over the steps as plan_free_cycle has them.
-double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
+double simulated_robot::free_cycle_travel_u(int steps, double dt) const {
   std::array<double, 2> wheel = wheel_;
   double travel_u = 0;
   for (int k = 0; k < steps; ++k) {
@@ -134,7 +140,7 @@ double simulated_khepera::free_cycle_travel_u(int steps, double dt) const {
 // (the post-step velocity on the post-step heading). The impulses each wheel would need are
 // checked against 90% of its caps, the push along the heading and the hold across it (all of
 // the sideways impulse on one wheel: the solver may share it out unevenly).
-bool simulated_khepera::plan_free_cycle(int steps, double dt) {
+bool simulated_robot::plan_free_cycle(int steps, double dt) {
   if (!body_) return false;
   const double b = model_.half_base_u;
   const double m = body_->GetMass(), inertia = body_->GetInertia();
@@ -174,12 +180,12 @@ bool simulated_khepera::plan_free_cycle(int steps, double dt) {
   return true;
 }
 
-void simulated_khepera::start_free_cycle() {
+void simulated_robot::start_free_cycle() {
   body_->SetAwake(false);
   drive_body_->SetAwake(false);
 }
 
-bool simulated_khepera::finish_free_cycle() {
+bool simulated_robot::finish_free_cycle() {
   if (body_->IsAwake()) return false;  // a contact began during the steps: Box2D took it over
   const auto& f = plan_;
   body_->SetAwake(true);
@@ -197,7 +203,7 @@ bool simulated_khepera::finish_free_cycle() {
   return true;
 }
 
-double simulated_khepera::speed_bound_u() const {
+double simulated_robot::speed_bound_u() const {
   if (!body_) return 0;
   double v = 0;
   for (int i = 0; i < 2; ++i)
@@ -206,29 +212,29 @@ double simulated_khepera::speed_bound_u() const {
   return std::max(units::len(v), body);
 }
 
-pose simulated_khepera::current_pose() const {
+pose simulated_robot::current_pose() const {
   if (!body_) return last_;
   const b2Vec2 c = body_->GetPosition();
   return {units::mm(c.x), units::mm(c.y), normalize_deg(units::deg(body_->GetAngle()))};
 }
 
-void simulated_khepera::remove() {
+void simulated_robot::remove() {
   last_ = current_pose();
   state_ = robot_state::removed;
   cmd_ = {0, 0};
-  w_.w.DestroyBody(body_);  // also destroys the drive joint
-  w_.w.DestroyBody(drive_body_);
+  scene_.box2d.DestroyBody(body_);  // also destroys the drive joint
+  scene_.box2d.DestroyBody(drive_body_);
   body_ = nullptr;
   drive_body_ = nullptr;
   cache_cycle_ = -1;
 }
 
-void simulated_khepera::brake() {
+void simulated_robot::break_down() {
   state_ = robot_state::broken;
   cmd_ = {0, 0};  // the servo keeps its wheels still: it stays as an obstacle
 }
 
-void simulated_khepera::hash(std::uint64_t& h) const {
+void simulated_robot::hash(std::uint64_t& h) const {
   mix(h, static_cast<std::uint64_t>(state_));
   if (body_) {
     const b2Vec2 c = body_->GetPosition(), v = body_->GetLinearVelocity();
@@ -251,7 +257,7 @@ void simulated_khepera::hash(std::uint64_t& h) const {
   mix(h, wheel_rng_.state_word());
 }
 
-std::int32_t simulated_khepera::wrap(double pulses) {
+std::int32_t simulated_robot::wrap(double pulses) {
   // Signed 32-bit counter that wraps like the robot's.
   const double f = std::floor(pulses);
   // Within +-2^62 the integer's low 32 bits are fmod's (below); no call.
