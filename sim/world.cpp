@@ -244,6 +244,7 @@ void world::impl::fire(const event_spec& e) {
     }
   }
   fired.push_back(std::move(f));
+  scene.grid_cycle = -1;  // the sensing grid holds this cycle's bodies: an event adds or destroys one
 }
 
 world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<impl>(s, seed)) {

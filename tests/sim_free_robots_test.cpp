@@ -3,6 +3,7 @@
 // robots at full speed turning and reversing, and the same seed must give the same run.
 // (That the free path gives the solver's answer is sim_convergence_test's.)
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <cstdint>
 #include <string>
@@ -70,6 +71,27 @@ TEST_CASE("no contact begins while a robot moves outside the solver, in the pape
   wander(w, 3000, 11);
   CHECK(w.free_robot_cycles() > 0);
   CHECK(w.free_robot_cycles_interrupted() == 0);
+}
+
+TEST_CASE("no contact begins while a robot moves outside the solver, in a crowd where boxes come and go") {
+  // Events add and remove boxes in the cycles the crowd's sensing grid is in use (over 32 bodies):
+  // a robot must see a box added in that cycle, and no robot may meet a box that is gone.
+  std::string text = "[arena]\nwidth_mm = 1500\nheight_mm = 1200\n[[robots]]\ncount = 90\n[[boxes]]\nkind = \"light\"\ncount = 6\n";
+  // A box added every 0.5 s from 0.35 s (light and heavy in turn), each removed 1 s later.
+  for (int k = 0; k < 20; ++k) {
+    const double t = 0.35 + 0.5 * k;
+    text += fmt::format("[[events]]\ntime_s = {}\naction = \"add_box\"\nbox = \"n{}\"\nkind = \"{}\"\n", t, k,
+                        k % 2 ? "heavy" : "light");
+    if (k >= 2) text += fmt::format("[[events]]\ntime_s = {}\naction = \"remove_box\"\nbox = \"n{}\"\n", t, k - 2);
+  }
+  const auto scen = parse_scenario(text, "boxes-come-and-go.toml");
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    CAPTURE(seed);
+    world w(scen, seed);
+    wander(w, 110, seed);
+    CHECK(w.free_robot_cycles() > 90 * 110 / 10);
+    CHECK(w.free_robot_cycles_interrupted() == 0);
+  }
 }
 
 TEST_CASE("with robots outside the solver the same seed gives the same run") {
