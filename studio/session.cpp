@@ -55,8 +55,10 @@ const char* status_name(sim::robot_state s) {
   return s == sim::robot_state::active ? "active" : s == sim::robot_state::broken ? "broken" : "removed";
 }
 
-// Robots' poses and boxes from the world; the decisions come from `views` (on_cycle).
-void fill_world(snapshot_data& d, const sim::world& w, std::vector<robot_view>& views) {
+// Robots' poses and boxes from the world; the decisions come from `views` (on_cycle), when
+// each box reached the goal from `arrived_s` (on_step).
+void fill_world(snapshot_data& d, const sim::world& w, std::vector<robot_view>& views,
+                const std::vector<double>& arrived_s) {
   if (views.size() < w.robot_count()) views.resize(w.robot_count());
   d.robots.clear();
   for (size_t i = 0; i < w.robot_count(); ++i) {
@@ -76,7 +78,7 @@ void fill_world(snapshot_data& d, const sim::world& w, std::vector<robot_view>& 
     auto p = w.box_pose(j);
     auto size = w.box_size_mm(j);
     d.boxes.push_back({w.box_name(j), p.x_mm, p.y_mm, p.heading_deg, size[0], size[1], w.box_at_goal(j),
-                       sim::to_string(w.kind(j))});
+                       j < arrived_s.size() ? arrived_s[j] : -1, sim::to_string(w.kind(j))});
   }
 }
 
@@ -310,6 +312,7 @@ control_result session::control(const nlohmann::json& body) {
       }
       restart_ = std::make_pair(name, seed);
       end_run_ = true;
+      paused_ = false;  // a restart runs: the person asked for a new run, not a paused one
       // Answered at once: the run thread ends the present run and builds the new world (a
       // swarm's takes seconds); until its first picture the page shows this one, loading.
       const auto& now = latest_->data();
@@ -398,6 +401,7 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   base.seed = seed;
   base.arena = arena_of(scen);
   std::vector<robot_view> views;
+  std::vector<double> arrived_s;  // per box, when it first reached the goal, s (-1 not yet)
   std::shared_ptr<const compiled_rules> rules;
   {
     std::lock_guard lock(m_);
@@ -429,7 +433,7 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
   std::optional<clock::time_point> trim_at;  // when to give freed memory back once more
   ro.on_start = [&](const sim::world& w) {  // the picture at time 0 (and the end of loading)
     snapshot_data d = base;
-    fill_world(d, w, views);
+    fill_world(d, w, views, arrived_s);
     publish(std::move(d));
     // The last run's pictures, which request threads may have held until now, are gone too;
     // and once more a little later, for what they freed after that.
@@ -505,18 +509,26 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
     r.recognizer = v.ctl.situation_recognizer().state();
     r.command_mm_s = {v.record.command.left_mm_s, v.record.command.right_mm_s};
     r.rules = v.ctl.rules_ptr();
+    r.sensors = v.ctl.body().sensors;
+    r.object_threshold = v.ctl.params().object_threshold;
+    r.presence_threshold = v.ctl.params().presence_threshold;
+    r.light_dark = v.ctl.body().light_dark_reading;
+    r.reading_max = v.ctl.body().ir_reading_max;
   };
   ro.on_step = [&](sim::world& w) {
     ++cycle;
     total_cycles_.fetch_add(1, std::memory_order_relaxed);
     t_now = w.time_s();
+    if (arrived_s.size() < w.box_count()) arrived_s.resize(w.box_count(), -1);
+    for (std::size_t j = 0; j < w.box_count(); ++j)  // every cycle: the arrival is to the cycle
+      if (arrived_s[j] < 0 && w.box_present(j) && w.box_at_goal(j)) arrived_s[j] = t_now;
     if (!capture) return;
     captured_cycle = cycle;
     snapshot_data d = base;
     d.cycle = cycle;
     d.time_s = t_now;
     if (!views.empty() && views.front().rules) names_of(d, *views.front().rules);
-    fill_world(d, w, views);
+    fill_world(d, w, views, arrived_s);
     for (const auto& c : lines_now) {
       line_view l{w.box_name(c.box), {}};
       for (std::size_t r : c.robots) l.robots.push_back(w.robot_name(r));

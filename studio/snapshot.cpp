@@ -1,5 +1,6 @@
 #include "snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lang/disassembly.hpp"
@@ -98,7 +99,8 @@ const std::string& snapshot::json() const {
     nlohmann::json boxes = nlohmann::json::array();
     for (auto& b : d.boxes)
       boxes.push_back({{"name", b.name}, {"x_mm", round1(b.x_mm)}, {"y_mm", round1(b.y_mm)},
-                       {"angle_deg", round1(heading_180(b.angle_deg))}, {"at_goal", b.at_goal}, {"w_mm", b.w_mm},
+                       {"angle_deg", round1(heading_180(b.angle_deg))}, {"at_goal", b.at_goal},
+                       {"at_goal_s", b.at_goal_s < 0 ? nlohmann::json() : nlohmann::json(round1(b.at_goal_s))}, {"w_mm", b.w_mm},
                        {"h_mm", b.h_mm}, {"kind", b.kind}});
     j["boxes"] = std::move(boxes);
     nlohmann::json lines = nlohmann::json::array();
@@ -122,6 +124,18 @@ nlohmann::json explain_robot(const snapshot& s, const std::string& name) {
     j["situation"] = m.situations[static_cast<size_t>(r.situation)].name;
     j["time_s"] = r.decided_s;
     j["running_behavior"] = r.pause ? "pause" : r.behavior >= 0 ? m.behaviors[static_cast<size_t>(r.behavior)].id : "default";
+    // The body for the panel's drawing: where each sensor is, its groups, the levels compared.
+    json sensors = json::array();
+    for (size_t i = 0; i < r.sensors.size(); ++i) {
+      json groups = json::array();
+      for (auto& g : m.groups)
+        if (std::find(g.sensors.begin(), g.sensors.end(), static_cast<int>(i)) != g.sensors.end()) groups.push_back(g.name);
+      sensors.push_back({{"x_mm", r.sensors[i].x_mm}, {"y_mm", r.sensors[i].y_mm},
+                         {"facing_deg", r.sensors[i].facing_deg}, {"groups", groups}});
+    }
+    j["body"] = {{"diameter_mm", r.diameter_mm}, {"sensors", sensors}, {"object_threshold", r.object_threshold},
+                 {"presence_threshold", r.presence_threshold}, {"light_dark", r.light_dark},
+                 {"reading_max", r.reading_max}};
     return j;
   }
   return nullptr;

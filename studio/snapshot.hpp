@@ -14,6 +14,7 @@
 
 #include "lang/compile.hpp"
 #include "runtime/recognizer.hpp"
+#include "runtime/robot_model.hpp"
 
 namespace sbs::studio {
 
@@ -34,6 +35,11 @@ struct robot_view {
   recognizer_state recognizer;              ///< M, T and its counters after the update
   std::array<double, 2> command_mm_s{};     ///< wheel speeds sent, mm/s [left, right]
   std::shared_ptr<const compiled_rules> rules;  ///< the rules its indices refer to
+  /// Its body as its panel draws it: the 8 sensors' mounts (robot frame, mm, deg) and the
+  /// raw levels its states compare readings with (object, presence: proximity counts; the
+  /// light reading in the dark, the largest reading).
+  std::array<sensor_mount, 8> sensors{};
+  double object_threshold = 0, presence_threshold = 0, light_dark = 500, reading_max = 1023;
 };
 
 /// One box at the boundary.
@@ -42,6 +48,7 @@ struct box_view {
   double x_mm = 0, y_mm = 0, angle_deg = 0;
   double w_mm = 0, h_mm = 0;
   bool at_goal = false;
+  double at_goal_s = -1;  ///< when it first reached the goal in this run, s (-1 not yet)
   std::string kind;  ///< light or heavy
 };
 

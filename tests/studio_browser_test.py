@@ -86,7 +86,7 @@ def robot_pixels_drawn(d):
       const g = a.cv.getContext('2d'), rad = a.world.robot_d / 2 * a.scale;
       const hex = c => [1, 3, 5].map(i => parseInt(c.substr(i, 2), 16));
       return f.robots.every(r => {
-        const want = hex(r.live ? SbsPlayer.colourOf(r.sit) : '#bbbbbb');
+        const want = hex(r.live ? SbsPlayer.colourOf(r.sit) : SbsPlayer.offColour);
         // two points half a radius left and right of the centre: one is off the heading line
         return [-0.5, 0.5].some(k => {
           const p = g.getImageData(Math.round(a.X(r.x) + k * rad), Math.round(a.Y(r.y)), 1, 1).data;
@@ -181,6 +181,34 @@ def test_studio(args, d, work, env):
         bars = d.find_elements(By.CSS_SELECTOR, "#panel .bar")
         if len(bars) != 16:
             fail("the panel shows %d reading bars, not 8 + 8" % len(bars))
+        # The body with its sensors around it, and the levels its states compare with on the bars.
+        eventually("the robot's body is drawn", lambda: d.find_elements(By.CSS_SELECTOR, "#panel svg#body"))
+        rays = js(d, "return [...document.querySelectorAll('#body line title')].map(t => t.textContent)")
+        if len(rays) != 8 or not all(("sensor %d" % i) in rays[i] for i in range(8)):
+            fail("the body does not show the 8 sensors by number: %s" % rays)
+        marks = js(d, "return [...document.querySelectorAll('#panel .bar.prox i.object')].map(e => e.style.bottom)")
+        want = 100 * expl["body"]["object_threshold"] / expl["body"]["reading_max"]
+        if len(marks) != 8 or any(abs(float(m.rstrip("%")) - want) > 0.06 for m in marks):
+            fail("the proximity bars do not mark object-threshold at %s: %s" % (want, marks))
+        panel = d.find_element(By.ID, "panel").text
+        for word in ["object-threshold %g" % expl["body"]["object_threshold"], "presence-threshold", "taller = brighter",
+                     "forward"]:
+            if word not in panel:
+                fail("the robot panel does not explain '%s': %s" % (word, panel))
+        legend = d.find_element(By.ID, "legend").text
+        for word in ["lamp", "goal wall", "box", "heading", "switched off"]:
+            if word not in legend:
+                fail("the legend lacks the %s: %s" % (word, legend))
+        prog = d.find_element(By.ID, "progress").text
+        if not prog.startswith("boxes at the goal: 0 of 1"):
+            fail("the page does not say how many boxes are at the goal: " + prog)
+        svg = js(d, "return window.sbsStudio.arenaSvg()")
+        if svg.count("<circle") != 1 + len(api(url, "/api/state")["robots"]) or "<rect" not in svg:
+            fail("the SVG export does not hold the lamp and every robot: " + svg[:300])
+        d.find_element(By.ID, "save-png").click()
+        if not d.find_element(By.ID, "save-png").get_attribute("href").startswith("data:image/png;base64,"):
+            fail("save PNG does not give the picture")
+        d.save_screenshot(os.path.join(args.out, "studio-panel.png"))
         check_no_console_error(d, "after clicking a robot")
         if args.screenshot:
             os.makedirs(os.path.dirname(os.path.abspath(args.screenshot)), exist_ok=True)
@@ -188,9 +216,15 @@ def test_studio(args, d, work, env):
 
         # A broken save: the diagnostic text shows, the old rules keep running (version stays).
         version = api(url, "/api/state")["rules"]["version"]
+        where = lambda: js(d, "const b = document.getElementById('view').getBoundingClientRect(); "
+                              "return [b.left, b.top, document.getElementById('bar').offsetHeight]")
+        before = where()
         with open(rules, "w") as f:
             f.write(good + "\nsbs SBS-9 {\n  B-99: if no-such-state then go-ahead\n}\n")
         diag = eventually("the diagnostic text", lambda: d.find_element(By.ID, "diagnostics").text)
+        eventually("the page says the save was refused", lambda: "refused" in d.find_element(By.ID, "rules").text)
+        if where() != before:
+            fail("a refused save moves the table or the toolbar: %s, before %s" % (where(), before))
         if os.path.basename(rules) + ":" not in diag or "error" not in diag or "no-such-state" not in diag:
             fail("the diagnostics panel does not show the error with its place: " + diag)
         if api(url, "/api/state")["rules"]["version"] != version:
@@ -199,6 +233,8 @@ def test_studio(args, d, work, env):
         with open(rules, "w") as f:
             f.write(good)
         eventually("the fix clears the diagnostics", lambda: d.find_element(By.ID, "diagnostics").text == "")
+        if where() != before:
+            fail("clearing the diagnostics moves the table or the toolbar: %s, before %s" % (where(), before))
         eventually("the fix is loaded", lambda: api(url, "/api/state")["rules"]["version"] == version + 1)
 
         # The file deleted: the page says it is gone and the rules in use stay; back, it is loaded.
@@ -231,6 +267,80 @@ def test_studio(args, d, work, env):
             fail("sbs studio exited %d on SIGTERM: %s" % (code, p.stderr.read()))
 
 
+def test_swarm(args, d, work, env):
+    """The scenario menu keeps the person's choice while S3 runs, until restart, and the restart
+    runs even from a pause; then 400 robots read: the table fits the window, labels only where
+    they fit (and on hover), zoom, a robot list that is folded and filters."""
+    rules = os.path.join(work, "rules-swarm.sbs")
+    shutil.copy(os.path.join(args.source, "rules", "yamada-saito.sbs"), rules)
+    p, url = start_studio(args, rules, "s3", 1, env)
+    try:
+        d.get(url)
+        eventually("the page draws", lambda: js(d, "return window.sbsStudio && window.sbsStudio.frames > 0"))
+        eventually("the menu lists swarm-400", lambda: js(d, "return [...document.getElementById('scenario').options].some(o => o.value === 'swarm-400')"))
+        js(d, "const m = document.getElementById('scenario'); m.value = 'swarm-400'; m.dispatchEvent(new Event('change'));")
+        seq = js(d, "return window.sbsStudio.state.seq")
+        eventually("more pictures of the run", lambda: js(d, "return window.sbsStudio.state.seq") > seq + 5)
+        if d.find_element(By.ID, "scenario").get_attribute("value") != "swarm-400":
+            fail("the scenario menu jumped back while the run went: " + d.find_element(By.ID, "scenario").get_attribute("value"))
+        d.find_element(By.ID, "pause").click()
+        eventually("paused", lambda: js(d, "return window.sbsStudio.state.running === false"))
+        d.find_element(By.ID, "restart").click()
+        eventually("swarm-400 runs", lambda: js(d, "const s = window.sbsStudio.state; return s.scenario === 'swarm-400' && "
+                                                   "!s.loading && s.robots.length === 400 && s.running && s.cycle > 0"), bound=240)
+        eventually("robots decided", lambda: js(d, "return window.sbsStudio.state.robots.filter(r => r.situation !== null).length > 100"), bound=240)
+        eventually("drawn", lambda: js(d, "return window.sbsStudio.arena.last.robots.length === 400"))
+        view = js(d, "const b = document.getElementById('view').getBoundingClientRect(); return [b.right, b.bottom, window.innerWidth, window.innerHeight]")
+        if view[0] > view[2] or view[1] > view[3]:
+            fail("the table does not fit the window: canvas to %s, window %s" % (view[:2], view[2:]))
+        if not js(d, "return document.getElementById('list').open === false"):
+            fail("the list of 400 robots is not folded")
+        height = js(d, "return document.documentElement.scrollHeight")
+        if height > 2 * view[3]:
+            fail("the page is %d px tall with 400 robots" % height)
+        summary = d.find_element(By.ID, "summary").text
+        if not summary.startswith("400 robots: "):
+            fail("the list's summary does not count the robots: " + summary)
+        labelled = js(d, "return window.sbsStudio.arena.labelled.length")
+        if labelled > 40:
+            fail("%d of 400 robots labelled at the fitted scale: the labels bury them" % labelled)
+        d.save_screenshot(os.path.join(args.out, "studio-swarm-400.png"))
+        # Hover: the robot under the pointer is named, labels or not.
+        name = js(d, "return window.sbsStudio.state.robots[200].name")
+        x, y = js(d, """const a = window.sbsStudio.arena, r = window.sbsStudio.state.robots[200];
+                       const b = a.cv.getBoundingClientRect(), p = a.pagePoint(r.x_mm, r.y_mm);
+                       return [p[0] - (b.left + b.width / 2), p[1] - (b.top + b.height / 2)];""")
+        js(d, "document.getElementById('pause').click()")
+        eventually("paused", lambda: js(d, "return window.sbsStudio.state.running === false"))
+        canvas = d.find_element(By.ID, "view")
+        ActionChains(d).move_to_element_with_offset(canvas, int(round(x)), int(round(y))).perform()
+        eventually("the hovered robot is labelled", lambda: name in js(d, "return window.sbsStudio.arena.labelled"))
+        # Zoom: nearer, more robots have room for their labels.
+        for _ in range(4):
+            d.find_element(By.ID, "zoom-in").click()
+        eventually("zoomed", lambda: js(d, "return window.sbsStudio.arena.zoom") > 4)
+        eventually("drawn zoomed", lambda: js(d, "return window.sbsStudio.arena.labelled.length") > labelled)
+        d.save_screenshot(os.path.join(args.out, "studio-swarm-400-zoomed.png"))
+        d.find_element(By.ID, "zoom-fit").click()
+        eventually("fitted again", lambda: js(d, "return window.sbsStudio.arena.zoom") == 1)
+        # The list: unfolded, filtered by situation, only those robots.
+        d.find_element(By.ID, "summary").click()
+        sit = js(d, "const s = window.sbsStudio.state; return s.robots.find(r => r.situation).situation")
+        js(d, "const m = document.getElementById('filter-situation'); m.value = arguments[0]; m.dispatchEvent(new Event('input'));".replace("arguments[0]", json.dumps(sit)))
+        want = js(d, "return window.sbsStudio.state.robots.filter(r => r.situation === arguments[0]).length".replace("arguments[0]", json.dumps(sit)))
+        rows = eventually("the filtered list", lambda: [l for l in d.find_element(By.ID, "robots").text.split("\n") if l.startswith("r")])
+        if len(rows) != want or not all((": " + sit + " ") in l for l in rows):
+            fail("filtered by %s the list shows %d rows, not the %d in it: %s" % (sit, len(rows), want, rows[:5]))
+        check_no_console_error(d, "swarm-400")
+        d.save_screenshot(os.path.join(args.out, "studio-swarm-400-list.png"))
+        print("swarm: ok")
+    finally:
+        d.get("about:blank")
+        d.get_log("browser")
+        p.terminate()
+        p.wait(timeout=30)
+
+
 def test_replay(args, d, work):
     html = os.path.join(args.out, "studio-test-replay.html")
     subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario",
@@ -246,7 +356,7 @@ def test_replay(args, d, work):
       const a = arena, f = a.last; if (!f || !f.robots.length) return false;
       const g = a.cv.getContext('2d'), rad = a.world.robot_d / 2 * a.scale;
       const hex = c => [1, 3, 5].map(i => parseInt(c.substr(i, 2), 16));
-      return f.robots.every(r => { const w = hex(r.live ? SbsPlayer.colourOf(r.sit) : '#bbbbbb');
+      return f.robots.every(r => { const w = hex(r.live ? SbsPlayer.colourOf(r.sit) : SbsPlayer.offColour);
         return [-0.5, 0.5].some(k => { const p = g.getImageData(Math.round(a.X(r.x) + k * rad), Math.round(a.Y(r.y)), 1, 1).data;
           return Math.abs(p[0] - w[0]) < 8 && Math.abs(p[1] - w[1]) < 8 && Math.abs(p[2] - w[2]) < 8; }); });""")
     if not drawn:
@@ -359,7 +469,7 @@ MODEL_BODIES_JS = """
   const a = arguments[0], f = a && a.last;
   if (!f || f.robots.length !== 2) return 'robots: ' + (f ? f.robots.length : 'none');
   const g = a.cv.getContext('2d'), hex = c => [1, 3, 5].map(i => parseInt(c.substr(i, 2), 16));
-  const filled = (r, mm) => { const w = hex(r.live ? SbsPlayer.colourOf(r.sit) : '#bbbbbb');
+  const filled = (r, mm) => { const w = hex(r.live ? SbsPlayer.colourOf(r.sit) : SbsPlayer.offColour);
     const p = g.getImageData(Math.round(a.X(r.x)), Math.round(a.Y(r.y + mm)), 1, 1).data;
     return Math.abs(p[0] - w[0]) < 8 && Math.abs(p[1] - w[1]) < 8 && Math.abs(p[2] - w[2]) < 8; };
   const k = f.robots.find(r => r.name === 'khepera'), e = f.robots.find(r => r.name === 'epuck');
@@ -415,6 +525,7 @@ def main():
             measure_fps(args, d, work, env, args.fps)
         else:
             test_studio(args, d, work, env)
+            test_swarm(args, d, work, env)
             test_replay(args, d, work)
             test_lines(args, d, work, env)
             test_models(args, d, work, env)

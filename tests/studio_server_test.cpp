@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -70,6 +71,25 @@ long rss_mb() {
   return -1;
 }
 }  // namespace
+
+TEST_CASE("a box that reaches the goal: when, to the cycle, and it stays said") {
+  // One robot 120 mm behind a light box facing the goal (tests/scenarios/s1-fixed.toml).
+  studio_fixture f("s3", 0, [](sbs::studio::session_options& o) {
+    o.scenario = SBS_SOURCE_DIR + "/tests/scenarios/s1-fixed.toml";
+  });
+  auto first = f.state();
+  REQUIRE(first["boxes"].size() == 1);
+  CHECK(first["boxes"][0]["at_goal_s"].is_null());
+  REQUIRE(eventually([&] { return f.state()["boxes"][0]["at_goal"] == true; }));
+  auto s = f.state();
+  REQUIRE(s["boxes"][0]["at_goal_s"].is_number());
+  double at = s["boxes"][0]["at_goal_s"];
+  CHECK(at > 0);
+  CHECK(at <= s["time_s"].get<double>());
+  CHECK(std::abs(at * 10 - std::round(at * 10)) < 1e-6);  // a cycle boundary (100 ms)
+  REQUIRE(eventually([&] { return f.state()["time_s"].get<double>() > at + 1; }));
+  CHECK(f.state()["boxes"][0]["at_goal_s"] == at);
+}
 
 TEST_CASE("a restart into a swarm is answered at once; switching back gives its memory back") {
   studio_fixture f;
@@ -152,6 +172,10 @@ TEST_CASE("controls: pause stops the clock, step is one cycle, speed, restart") 
   REQUIRE(eventually([&] { return f.state()["loading"] == false; }));
   CHECK(f.state()["scenario"] == "s1");
   CHECK(f.state()["robots"].size() == 1);
+  // Restarted from a pause, the new run runs: the person asked for a run, not a still picture.
+  CHECK(f.state()["running"] == true);
+  REQUIRE(eventually([&] { return f.state()["cycle"].get<long>() > 3; }));
+  f.control({{"command", "pause"}});
   f.control({{"command", "restart"}, {"value", {{"scenario", "../../etc/passwd"}}}}, 400);
   f.control({{"command", "restart"}, {"value", {{"seed", -3}}}}, 400);
   f.control({{"command", "jump"}}, 400);
@@ -192,6 +216,15 @@ TEST_CASE("explain: the robot's present decision, as sbs explain gives it") {
   CHECK(e["winner"] == direct["winner"]);
   CHECK(e["applicable"] == direct["applicable"]);
   CHECK(e["ranking"] == direct["ranking"]);
+
+  // The body the panel draws: each sensor where it sits, its groups, the levels compared.
+  REQUIRE(e.contains("body"));
+  REQUIRE(e["body"]["sensors"].size() == 8);
+  CHECK(e["body"]["sensors"][0]["facing_deg"] == 85);  // the Khepera's sensor 0, on the left
+  CHECK(e["body"]["sensors"][2]["groups"] == json::array({"forward"}));
+  CHECK(e["body"]["object_threshold"] == m.params.object_threshold);
+  CHECK(e["body"]["presence_threshold"] == 150);  // the file's presence-threshold, raw
+  CHECK(e["body"]["light_dark"] == 500);
 
   auto unknown = f.client->Get("/api/explain?robot=r99");
   REQUIRE(unknown);

@@ -2,31 +2,55 @@
 // replay (view/replay_html.cpp) and in the studio page (studio/page/), so both draw the same
 // way. Plain ES2015, no library. Coordinates: mm from the table's bottom-left corner, y up.
 //
-//   const arena = new SbsPlayer.Arena(canvas, {arena: {w, h}, lamp: {x, y}, robot_d});
+//   const arena = new SbsPlayer.Arena(canvas, {arena: {w, h}, lamp: {x, y}, robot_d}, fit);
+//     fit (optional) {w, h}: the CSS pixels the canvas may take (else 900 px wide, at most 1 px/mm)
 //   arena.draw({boxes: [{x, y, a, w, h}], robots: [{name, x, y, h, sit, label, live, d}],
 //               boxTrails: [[[x, y], ...]], robotTrails: [[[x, y, sit], ...]], selected: NAME,
 //               lines: [[[x, y], ...]]});   // lines of robots: the head's centre first
 //   SbsPlayer.legend(element, situations, withLines)
 //   arena.robotAt(clientX, clientY) -> the robot's name under the pointer, or null
+//   arena.zoomAt(clientX, clientY, factor), arena.panBy(dx, dy), arena.resetView(): zoom and pan
+//   Labels: a robot's name and label are drawn only where they fit (a body 12 px or more
+//   across, clear of other robots and labels, inside the table); frame.hover and
+//   frame.selected always have theirs.
 const SbsPlayer = (() => {
   const colours = ['#1f77b4', '#2ca02c', '#d62728', '#7f7f7f', '#9467bd', '#8c564b'];
   const colourOf = sit => (sit >= 0 ? colours[sit % colours.length] : '#000');
   const lineColour = 'rgba(255,140,0,0.6)', lineLabel = '#c05a00';
+  const offColour = '#ffffff';  // a robot not switched on (or stopped): hollow, dashed outline
 
   class Arena {
-    constructor(canvas, world) {
+    constructor(canvas, world, fit) {
       this.cv = canvas;
       this.g = canvas.getContext('2d');
       this.world = world;
       this.margin = 20;
       const extra = Math.max(0, world.lamp.x - world.arena.w) + 30;
-      this.scale = Math.min(1.0, 900 / (world.arena.w + extra));
-      canvas.width = (world.arena.w + extra) * this.scale + 2 * this.margin;
-      canvas.height = world.arena.h * this.scale + 2 * this.margin;
+      this.base = fit ? Math.max(0.05, Math.min((fit.w - 2 * this.margin) / (world.arena.w + extra),
+                                                (fit.h - 2 * this.margin) / world.arena.h))
+                      : Math.min(1.0, 900 / (world.arena.w + extra));
+      canvas.width = (world.arena.w + extra) * this.base + 2 * this.margin;
+      canvas.height = world.arena.h * this.base + 2 * this.margin;
+      this.zoom = 1; this.ox = 0; this.oy = 0;  // the view: zoom factor, pan in canvas pixels
       this.last = null;  // the frame drawn last, for robotAt()
     }
-    X(x) { return this.margin + x * this.scale; }
-    Y(y) { return this.margin + (this.world.arena.h - y) * this.scale; }
+    get scale() { return this.base * this.zoom; }  // canvas pixels per mm
+    X(x) { return this.margin + this.ox + x * this.scale; }
+    Y(y) { return this.margin + this.oy + (this.world.arena.h - y) * this.scale; }
+    canvasPoint(clientX, clientY) {
+      const box = this.cv.getBoundingClientRect();
+      return [(clientX - box.left) * this.cv.width / box.width, (clientY - box.top) * this.cv.height / box.height];
+    }
+    // Zoom by `factor` keeping the table point under the pointer where it is (1x to 40x).
+    zoomAt(clientX, clientY, factor) {
+      const [px, py] = this.canvasPoint(clientX, clientY), z = Math.min(40, Math.max(1, this.zoom * factor));
+      const x = (px - this.margin - this.ox) / this.scale, y = (py - this.margin - this.oy) / this.scale;
+      this.zoom = z;
+      if (z === 1) { this.ox = this.oy = 0; return; }
+      this.ox = px - this.margin - x * this.scale; this.oy = py - this.margin - y * this.scale;
+    }
+    panBy(dx, dy) { if (this.zoom > 1) { this.ox += dx * this.cv.width / this.cv.getBoundingClientRect().width; this.oy += dy * this.cv.height / this.cv.getBoundingClientRect().height; } }
+    resetView() { this.zoom = 1; this.ox = this.oy = 0; }
 
     drawTable() {
       const g = this.g, w = this.world.arena.w, h = this.world.arena.h, s = this.scale;
@@ -38,10 +62,20 @@ const SbsPlayer = (() => {
       g.beginPath(); g.arc(this.X(this.world.lamp.x), this.Y(this.world.lamp.y), 9, 0, 2 * Math.PI);
       g.fillStyle = '#ffd700'; g.fill(); g.strokeStyle = '#b8860b'; g.lineWidth = 1; g.stroke();
     }
+    // A scale bar of a round length about 120 px long, under the table's bottom-left corner.
+    drawScale() {
+      const g = this.g, want = 120 / this.scale, step = [1, 2, 5].map(k => k * Math.pow(10, Math.floor(Math.log10(want))));
+      const mm = step.filter(v => v <= want).pop() || step[0], y = this.cv.height - 6;
+      g.fillStyle = 'rgba(255,255,255,0.8)'; g.fillRect(2, y - 14, mm * this.scale + 70, 16);
+      g.strokeStyle = '#000'; g.lineWidth = 2;
+      g.beginPath(); g.moveTo(6, y - 4); g.lineTo(6, y); g.lineTo(6 + mm * this.scale, y); g.lineTo(6 + mm * this.scale, y - 4); g.stroke();
+      g.fillStyle = '#000'; g.font = '11px sans-serif';
+      g.fillText(mm + ' mm', 10 + mm * this.scale, y);
+    }
     // One path per run of a colour: a trail is hundreds of points, a swarm hundreds of trails.
     drawTrail(points, colour) {
       const g = this.g;
-      g.lineWidth = 2;
+      g.lineWidth = Math.max(0.5, Math.min(2, this.world.robot_d * this.scale / 12));  // thin when robots are small
       for (let q = 1; q < points.length;) {
         const c = colour(points[q]);
         g.beginPath();
@@ -63,12 +97,63 @@ const SbsPlayer = (() => {
       const g = this.g, x = this.X(r.x), y = this.Y(r.y), a = r.h * Math.PI / 180;
       const rad = (r.d || this.world.robot_d) / 2 * this.scale;  // its own body (robot model), mm
       g.beginPath(); g.arc(x, y, rad, 0, 2 * Math.PI);
-      g.fillStyle = r.live ? colourOf(r.sit) : '#bbb';
-      g.fill(); g.strokeStyle = selected ? '#ff8c00' : '#000'; g.lineWidth = selected ? 3 : 1; g.stroke();
+      g.fillStyle = r.live ? colourOf(r.sit) : offColour;
+      if (!r.live && !selected) g.setLineDash([3, 2]);
+      g.fill(); g.strokeStyle = selected ? '#ff8c00' : r.live ? '#000' : '#555'; g.lineWidth = selected ? 3 : 1; g.stroke();
+      g.setLineDash([]);
       g.beginPath(); g.moveTo(x, y); g.lineTo(x + Math.cos(a) * rad, y - Math.sin(a) * rad);
-      g.strokeStyle = '#fff'; g.lineWidth = 2; g.stroke();
-      g.fillStyle = '#000'; g.font = '12px sans-serif';
-      g.fillText(r.label ? r.name + ' ' + r.label : r.name, x + rad + 2, y - rad);
+      g.strokeStyle = r.live ? '#fff' : '#555'; g.lineWidth = Math.min(2, Math.max(1, rad / 4)); g.stroke();
+    }
+    // Names and labels where they fit: inside the table, clear of every robot's body but its
+    // own and of the labels placed before; the selected and hovered robots' first, always.
+    drawLabels(frame) {
+      const g = this.g, s = this.scale, cell = 24, grid = new Map();
+      const key = (i, j) => i * 100003 + j;
+      const add = (b, what) => {
+        for (let i = Math.floor(b[0] / cell); i <= Math.floor(b[2] / cell); ++i)
+          for (let j = Math.floor(b[1] / cell); j <= Math.floor(b[3] / cell); ++j) {
+            const k = key(i, j); if (!grid.has(k)) grid.set(k, []); grid.get(k).push([b, what]);
+          }
+      };
+      const hits = (b, own) => {
+        for (let i = Math.floor(b[0] / cell); i <= Math.floor(b[2] / cell); ++i)
+          for (let j = Math.floor(b[1] / cell); j <= Math.floor(b[3] / cell); ++j)
+            for (const [o, what] of grid.get(key(i, j)) || [])
+              if (what !== own && o[0] < b[2] && b[0] < o[2] && o[1] < b[3] && b[1] < o[3]) return true;
+        return false;
+      };
+      for (const r of frame.robots) {
+        const rad = (r.d || this.world.robot_d) / 2 * s, x = this.X(r.x), y = this.Y(r.y);
+        add([x - rad, y - rad, x + rad, y + rad], r);
+      }
+      for (const b of frame.boxes) {
+        const h = Math.hypot(b.w, b.h) / 2 * s;
+        add([this.X(b.x) - h, this.Y(b.y) - h, this.X(b.x) + h, this.Y(b.y) + h], b);
+      }
+      // the table's part that is in view (zoomed, the rest is off the canvas)
+      const x0 = Math.max(0, this.X(0)), x1 = Math.min(this.cv.width, this.X(this.world.arena.w));
+      const y0 = Math.max(0, this.Y(this.world.arena.h)), y1 = Math.min(this.cv.height - 20, this.Y(0));
+      const first = frame.robots.filter(r => r.name === frame.selected || r.name === frame.hover);
+      const rest = frame.robots.filter(r => r.name !== frame.selected && r.name !== frame.hover);
+      g.font = '12px sans-serif';
+      this.labelled = [];
+      for (const r of first.concat(rest)) {
+        const always = first.includes(r), text = r.label ? r.name + ' ' + r.label : r.name;
+        const rad = (r.d || this.world.robot_d) / 2 * s, x = this.X(r.x), y = this.Y(r.y);
+        if (!always && rad < 6) continue;  // a body under 12 px: its label would outweigh it
+        const w = g.measureText(text).width;
+        // above right of the body, else above left, below right, below left: the first inside
+        // the table and clear of the rest; one that must show takes the first inside
+        const places = [[x + rad + 2, y - rad - 12], [x - rad - 4 - w, y - rad - 12], [x + rad + 2, y + rad - 2],
+                        [x - rad - 4 - w, y + rad - 2]].map(p => [p[0], p[1], p[0] + w + 2, p[1] + 14]);
+        const inside = places.filter(b => b[0] >= x0 && b[2] <= x1 && b[1] >= y0 && b[3] <= y1);
+        const b = inside.find(b => !hits(b, r)) || (always ? inside[0] || places[0] : null);
+        if (!b) continue;
+        if (always) { g.fillStyle = 'rgba(255,255,255,0.85)'; g.fillRect(b[0] - 1, b[1], b[2] - b[0] + 2, b[3] - b[1]); }
+        g.fillStyle = '#000'; g.fillText(text, b[0] + 1, b[3] - 3);
+        add(b, null);
+        this.labelled.push(r.name);
+      }
     }
     // A line of robots: a broad band through their centres under the robots, "line" at its tail.
     drawLine(points) {
@@ -89,13 +174,13 @@ const SbsPlayer = (() => {
       (frame.lines || []).forEach(l => this.drawLine(l));
       frame.boxes.forEach(b => this.drawBox(b));
       frame.robots.forEach(r => this.drawRobot(r, r.name === frame.selected));
+      this.drawLabels(frame);
+      this.drawScale();
       this.last = frame;
     }
     robotAt(clientX, clientY) {
       if (!this.last) return null;
-      const box = this.cv.getBoundingClientRect();
-      const px = (clientX - box.left) * this.cv.width / box.width;
-      const py = (clientY - box.top) * this.cv.height / box.height;
+      const [px, py] = this.canvasPoint(clientX, clientY);
       const reach = Math.max(8, this.world.robot_d / 2 * this.scale + 3);
       let best = null, bestD = reach;
       for (const r of this.last.robots) {
@@ -111,14 +196,22 @@ const SbsPlayer = (() => {
     }
   }
 
-  // A legend: one coloured dot per situation; with `withLines` the band that marks a line.
+  // A legend: one coloured dot per situation, what else the table shows (lamp, goal wall, box,
+  // heading tick, switched-off robot); with `withLines` the band that marks a line.
   function legend(element, situations, withLines) {
     element.textContent = '';
-    situations.forEach((s, i) => {
+    const item = (text, style) => {
       const e = document.createElement('span');
-      e.textContent = '\u25cf robot in ' + s + '  '; e.style.color = colourOf(i);
+      e.textContent = text + '  '; Object.assign(e.style, style || {});
       element.appendChild(e);
-    });
+      return e;
+    };
+    situations.forEach((s, i) => item('\u25cf robot in ' + s, {color: colourOf(i)}));
+    item('\u25cb switched off or stopped', {color: '#555'});
+    item('\u25d4 white tick: heading', {color: '#444'});
+    item('\u25a0 box', {color: '#b8864b'});
+    item('\u2503 goal wall', {color: '#c00', fontWeight: 'bold'});
+    item('\u25cf lamp', {color: '#d4a800'});
     if (withLines) {
       const e = document.createElement('span');
       e.className = 'legend-line';
@@ -127,5 +220,5 @@ const SbsPlayer = (() => {
     }
   }
 
-  return {Arena, colours, colourOf, legend, lineColour};
+  return {Arena, colours, colourOf, legend, lineColour, offColour};
 })();
