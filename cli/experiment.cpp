@@ -164,10 +164,12 @@ int run_experiment_command(const experiment_options& o) {
         }
         auto& [svg, html] = plots.at(s);
         std::string path = svg->path(), replay_path = html->path();
-        sim::write_trajectory_svg(svg->stream(), scen, res);
+        sim::write_trajectory_svg(svg->stream(), scen, res,
+                                  fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed));
         if (!commit_output("experiment", *svg)) return exit_failure;
         sim::write_replay_html(html->stream(), scen, res,
-                               fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed));
+                               fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed),
+                               sim::behavior_actions(rules->model, res));
         if (!commit_output("experiment", *html)) return exit_failure;
         fmt::print(stderr, "sbs experiment: {} trial {} (seed {}) plotted in {} and {}\n", s, first->index,
                    first->seed, path, replay_path);

@@ -140,12 +140,13 @@ int run_on_simulator(const run_options& o) {
   if (trace_file && !commit_output("run", *trace_file)) return exit_failure;
 
   if (svg_file) {
-    sim::write_trajectory_svg(svg_file->stream(), scen, res);
+    sim::write_trajectory_svg(svg_file->stream(), scen, res, fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed));
     if (!commit_output("run", *svg_file)) return exit_failure;
   }
   if (html_file) {
     sim::write_replay_html(html_file->stream(), scen, res,
-                           fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed));
+                           fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed),
+                           sim::behavior_actions(rules->model, res));
     if (!commit_output("run", *html_file)) return exit_failure;
   }
 

@@ -43,9 +43,14 @@ TEST_CASE("S1 from a fixed start: S4 -> S1, the box reaches the goal") {
   REQUIRE(r.box_paths.size() == 1);
   CHECK(r.box_paths[0].back().where.x_mm > scen.arena.width_mm - 60);
   std::ostringstream svg;
-  sim::write_trajectory_svg(svg, scen, r);
+  sim::write_trajectory_svg(svg, scen, r, "S1-fixed - rules/yamada-saito.sbs - seed 1");
   CHECK(svg.str().find("<svg") == 0);
   CHECK(svg.str().find("robot in S1") != std::string::npos);
+  // It says what it is a plot of, and at what scale (0.6 px/mm: a 200 mm bar, 120 px).
+  CHECK(svg.str().find("<title>S1-fixed - rules/yamada-saito.sbs - seed 1 - ") != std::string::npos);
+  CHECK(svg.str().find(">S1-fixed - rules/yamada-saito.sbs - seed 1</text>") != std::string::npos);
+  CHECK(svg.str().find("v4 h120.0 v-4") != std::string::npos);
+  CHECK(svg.str().find(">200 mm</text>") != std::string::npos);
 }
 
 TEST_CASE("push-group = front, a group with the forward sensors: T as with the paper's file") {

@@ -364,6 +364,9 @@ def test_replay(args, d, work):
     start = d.find_element(By.ID, "clock").text
     if not start.startswith("0.0 s of"):
         fail("the replay does not open at 0 s: " + start)
+    # A run of seconds plays at 1x by default (the whole run in about 20 s), not in a blink.
+    if d.find_element(By.ID, "speed").get_attribute("value") != "1":
+        fail("a %s run's replay opens at %sx" % (start.split(" of ")[1], d.find_element(By.ID, "speed").get_attribute("value")))
     js(d, "document.getElementById('speed').value = '1';")  # real time: it cannot reach its end (9 s) first
     d.find_element(By.ID, "play").click()
     eventually("the replay plays", lambda: not d.find_element(By.ID, "clock").text.startswith("0.0 s"))
@@ -373,8 +376,9 @@ def test_replay(args, d, work):
     js(d, "const s = document.getElementById('time'); s.value = 50; s.dispatchEvent(new Event('input'));")
     eventually("the slider moves the playhead", lambda: d.find_element(By.ID, "clock").text.startswith("5.0 s of"))
     info = d.find_element(By.ID, "info").text
-    if not info.startswith("r1: S"):
-        fail("the replay's robot list does not show r1's situation: " + info)
+    if not info.startswith("r1: S") or " -> " not in info:
+        fail("the replay's robot list does not show r1's situation, behavior and action: " + info)
+    d.save_screenshot(os.path.join(args.out, "replay-info.png"))
     d.get("file://" + html + "#t=3")
     d.refresh()
     eventually("#t=3 opens at 3 s", lambda: d.find_element(By.ID, "clock").text.startswith("3.0 s of"))

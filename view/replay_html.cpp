@@ -48,7 +48,18 @@ void write_frames(It it, const std::vector<path_point>& path, double cycle_s, bo
 
 }  // namespace
 
-void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title) {
+std::vector<std::string> behavior_actions(const model& m, const run_result& r) {
+  std::vector<std::string> out;
+  for (const auto& id : r.behavior_ids) {
+    int b = m.find_behavior(id);
+    const int a = b >= 0 ? m.behaviors[static_cast<size_t>(b)].action : -1;
+    out.push_back(a >= 0 ? m.actions[static_cast<size_t>(a)].name : std::string());
+  }
+  return out;
+}
+
+void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title,
+                       const std::vector<std::string>& actions) {
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
   const double cycle_s = s.physics.robot.control_cycle_s;
@@ -77,6 +88,8 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
   fmt::format_to(it, "],\"behaviors\":[");
   for (size_t i = 0; i < r.behavior_ids.size(); ++i)
     fmt::format_to(it, "{}{}", i ? "," : "", json_string(r.behavior_ids[i]));
+  fmt::format_to(it, "],\"actions\":[");
+  for (size_t i = 0; i < actions.size(); ++i) fmt::format_to(it, "{}{}", i ? "," : "", json_string(actions[i]));
   fmt::format_to(it, "],\"robots\":[");
   for (size_t i = 0; i < r.robot_paths.size(); ++i) {
     std::string name = i < r.robots.size() ? r.robots[i].name : fmt::format("r{}", i + 1);

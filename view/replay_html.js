@@ -63,8 +63,8 @@ function draw() {
     if (trails.checked && live) frame.robotTrails.push(trail(r, i, 5));
     frame.robots.push(robotAt(r, i, live));
     const sit = r.f[5 * i + 3];
-    rows.push(r.name + ': ' + (live ? (sit >= 0 ? run.situations[sit] : '?') + ', ' +
-              behaviorName(r.f[5 * i + 4]) : 'stopped'));
+    const b = r.f[5 * i + 4], act = b >= 0 && run.actions && run.actions[b] ? ' -> ' + run.actions[b] : '';
+    rows.push(r.name + ': ' + (live ? (sit >= 0 ? run.situations[sit] : '?') + ', ' + behaviorName(b) + act : 'stopped'));
   }
   for (const line of linesAt(k)) {
     const points = [];
@@ -75,6 +75,7 @@ function draw() {
     if (points.length > 1) frame.lines.push(points);
     rows.push('line: ' + line.map(q => run.robots[q] ? run.robots[q].name : '?').join(' < '));
   }
+  frame.hover = hover;
   arena.draw(frame);
   const t = k * run.cycle_s;
   label.textContent = t.toFixed(1) + ' s of ' + run.end_s.toFixed(1) + ' s' +
@@ -96,7 +97,11 @@ play.onclick = () => {
   if (playing) { if (pos >= endK) pos = 0; requestAnimationFrame(tick); }
 };
 slider.oninput = () => { pos = Number(slider.value); show(); };
+// The speed that plays the whole run in about 20 s (at least 1x): a short run is watchable.
+speed.value = [...speed.options].map(o => Number(o.value)).filter(v => v <= Math.max(1, run.end_s / 20)).pop() || 1;
 trails.onchange = show;
+let hover = null;  // the robot under the pointer: its label shows even where labels do not fit
+arena.cv.addEventListener('mousemove', ev => { const h = arena.robotAt(ev.clientX, ev.clientY); if (h !== hover) { hover = h; show(); } });
 SbsPlayer.legend(document.getElementById('legend'), run.situations, run.lines_watched);
 // replay.html#t=150 opens at 150 s.
 const at = typeof location !== 'undefined' && /t=([0-9.]+)/.exec(location.hash);

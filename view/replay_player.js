@@ -66,7 +66,7 @@ const SbsPlayer = (() => {
     drawScale() {
       const g = this.g, want = 120 / this.scale, step = [1, 2, 5].map(k => k * Math.pow(10, Math.floor(Math.log10(want))));
       const mm = step.filter(v => v <= want).pop() || step[0], y = this.cv.height - 6;
-      g.fillStyle = 'rgba(255,255,255,0.8)'; g.fillRect(2, y - 14, mm * this.scale + 70, 16);
+      g.fillStyle = 'rgba(255,255,255,0.8)'; g.fillRect(2, y - 12, mm * this.scale + 70, 14);  // clear of the table's edge
       g.strokeStyle = '#000'; g.lineWidth = 2;
       g.beginPath(); g.moveTo(6, y - 4); g.lineTo(6, y); g.lineTo(6 + mm * this.scale, y); g.lineTo(6 + mm * this.scale, y - 4); g.stroke();
       g.fillStyle = '#000'; g.font = '11px sans-serif';

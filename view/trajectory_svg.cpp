@@ -18,14 +18,14 @@ const char* situation_colour(int i) {
 
 }  // namespace
 
-void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r) {
+void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r, const std::string& caption) {
   const double scale = 0.6;  // px per mm
   const double margin = 30;
   const double W = s.arena.width_mm, H = s.arena.height_mm;
   const double lamp_extra = std::max(0.0, s.lamp.x_mm - W) + 40;
   const double legend_w = 190;
   const double width = margin * 2 + (W + lamp_extra) * scale + legend_w;
-  const double height = margin * 2 + H * scale + 20;
+  const double height = margin * 2 + H * scale + 40;  // the scale bar and the caption under the table
   auto X = [&](double x) { return margin + x * scale; };
   auto Y = [&](double y) { return margin + (H - y) * scale; };
   fmt::memory_buffer b;
@@ -34,8 +34,18 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
                  "font-family=\"sans-serif\" font-size=\"12\">\n",
                  width, height);
-  fmt::format_to(it, "<title>{} - {:.1f} s{}</title>\n", xml_escape(s.name), r.end_s,
+  fmt::format_to(it, "<title>{} - {:.1f} s{}</title>\n", xml_escape(caption.empty() ? s.name : caption), r.end_s,
                  r.success ? ", task done" : "");
+  // under the table: a scale bar of a round length near 150 px, then the caption
+  const double want_mm = 150 / scale, decade = std::pow(10.0, std::floor(std::log10(want_mm)));
+  double bar_mm = decade;
+  for (double k : {2.0, 5.0}) if (k * decade <= want_mm) bar_mm = k * decade;
+  const double by = Y(0) + 16;
+  fmt::format_to(it, "<path d=\"M{0:.1f},{1:.1f} v4 h{2:.1f} v-4\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.5\"/>\n",
+                 X(0), by - 4, bar_mm * scale);
+  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{:g} mm</text>\n", X(0) + bar_mm * scale + 6, by + 1, bar_mm);
+  if (!caption.empty())
+    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#444\">{}</text>\n", X(0), by + 20, xml_escape(caption));
   // table and walls; the goal wall in heavy red
   fmt::format_to(it, "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#fbfaf5\" stroke=\"#333\" stroke-width=\"3\"/>\n",
                  X(0), Y(H), W * scale, H * scale);

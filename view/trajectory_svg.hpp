@@ -9,7 +9,9 @@
 
 namespace sbs::sim {
 
-/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table.
-void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r);
+/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table, with a scale bar;
+/// `caption` (the rules file, trial and seed: "S3 - rules/yamada-saito.sbs - seed 1") is
+/// written under the table and in the title.
+void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r, const std::string& caption = {});
 
 }  // namespace sbs::sim
