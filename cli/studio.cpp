@@ -69,6 +69,7 @@ int run(const studio_args& a) {
   so.seed = a.seed;
   so.speed = a.speed;
   so.physics = a.physics;
+  so.wait_for_page = true;  // a page opened late still sees the run from 0 s
   so.log = [](const std::string& line) { fmt::print(stderr, "sbs studio: {}\n", line); };
   std::unique_ptr<studio::session> session;
   try {
@@ -95,7 +96,7 @@ int run(const studio_args& a) {
   auto old_term = std::signal(SIGTERM, on_studio_signal);
   fmt::print("{}\n", http.url());
   std::fflush(stdout);
-  fmt::print(stderr, "sbs studio: {} on {}; Ctrl-C stops\n", a.file, session->latest()->data().scenario.empty()
+  fmt::print(stderr, "sbs studio: {} on {}; the run starts when the page opens; Ctrl-C stops\n", a.file, session->latest()->data().scenario.empty()
                                                                         ? so.scenario : session->latest()->data().scenario);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // A signal always ends the process: should a thread not stop (it never should), exit anyway.

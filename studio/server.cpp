@@ -209,7 +209,8 @@ void server::routes() {
     return httplib::Server::HandlerResponse::Handled;
   }));
 
-  h.Get("/", [](const httplib::Request&, httplib::Response& res) {
+  h.Get("/", [this](const httplib::Request&, httplib::Response& res) {
+    session_.page_seen();  // the run starts when its first page opens
     res.set_header("Cache-Control", "no-store");
     res.set_header("Content-Security-Policy", page_policy);
     res.set_header("X-Content-Type-Options", "nosniff");
@@ -264,6 +265,7 @@ void server::routes() {
       --streams_;
       return send_error(res, 503, fmt::format("at most {} pages at once", o_.max_streams));
     }
+    session_.page_seen();
     res.set_header("Cache-Control", "no-store");
     struct stream {
       std::uint64_t seq = 0, rules = ~std::uint64_t{0};

@@ -200,7 +200,8 @@ void session::publish_locked(snapshot_data d) {
   if (d.run < run_) return;  // a picture of a run that a restart has ended
   d.seq = ++seq_;
   d.speed = speed_;
-  d.running = !paused_ && !d.finished && !d.loading;
+  d.waiting_for_page = o_.wait_for_page && !page_seen_;
+  d.running = !paused_ && !d.finished && !d.loading && !d.waiting_for_page;
   d.rules = status_;
   latest_ = std::make_shared<const snapshot>(std::move(d));
 }
@@ -246,7 +247,19 @@ std::shared_ptr<const snapshot> session::wait_for(std::uint64_t, const std::func
   return latest_;
 }
 
+void session::page_seen() {
+  {
+    std::lock_guard lock(m_);
+    if (page_seen_) return;
+    page_seen_ = true;
+    publish_locked(latest_->data());  // the same moment, no longer waiting
+  }
+  wake_.notify_all();
+  published_.notify_all();
+}
+
 control_result session::control(const nlohmann::json& body) {
+  page_seen();  // a script that controls the run is its page
   control_result r;
   if (!body.is_object() || !body.contains("command") || !body["command"].is_string()) {
     r.status = 400;
@@ -454,6 +467,14 @@ void session::run_once(const std::string& path, const std::string& name, std::ui
     std::unique_lock lock(m_);
     for (;;) {
       if (end_run_) break;
+      if (o_.wait_for_page && !page_seen_) {  // at 0 s until someone looks
+        wake_.wait_for(lock, std::chrono::milliseconds(100));
+        lock.unlock();
+        poll_rules(false);
+        lock.lock();
+        speed_in_force = -1;  // the pacing starts when the run does
+        continue;
+      }
       if (paused_) {
         if (captured_cycle != cycle) break;  // let one captured cycle run, so the picture is now
         if (latest_->data().running && latest_->data().cycle == cycle) {

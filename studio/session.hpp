@@ -45,6 +45,9 @@ struct session_options {
   double reload_quiet_s = 1.0;          ///< a save is taken once unchanged this long (wall s)
   double publish_hz = 30;               ///< most snapshots a wall second while running
   std::vector<sim::physics_override> physics;  ///< --physics KEY=VALUE, set in every scenario run
+  /// The first run waits at 0 s until page_seen() (sbs studio: a page opened late still sees
+  /// the start); false: it runs at once.
+  bool wait_for_page = false;
   /// Where the session says what it did (reloads, refused saves); may be empty.
   std::function<void(const std::string&)> log;
 };
@@ -93,6 +96,8 @@ class session {
   /// answers at once with the new run's loading picture (its world is built on the run thread).
   control_result control(const nlohmann::json& body);
   const std::vector<scenario_entry>& scenarios() const { return o_.scenarios; }
+  /// A page opened (GET / or /api/events) or a control came: a run waiting for one starts.
+  void page_seen();
 
   /// The rules in use (or about to be): what the last save that compiled holds.
   std::shared_ptr<const compiled_rules> rules() const;
@@ -123,6 +128,7 @@ class session {
   std::condition_variable wake_;               ///< a control for the run thread
   std::shared_ptr<const snapshot> latest_;
   bool paused_ = false;
+  bool page_seen_ = false;     ///< see session_options::wait_for_page
   long steps_ = 0;             ///< single steps asked for while paused
   double speed_ = 1;
   bool speed_changed_ = false;

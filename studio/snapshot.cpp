@@ -77,6 +77,7 @@ const std::string& snapshot::json() const {
     j["running"] = d.running;
     j["finished"] = d.finished;
     j["loading"] = d.loading;
+    j["waiting_for_page"] = d.waiting_for_page;
     if (!d.error.empty()) j["error"] = d.error;
     j["speed"] = d.speed;
     j["scenario"] = d.scenario;

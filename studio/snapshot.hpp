@@ -83,6 +83,7 @@ struct snapshot_data {
   bool running = true;       ///< not paused and not at the time limit
   bool finished = false;     ///< the run reached its time limit
   bool loading = false;      ///< a restart's world is being built: no robots or boxes yet
+  bool waiting_for_page = false;  ///< at 0 s until a page opens (session_options::wait_for_page)
   std::string error;         ///< why the run could not start or go on ("" when it runs)
   double speed = 1;          ///< simulated s per wall s; 0 = as fast as possible
   std::string scenario;      ///< its name among /api/scenarios

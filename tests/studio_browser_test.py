@@ -121,6 +121,12 @@ def test_studio(args, d, work, env):
     good = open(rules).read()
     p, url = start_studio(args, rules_arg, "s3", 1, env, cwd)
     try:
+        # The run waits at 0 s for its first page: opened late, the page still sees the start.
+        eventually("the world is built", lambda: not api(url, "/api/state")["loading"])
+        time.sleep(0.5)  # (no assertion needs it: it only gives a run that does not wait the chance to go)
+        first = api(url, "/api/state")
+        if first["cycle"] != 0 or not first["waiting_for_page"]:
+            fail("sbs studio ran before a page opened: cycle %d" % first["cycle"])
         d.get(url)
         eventually("the page draws the first picture", lambda: js(d, "return window.sbsStudio && window.sbsStudio.frames > 0"))
         # Run until every robot has decided at least once (they switch on within a few seconds).

@@ -72,6 +72,22 @@ long rss_mb() {
 }
 }  // namespace
 
+TEST_CASE("wait_for_page: the first run stays at 0 s until a page opens, then runs") {
+  studio_fixture f("s3", 1, [](sbs::studio::session_options& o) { o.wait_for_page = true; });
+  REQUIRE(eventually([&] { return f.state()["loading"] == false; }));
+  auto s = f.state();
+  CHECK(s["waiting_for_page"] == true);
+  CHECK(s["running"] == false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // (only a chance to move)
+  CHECK(f.state()["cycle"] == 0);
+  CHECK(f.state()["time_s"] == 0);
+  auto page = f.client->Get("/");
+  REQUIRE(page);
+  REQUIRE(eventually([&] { return f.state()["cycle"].get<long>() > 0; }));
+  CHECK(f.state()["waiting_for_page"] == false);
+  CHECK(f.state()["running"] == true);
+}
+
 TEST_CASE("a box that reaches the goal: when, to the cycle, and it stays said") {
   // One robot 120 mm behind a light box facing the goal (tests/scenarios/s1-fixed.toml).
   studio_fixture f("s3", 0, [](sbs::studio::session_options& o) {
