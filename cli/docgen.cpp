@@ -1,6 +1,7 @@
 // `sbs generate-docs` (hidden, run by the build): man pages sbs(1), sbs-SUBCOMMAND(1) and bash
 // and zsh completions from the CLI11 app itself, so the help texts are written once (in each
 // subcommand's file); sbs(5) from the language page (rules/README.md) turned into roff.
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <regex>
@@ -43,11 +44,44 @@ std::string roff_inline(const std::string& s) {
   return o;
 }
 
-/// The value's placeholder in a synopsis: the type CLI11 prints, without its check ("INT").
+/// The value's placeholder in a synopsis: the type CLI11 prints, without its check ("INT");
+/// a set of choices as the set ("{S1,S2,S3,S4,all}").
 std::string metavar(const CLI::Option& op) {
   std::string t = op.get_type_name();
+  if (auto brace = t.find(":{"); brace != std::string::npos && t.back() == '}') return t.substr(brace + 1);
   t = t.substr(0, t.find(':'));
   return t.empty() ? "VALUE" : t;
+}
+
+/// A flag's names as a person reads them: "-h, --help".
+std::string flag_names(const CLI::Option& op) {
+  return std::regex_replace(op.get_name(false, true), std::regex(","), ", ");
+}
+
+/// A command's footer (its --help ends with it) as man sections: paragraphs are the
+/// DESCRIPTION; a paragraph "Examples:" or "Output:" opens EXAMPLES or OUTPUT, its indented
+/// lines kept as they are.
+std::string man_footer(const std::string& footer) {
+  std::string o, section;
+  std::istringstream in(footer);
+  bool verbatim = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line == "Examples:" || line == "Output:") {
+      if (verbatim) o += ".fi\n.RE\n";
+      verbatim = false;
+      o += line == "Examples:" ? ".SH EXAMPLES\n" : ".SH OUTPUT\n";
+    } else if (line.rfind("  ", 0) == 0) {
+      if (!verbatim) o += ".RS 4\n.nf\n";
+      verbatim = true;
+      o += roff(line.substr(2)) + "\n";
+    } else {
+      if (verbatim) o += ".fi\n.RE\n";
+      verbatim = false;
+      o += line.empty() ? ".PP\n" : roff_inline(line) + "\n";
+    }
+  }
+  if (verbatim) o += ".fi\n.RE\n";
+  return o;
 }
 
 std::vector<const CLI::App*> commands(const CLI::App& app) {
@@ -64,10 +98,14 @@ std::string header(const std::string& name, int section, const std::string& vers
   return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n", roff(up), section, version);
 }
 
+// As README.md's "Exit codes" says them.
 const char* exit_status =
-    ".SH EXIT STATUS\n.TP\n0\nsuccess\n.TP\n1\nthe input has errors (or warnings with "
-    "\\fB\\-\\-werror\\fR), or a run failed its task\n.TP\n2\nwrong usage (unknown flag, missing "
-    "file)\n";
+    ".SH EXIT STATUS\n.TP\n0\nsuccess; also a run stopped by Ctrl\\-C or SIGTERM (the motors stopped, "
+    "every output written)\n.TP\n1\nthe input has errors (or warnings with \\fB\\-\\-werror\\fR), a run "
+    "failed its task, or an output could not be written (no partial file is left); also a batch "
+    "(experiment, compare, improve) stopped by Ctrl\\-C or SIGTERM: it writes none of its files\n"
+    ".TP\n2\nwrong usage, found before any work: an unknown flag, a number out of range, a missing or "
+    "unreadable input, an output that is an input\n";
 
 std::string man_command(const CLI::App& cmd, const std::string& version) {
   std::string name = "sbs-" + cmd.get_name();
@@ -87,13 +125,18 @@ std::string man_command(const CLI::App& cmd, const std::string& version) {
                  : fmt::format("[\\fB{}\\fR]\n", roff(flag));
     }
     std::string label = op->get_positional() ? "\\fI" + roff(op->get_name()) + "\\fR"
-                                             : "\\fB" + roff(op->get_name(false, true)) + "\\fR";
+                                             : "\\fB" + roff(flag_names(*op)) + "\\fR";
     if (!op->get_positional() && op->get_expected_max() != 0 && !op->get_type_name().empty())
-      label += " \\fI" + roff(op->get_type_name()) + "\\fR";
-    opts += fmt::format(".TP\n{}\n{}\n", label, roff(op->get_description()));
+      label += " \\fI" + roff(metavar(*op)) + "\\fR";
+    opts += fmt::format(".TP\n{}\n{}\n", label, roff_inline(op->get_description()));
   }
-  o += fmt::format(".SH DESCRIPTION\n{}.\n", roff(cmd.get_description()));
+  // The footer's description, examples and output; without one, the NAME line said it all.
+  const std::string footer = man_footer(cmd.get_footer());
+  const auto examples = footer.find(".SH EXAMPLES"), output = footer.find(".SH OUTPUT");
+  const auto first = std::min(examples, output);
+  if (first != 0 && !footer.empty()) o += ".SH DESCRIPTION\n" + footer.substr(0, first);
   o += ".SH OPTIONS\n" + opts;
+  if (first != std::string::npos) o += footer.substr(first);
   o += exit_status;
   o += ".SH SEE ALSO\n\\fBsbs\\fR(1), \\fBsbs\\fR(5)\n";
   return o;
@@ -123,38 +166,101 @@ std::string man_sbs(const CLI::App& app, const std::string& version) {
   return o;
 }
 
-/// sbs(5) from the language page: headings, paragraphs, lists, code blocks and tables.
+/// A Markdown table (its rows, header first, the `| --- |` line left out) as a tbl table:
+/// boxed, the header bold, each cell a text block that wraps.
+std::string roff_table(const std::vector<std::vector<std::string>>& rows) {
+  if (rows.empty()) return {};
+  std::size_t n = 0;
+  for (const auto& r : rows) n = std::max(n, r.size());
+  std::string o = ".TS\nallbox tab(|);\n";
+  for (std::size_t i = 0; i < n; ++i) o += i ? " lb" : "lb";
+  o += "\n";
+  for (std::size_t i = 0; i < n; ++i) o += i ? " lx" : "lx";
+  o += ".\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < n; ++i) o += (i ? "|" : "") + std::string("T{\n") + roff_inline(i < r.size() ? r[i] : "") + "\nT}";
+    o += "\n";
+  }
+  return o + ".TE\n";
+}
+
+/// A Markdown table row's cells, trimmed: "| a | b |" -> {"a", "b"}.
+std::vector<std::string> table_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string t = line.substr(1);
+  if (!t.empty() && t.back() == '|') t.pop_back();
+  std::size_t a = 0;
+  for (;;) {
+    std::size_t b = t.find('|', a);
+    std::string c = t.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    c.erase(0, c.find_first_not_of(' '));
+    c.erase(c.find_last_not_of(' ') + 1);
+    cells.push_back(c);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return cells;
+}
+
+/// The page is read where sbs is installed: the commands as a user types them.
+std::string as_installed(std::string s) { return std::regex_replace(s, std::regex(R"((^|[^\w/.])build/sbs\b)"), "$1sbs"); }
+
+/// sbs(5) from the language page: headings, paragraphs, lists, code blocks and tables (as tbl
+/// tables); a paragraph's lines are joined first, so `code` across a line end is one span.
 std::string man_language(const std::string& md, const std::string& version) {
   std::string o = header("sbs", 5, version);
   o += ".SH NAME\nsbs \\- the rule language of situated behavior sets (.sbs files)\n";
   std::istringstream in(md);
-  std::string line;
+  std::string line, para;
+  std::vector<std::vector<std::string>> table;
   bool code = false, first_heading = true;
+  auto flush = [&] {
+    if (!para.empty()) o += roff_inline(para) + "\n";
+    para.clear();
+    o += roff_table(table);
+    table.clear();
+  };
   while (std::getline(in, line)) {
+    line = as_installed(line);
     if (line.rfind("```", 0) == 0) {
+      flush();
       o += code ? ".fi\n.RE\n" : ".RS 4\n.nf\n";
       code = !code;
-    } else if (code || line.rfind("|", 0) == 0) {
-      o += (code ? roff(line) : roff_inline(line)) + "\n";
-      if (!code) o += ".br\n";
+    } else if (code) {
+      o += roff(line) + "\n";
+    } else if (line.rfind("|", 0) == 0) {
+      if (!para.empty()) { o += roff_inline(para) + "\n"; para.clear(); }
+      auto cells = table_cells(line);
+      bool rule = std::all_of(cells.begin(), cells.end(), [](const std::string& c) {
+        return !c.empty() && c.find_first_not_of("-: ") == std::string::npos;
+      });
+      if (!rule) table.push_back(std::move(cells));
     } else if (line.rfind("# ", 0) == 0) {
+      flush();
       if (first_heading) o += ".SH DESCRIPTION\n";
       first_heading = false;
     } else if (line.rfind("## ", 0) == 0) {
+      flush();
       std::string h = line.substr(3);
       for (auto& c : h) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       o += ".SH " + roff_inline(h) + "\n";
     } else if (line.rfind("### ", 0) == 0) {
+      flush();
       o += ".SS " + roff_inline(line.substr(4)) + "\n";
     } else if (line.rfind("- ", 0) == 0) {
-      o += ".IP \\(bu 2\n" + roff_inline(line.substr(2)) + "\n";
+      flush();
+      o += ".IP \\(bu 2\n";
+      para = line.substr(2);
     } else if (line.empty()) {
+      flush();
       o += ".PP\n";
     } else {
+      if (!table.empty()) flush();
       std::size_t i = line.find_first_not_of(' ');
-      o += roff_inline(line.substr(i)) + "\n";
+      para += (para.empty() ? "" : " ") + line.substr(i);
     }
   }
+  flush();
   if (code) o += ".fi\n.RE\n";
   o += ".SH SEE ALSO\n\\fBsbs\\fR(1), \\fBsbs\\-check\\fR(1), \\fBsbs\\-lint\\fR(1)\n";
   return o;

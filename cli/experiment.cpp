@@ -187,10 +187,27 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   auto* cmd = app.add_subcommand("experiment",
                                  "the paper's experiments: N random starts per situation, the 12 changes");
   auto o = std::make_shared<experiment_options>();
+  cmd->footer(
+      "Runs FILE's robots from random starts in each situation's scenario (s1.toml .. s4.toml), "
+      "the paper's Table I, and with --situation all also the 12 changes of situation (s1-to-s2.toml "
+      "..). The same seed gives the same results for any --jobs; --shard splits a batch over "
+      "machines (sbs merge joins their JSON). Docs: experiments.md (docs/ in the source, share/doc/sbs/ installed).\n"
+      "Examples:\n"
+      "  sbs experiment rules/yamada-saito.sbs --situation S1 --trials 5\n"
+      "  sbs experiment rules/yamada-saito.sbs --json all.json --csv all.csv --svg-dir plots\n"
+      "Output:\n"
+      "One row per situation:\n"
+      "  trials             trials run\n"
+      "  success, rate      trials that brought every box to the goal in the time limit\n"
+      "  95% interval       the rate's Wilson score interval\n"
+      "  time to success s  median [min - max] over the successful trials, simulated s\n"
+      "  true sit. share    robot-time spent in the scenario's own situation\n"
+      "then the behaviors fired per situation, the lines of robots, the runtime coverage per set, "
+      "and per change the delay until every robot is in the new situation.");
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
-  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes)")
+  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes; default: all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
-  add_trials_option(cmd, o->trials, "random initial positions per situation (paper: 30)");
+  add_trials_option(cmd, o->trials, "random initial positions per situation (default and paper: 30)");
   add_seed_option(cmd, "--seed", o->seed, "base seed; trial i's seed derives from (seed, situation, i)");
   add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count,

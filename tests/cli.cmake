@@ -12,3 +12,5 @@ sbs_add_test(cli_outputs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_outputs_test
 add_dependencies(cli_outputs_test sbs)
 sbs_add_test(cli_run_summary_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_run_summary_test.cpp TIMEOUT 300)
 add_dependencies(cli_run_summary_test sbs)
+# The man pages rendered by man, as a person reads them (tests/man_pages_test.sh).
+add_test(NAME man_pages_test COMMAND ${CMAKE_CURRENT_LIST_DIR}/man_pages_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The man pages as a person reads them: `sbs generate-docs` writes them, `man -l` renders each
+# (groff, as man shows it), and the text must read as a page, not as its source: no Markdown
+# table rows or backticks, no CLI11 type labels, no build/sbs; sbs(5)'s tables are boxed
+# tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT.
+#   man_pages_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$1 src=$2
+work=$build/man_pages_test
+rm -rf "$work" && mkdir -p "$work"
+"$build/sbs" generate-docs --man-dir "$work/man" --language "$src/rules/README.md" \
+  --bash "$work/sbs.bash" --zsh "$work/_sbs" --version-text test
+fail=0
+for page in "$work"/man/man1/*.1 "$work"/man/man5/sbs.5; do
+  text=$(MANWIDTH=100 man -l "$page" 2>"$work/warnings.txt")
+  name=$(basename "$page")
+  printf '%s\n' "$text" > "$work/$name.txt"
+  check() { if grep -qE -- "$1" "$work/$name.txt"; then echo "FAIL: $name shows $2: $(grep -m1 -E -- "$1" "$work/$name.txt")"; fail=1; fi; }
+  check '^ *\| *-{3}' 'a Markdown table rule'
+  check '^ *\| .* \|$' 'a Markdown table row'
+  check '`' 'a backtick'
+  check 'build/sbs' 'build/sbs (an installed user has sbs)'
+  check '[A-Z]+:\{' 'a CLI11 type label'
+  check '-h,--help' 'CLI11'"'"'s -h,--help'
+done
+grep -q '┌' "$work/sbs.5.txt" || grep -q '^ *+-' "$work/sbs.5.txt" || { echo "FAIL: sbs(5) has no boxed table"; fail=1; }
+grep -qE '│ *drive\(L, R\) *│' "$work/sbs.5.txt" || { echo "FAIL: sbs(5)'s primitive table lacks its drive row"; fail=1; }
+for section in DESCRIPTION EXAMPLES OUTPUT; do
+  grep -q "^$section" "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) has no $section"; fail=1; }
+done
+grep -q 'default and paper: 30' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --trials' default"; fail=1; }
+grep -q 'default: all' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --situation's default"; fail=1; }
+grep -q 'could not be written' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s exit status lacks the unwritable output"; fail=1; }
+[[ $fail == 0 ]] && echo "ok: $(ls "$work"/man/man1/*.1 | wc -l) man1 pages and sbs(5) read as pages"
+exit $fail
