@@ -2,7 +2,8 @@
 # The man pages as a person reads them: `sbs generate-docs` writes them, `man -l` renders each
 # (groff, as man shows it), and the text must read as a page, not as its source: no Markdown
 # table rows or backticks, no CLI11 type labels, no build/sbs; sbs(5)'s tables are boxed
-# tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT.
+# tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT. And --help:
+# "sbs" in its usage line, positionals without CLI11's type, examples and where the pages are.
 #   man_pages_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1 src=$2
@@ -31,5 +32,13 @@ done
 grep -q 'default and paper: 30' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --trials' default"; fail=1; }
 grep -q 'default: all' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --situation's default"; fail=1; }
 grep -q 'could not be written' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s exit status lacks the unwritable output"; fail=1; }
+# --help, started by its path as from a build folder: the usage line names sbs, positionals
+# read "FILE (required)", and the top level ends with examples and where the pages are.
+help=$("$build/sbs" experiment --help)
+grep -q '^Usage: sbs experiment \[OPTIONS\] FILE$' <<<"$help" || { echo "FAIL: experiment --help's usage line: $(grep Usage <<<"$help")"; fail=1; }
+grep -q 'TEXT REQUIRED' <<<"$help" && { echo "FAIL: experiment --help shows CLI11's 'TEXT REQUIRED'"; fail=1; }
+grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does not say FILE is required"; fail=1; }
+"$build/sbs" --help | grep -q '^Examples: sbs check' || { echo "FAIL: sbs --help has no examples"; fail=1; }
+"$build/sbs" --help | grep -q 'man sbs-COMMAND' || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
 [[ $fail == 0 ]] && echo "ok: $(ls "$work"/man/man1/*.1 | wc -l) man1 pages and sbs(5) read as pages"
 exit $fail
