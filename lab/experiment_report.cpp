@@ -101,19 +101,20 @@ std::string format_table(const experiment_data& d) {
   }
   const auto sums = summarize(d);
   if (!sums.empty()) {
-    o += fmt::format("\n{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", "situation", "trials",
-                     "success", "rate", "95% interval", "time to success s", "true sit.");
-    o += fmt::format("{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", "", "", "", "",
-                     "(Wilson)", "median [min - max]", "share");
+    // One header line; what the last two columns mean is said under the table.
+    o += fmt::format("\n{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>12}\n", "situation", "trials",
+                     "success", "rate", "95% Wilson", "to success s: median", "in true sit.");
     for (const auto& s : sums) {
       std::string t = s.median_s ? fmt::format("{:.1f} [{:.1f} - {:.1f}]", *s.median_s, *s.min_s,
                                                *s.max_s)
                                  : std::string("-");
-      o += fmt::format("{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>10}\n", s.name, s.trials,
+      o += fmt::format("{:<9} {:>6} {:>7} {:>7}  {:<15} {:<26} {:>12}\n", s.name, s.trials,
                        s.successes, pct(s.success_rate),
                        fmt::format("{} - {}", pct(s.ci_low), pct(s.ci_high)), t,
                        pct(s.true_share));
     }
+    o += "(to success s: simulated s over the successful trials, median [min - max]; in true sit.: the\n"
+         "share of robot-time spent in the scenario's own situation)\n";
     o += "\nbehaviors fired (selections summed over the trials; 'never' lists the situation's\n"
          "set members that were never selected, with their line in the rules file)\n";
     for (const auto& s : sums) {
@@ -126,8 +127,15 @@ std::string format_table(const experiment_data& d) {
         };
         return num(a.first) != num(b.first) ? num(a.first) < num(b.first) : a.first < b.first;
       });
-      for (auto& [id, n] : v) line += fmt::format(" {} {}", id, n);
-      o += fmt::format("  {}:{}\n", s.name, line.empty() ? " none" : line);
+      // Wrapped at 100 columns under the situation's name: a swarm fires twenty behaviors.
+      const std::string lead = fmt::format("  {}:", s.name);
+      std::size_t width = lead.size();
+      for (auto& [id, n] : v) {
+        std::string item = fmt::format(" {} {}", id, n);
+        if (width + item.size() > 100) line += "\n" + std::string(lead.size(), ' '), width = lead.size();
+        line += item, width += item.size();
+      }
+      o += lead + (line.empty() ? " none" : line) + "\n";
       if (!s.never_fired.empty()) {
         std::string nv;
         for (const auto& b : s.never_fired) nv += fmt::format(" {} (line {})", b.id, b.line);
@@ -135,7 +143,11 @@ std::string format_table(const experiment_data& d) {
       }
     }
   }
-  if (!sums.empty() && d.lines_counted) {
+  long line_events = 0;
+  for (const auto& s : sums) line_events += s.line_events;
+  if (!sums.empty() && d.lines_counted && line_events == 0)  // a column of zeros says less
+    o += "\nlines of robots (a head pushing a box, robots queued behind it): none formed in any trial\n";
+  if (!sums.empty() && d.lines_counted && line_events > 0) {
     o += "\nlines of robots (a head pushing a box, robots queued behind it: docs/simulator.md)\n";
     for (const auto& s : sums)
       o += fmt::format("  {}: {} line events in {} of {} trials, {} followed by a side-push; lines held {:.1f} s\n",

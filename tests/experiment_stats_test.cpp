@@ -3,6 +3,9 @@
 // and merge == unsharded.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include <atomic>
 #include <set>
 #include <stdexcept>
@@ -169,6 +172,25 @@ TEST_CASE("summary: rate, interval, times, share, never fired") {
   auto table = format_table(d);
   CHECK(table.find("B-3 (line 12)") != std::string::npos);
   CHECK(table.find("80.0%") != std::string::npos);
+  // Read at a glance: one header line whose columns are said under the table, no line over
+  // 100 columns however many behaviors fired, no section of zeros.
+  CHECK(table.find("in true sit.\n") != std::string::npos);
+  CHECK(table.find("(Wilson)") == std::string::npos);
+  CHECK(table.find("share of robot-time spent in the scenario's own situation") != std::string::npos);
+  auto many = d;
+  for (auto& t : many.trials)
+    for (int b = 1; b <= 40; ++b) t.fired["B-" + std::to_string(b)] += 1000 + b;
+  std::istringstream lines(format_table(many));
+  std::size_t longest = 0, rows = 0;
+  for (std::string l; std::getline(lines, l);) longest = std::max(longest, l.size()), rows += l.rfind("  S1: B-1 ", 0) == 0;
+  CHECK(longest <= 100);
+  CHECK(rows == 1);
+  auto quiet = d;
+  quiet.lines_counted = true;
+  for (auto& t : quiet.trials) t.line_events = 0, t.line_side_push = 0, t.line_s = 0;
+  CHECK(format_table(quiet).find("lines of robots (a head pushing a box, robots queued behind it): none formed in any trial") !=
+        std::string::npos);
+  CHECK(format_table(quiet).find(" 0 line events") == std::string::npos);
 }
 
 TEST_CASE("JSON has the cli.md shape and round-trips") {
