@@ -3,11 +3,12 @@
 # (groff, as man shows it), and the text must read as a page, not as its source: no Markdown
 # table rows or backticks, no CLI11 type labels, no build/sbs; sbs(5)'s tables are boxed
 # tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT. And --help:
-# "sbs" in its usage line, positionals without CLI11's type, examples and where the pages are.
+# "sbs" in its usage line, positionals without CLI11's type, examples and where the pages are;
+# bash and zsh completion of values (choices, shipped scenarios and models, .sbs files).
 #   man_pages_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1 src=$2
-work=$build/man_pages_test
+work=$(cd "$build" && pwd)/man_pages_test
 rm -rf "$work" && mkdir -p "$work"
 "$build/sbs" generate-docs --man-dir "$work/man" --language "$src/rules/README.md" \
   --bash "$work/sbs.bash" --zsh "$work/_sbs" --version-text test
@@ -40,5 +41,19 @@ grep -q 'TEXT REQUIRED' <<<"$help" && { echo "FAIL: experiment --help shows CLI1
 grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does not say FILE is required"; fail=1; }
 "$build/sbs" --help | grep -q '^Examples: sbs check' || { echo "FAIL: sbs --help has no examples"; fail=1; }
 "$build/sbs" --help | grep -q 'man sbs-COMMAND' || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
+# Bash completion of values, as Tab gives them: choices, shipped scenario and model names,
+# .sbs files for FILE.
+mkdir -p "$work/files" && touch "$work/files/a.sbs" "$work/files/b.txt"
+complete_line() {
+  (cd "$work/files" && bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); _sbs; echo "${COMPREPLY[*]}"' _ "$work/sbs.bash" "$@")
+}
+want() { local got; got=$(complete_line "${@:2}"); [[ $got == "$1" ]] || { echo "FAIL: Tab after '${*:2}' gives '$got', not '$1'"; fail=1; }; }
+want 'S1 S2 S3 S4' sbs experiment --situation S
+want 'swarm-100k swarm-10k swarm-400' sbs run --scenario sw
+want 's3-to-s1 s3-to-s2 s3-to-s4' sbs studio a.sbs --scenario s3-to
+want 'khepera' sbs run --model kh
+want 'a.sbs' sbs check ''
+zsh -n "$work/_sbs" 2>/dev/null || { command -v zsh >/dev/null && { echo "FAIL: _sbs is not zsh"; fail=1; }; }
+grep -q "situation\[.*:(S1 S2 S3 S4 all)'" "$work/_sbs" || { echo "FAIL: zsh does not complete --situation's choices"; fail=1; }
 [[ $fail == 0 ]] && echo "ok: $(ls "$work"/man/man1/*.1 | wc -l) man1 pages and sbs(5) read as pages"
 exit $fail
