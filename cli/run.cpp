@@ -22,6 +22,7 @@
 #include "run_options.hpp"
 #include "run_summary.hpp"
 #include "runtime/rule_watcher.hpp"
+#include "studio/session.hpp"
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -160,6 +161,12 @@ int run_on_simulator(const run_options& o) {
 const command_registration run_command{"run", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("run", "run the rules on the simulator (--scenario) or on a Khepera or an e-puck (--robot)");
   auto o = std::make_shared<run_options>();
+  // Only when asked for (--help, the man page): listing reads every scenario file.
+  cmd->footer([] {
+    std::string names;
+    for (const auto& e : studio::list_scenarios(find_scenario_dir(""))) names += (names.empty() ? "" : " ") + e.name;
+    return "The shipped scenarios (--scenario NAME): " + (names.empty() ? std::string("none found") : names) + ".";
+  });
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...)");
   auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck");

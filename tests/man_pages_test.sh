@@ -41,6 +41,9 @@ grep -q 'TEXT REQUIRED' <<<"$help" && { echo "FAIL: experiment --help shows CLI1
 grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does not say FILE is required"; fail=1; }
 "$build/sbs" --help | grep -q '^Examples: sbs check' || { echo "FAIL: sbs --help has no examples"; fail=1; }
 "$build/sbs" --help | grep -q 'man sbs-COMMAND' || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
+"$build/sbs" run --help | grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
+grep -q 'Examples: sbs check' "$work/sbs-check.1.txt" && { echo "FAIL: sbs-check(1) took the top level's examples as its description"; fail=1; }
+
 # Bash completion of values, as Tab gives them: choices, shipped scenario and model names,
 # .sbs files for FILE.
 mkdir -p "$work/files" && touch "$work/files/a.sbs" "$work/files/b.txt"
