@@ -338,6 +338,7 @@ def test_swarm(args, d, work, env):
         if len(rows) != want or not all((": " + sit + " ") in l for l in rows):
             fail("filtered by %s the list shows %d rows, not the %d in it: %s" % (sit, len(rows), want, rows[:5]))
         check_no_console_error(d, "swarm-400")
+        js(d, "document.getElementById('list').scrollIntoView()")
         d.save_screenshot(os.path.join(args.out, "studio-swarm-400-list.png"))
         print("swarm: ok")
     finally:

@@ -99,7 +99,8 @@ const SbsPlayer = (() => {
       g.beginPath(); g.arc(x, y, rad, 0, 2 * Math.PI);
       g.fillStyle = r.live ? colourOf(r.sit) : offColour;
       if (!r.live && !selected) g.setLineDash([3, 2]);
-      g.fill(); g.strokeStyle = selected ? '#ff8c00' : r.live ? '#000' : '#555'; g.lineWidth = selected ? 3 : 1; g.stroke();
+      // a body a few px across: a thin outline, or the black would hide its situation's colour
+      g.fill(); g.strokeStyle = selected ? '#ff8c00' : r.live ? '#000' : '#555'; g.lineWidth = selected ? 3 : rad < 4 ? 0.4 : 1; g.stroke();
       g.setLineDash([]);
       g.beginPath(); g.moveTo(x, y); g.lineTo(x + Math.cos(a) * rad, y - Math.sin(a) * rad);
       g.strokeStyle = r.live ? '#fff' : '#555'; g.lineWidth = Math.min(2, Math.max(1, rad / 4)); g.stroke();
