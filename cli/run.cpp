@@ -23,6 +23,7 @@
 #include "run_summary.hpp"
 #include "runtime/rule_watcher.hpp"
 #include "runtime/serial_rates.hpp"
+#include "studio/session.hpp"
 #include "runtime/trace.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -141,12 +142,14 @@ int run_on_simulator(const run_options& o) {
   if (trace_file && !commit_output("run", *trace_file)) return exit_failure;
 
   if (svg_file) {
-    sim::write_trajectory_svg(svg_file->stream(), scen, res, {o.svg_window_s});
+    sim::write_trajectory_svg(svg_file->stream(), scen, res,
+                              {o.svg_window_s, fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed)});
     if (!commit_output("run", *svg_file)) return exit_failure;
   }
   if (html_file) {
     sim::write_replay_html(html_file->stream(), scen, res,
-                           fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed));
+                           fmt::format("{} - {} - seed {}", scen.name, o.rules_file, seed),
+                           sim::behavior_actions(rules->model, res));
     if (!commit_output("run", *html_file)) return exit_failure;
   }
 
@@ -160,6 +163,12 @@ int run_on_simulator(const run_options& o) {
 const command_registration run_command{"run", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("run", "run the rules on the simulator (--scenario) or on a Khepera or an e-puck (--robot)");
   auto o = std::make_shared<run_options>();
+  // Only when asked for (--help, the man page): listing reads every scenario file.
+  cmd->footer([] {
+    std::string names;
+    for (const auto& e : studio::list_scenarios(find_scenario_dir(""))) names += (names.empty() ? "" : " ") + e.name;
+    return "The shipped scenarios (--scenario NAME): " + (names.empty() ? std::string("none found") : names) + ".";
+  });
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...)");
   auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck");

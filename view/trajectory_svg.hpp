@@ -5,6 +5,7 @@
 // (view/situation_timeline_svg.hpp). Paths are thinned within the drawing's resolution, so a
 // long run stays small: 1800 s of four robots is under 300 KB.
 #include <ostream>
+#include <string>
 
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -17,12 +18,16 @@ struct trajectory_style {
   /// trail faint; 0: the trail fades with its age (the last 30 s in full, about half as opaque
   /// at each doubling of age, faint past 240 s). Seconds.
   double window_s = 0;
+  /// The rules file, trial and seed ("S3 - rules/yamada-saito.sbs - seed 1"), written under the
+  /// table and in the title; empty: the scenario's name in the title only.
+  std::string caption;
 };
 
 /// The plot's resolution: points closer than this to the drawn line are dropped, px.
 inline constexpr double trajectory_tolerance_px = 0.5;
 
-/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table.
+/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table, with a scale bar and
+/// the situation timeline under it.
 void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r,
                           const trajectory_style& style = {});
 

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The man pages as a person reads them: `sbs generate-docs` writes them, `man -l` renders each
+# (groff, as man shows it), and the text must read as a page, not as its source: no Markdown
+# table rows or backticks, no CLI11 type labels, no build/sbs; sbs(5)'s tables are boxed
+# tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT. And --help:
+# "sbs" in its usage line, positionals without CLI11's type, examples and where the pages are;
+# bash and zsh completion of values (choices, shipped scenarios and models, .sbs files).
+#   man_pages_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$1 src=$2
+work=$(cd "$build" && pwd)/man_pages_test
+rm -rf "$work" && mkdir -p "$work"
+"$build/sbs" generate-docs --man-dir "$work/man" --language "$src/rules/README.md" \
+  --bash "$work/sbs.bash" --zsh "$work/_sbs" --version-text test
+fail=0
+for page in "$work"/man/man1/*.1 "$work"/man/man5/sbs.5; do
+  text=$(MANWIDTH=100 man -l "$page" 2>"$work/warnings.txt")
+  name=$(basename "$page")
+  printf '%s\n' "$text" > "$work/$name.txt"
+  check() { if grep -qE -- "$1" "$work/$name.txt"; then echo "FAIL: $name shows $2: $(grep -m1 -E -- "$1" "$work/$name.txt")"; fail=1; fi; }
+  check '^ *\| *-{3}' 'a Markdown table rule'
+  check '^ *\| .* \|$' 'a Markdown table row'
+  check '`' 'a backtick'
+  check 'build/sbs' 'build/sbs (an installed user has sbs)'
+  check '[A-Z]+:\{' 'a CLI11 type label'
+  check '-h,--help' 'CLI11'"'"'s -h,--help'
+done
+grep -q '┌' "$work/sbs.5.txt" || grep -q '^ *+-' "$work/sbs.5.txt" || { echo "FAIL: sbs(5) has no boxed table"; fail=1; }
+grep -qE '│ *drive\(L, R\) *│' "$work/sbs.5.txt" || { echo "FAIL: sbs(5)'s primitive table lacks its drive row"; fail=1; }
+for section in DESCRIPTION EXAMPLES OUTPUT; do
+  grep -q "^$section" "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) has no $section"; fail=1; }
+done
+grep -q 'default and paper: 30' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --trials' default"; fail=1; }
+grep -q 'default: all' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --situation's default"; fail=1; }
+grep -q 'could not be written' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s exit status lacks the unwritable output"; fail=1; }
+# --help, started by its path as from a build folder: the usage line names sbs, positionals
+# read "FILE (required)", and the top level ends with examples and where the pages are.
+help=$("$build/sbs" experiment --help)
+grep -q '^Usage: sbs experiment \[OPTIONS\] FILE$' <<<"$help" || { echo "FAIL: experiment --help's usage line: $(grep Usage <<<"$help")"; fail=1; }
+grep -q 'TEXT REQUIRED' <<<"$help" && { echo "FAIL: experiment --help shows CLI11's 'TEXT REQUIRED'"; fail=1; }
+grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does not say FILE is required"; fail=1; }
+"$build/sbs" --help | grep -q '^Examples: sbs check' || { echo "FAIL: sbs --help has no examples"; fail=1; }
+"$build/sbs" --help | grep -q 'man sbs-COMMAND' || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
+"$build/sbs" run --help | grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
+grep -q 'Examples: sbs check' "$work/sbs-check.1.txt" && { echo "FAIL: sbs-check(1) took the top level's examples as its description"; fail=1; }
+
+# Bash completion of values, as Tab gives them: choices, shipped scenario and model names,
+# .sbs files for FILE.
+mkdir -p "$work/files" && touch "$work/files/a.sbs" "$work/files/b.txt"
+complete_line() {
+  (cd "$work/files" && bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); _sbs; echo "${COMPREPLY[*]}"' _ "$work/sbs.bash" "$@")
+}
+want() { local got; got=$(complete_line "${@:2}"); [[ $got == "$1" ]] || { echo "FAIL: Tab after '${*:2}' gives '$got', not '$1'"; fail=1; }; }
+want 'S1 S2 S3 S4' sbs experiment --situation S
+want 'swarm-100k swarm-10k swarm-400' sbs run --scenario sw
+want 's3-to-s1 s3-to-s2 s3-to-s4' sbs studio a.sbs --scenario s3-to
+want 'khepera' sbs run --model kh
+want 'a.sbs' sbs check ''
+zsh -n "$work/_sbs" 2>/dev/null || { command -v zsh >/dev/null && { echo "FAIL: _sbs is not zsh"; fail=1; }; }
+grep -q "situation\[.*:(S1 S2 S3 S4 all)'" "$work/_sbs" || { echo "FAIL: zsh does not complete --situation's choices"; fail=1; }
+[[ $fail == 0 ]] && echo "ok: $(ls "$work"/man/man1/*.1 | wc -l) man1 pages and sbs(5) read as pages"
+exit $fail
