@@ -43,7 +43,7 @@ TEST_CASE("S1 from a fixed start: S4 -> S1, the box reaches the goal") {
   REQUIRE(r.box_paths.size() == 1);
   CHECK(r.box_paths[0].back().where.x_mm > scen.arena.width_mm - 60);
   std::ostringstream svg;
-  sim::write_trajectory_svg(svg, scen, r, "S1-fixed - rules/yamada-saito.sbs - seed 1");
+  sim::write_trajectory_svg(svg, scen, r, {0, "S1-fixed - rules/yamada-saito.sbs - seed 1"});
   CHECK(svg.str().find("<svg") == 0);
   CHECK(svg.str().find("robot in S1") != std::string::npos);
   // It says what it is a plot of, and at what scale (0.6 px/mm: a 200 mm bar, 120 px).
