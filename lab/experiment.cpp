@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <numbers>
 #include <thread>
 
 #include <fmt/format.h>
@@ -25,6 +26,38 @@ std::string lower(std::string s) {
 std::string join_dir(const std::string& dir, const std::string& file) {
   if (dir.empty()) return file;
   return dir.back() == '/' ? dir + file : dir + "/" + file;
+}
+
+// Robot v's situation change at this cycle: the world is still at the cycle's start, so the
+// other robots' and the boxes' poses are the ones its controller decided from.
+trial_change change_at(const world& w, const cycle_view& v) {
+  const auto& m = v.ctl.rules().model;
+  trial_change c;
+  c.time_s = exact_seconds(v.record.time_s);
+  c.to = v.record.situation >= 0 ? m.situations[static_cast<std::size_t>(v.record.situation)].name : "?";
+  for (std::size_t o = 0; o < w.robot_count(); ++o) {
+    if (o == v.robot || w.state(o) == robot_state::removed) continue;
+    const pose p = w.robot_pose(o);
+    const double d = std::hypot(p.x_mm - v.where.x_mm, p.y_mm - v.where.y_mm);
+    if (c.near_mm < 0 || d < c.near_mm) c.near_mm = d;
+  }
+  if (c.near_mm >= 0) c.near_mm = std::round(c.near_mm);
+  const double radius = w.model(v.robot).body_diameter_mm / 2;
+  double best = trial_change_box_mm;
+  for (std::size_t j = 0; j < w.box_count(); ++j) {
+    if (!w.box_present(j)) continue;
+    // The robot's centre in the box's frame, then its distance to the box's outline.
+    const pose b = w.box_pose(j);
+    const auto size = w.box_size_mm(j);
+    const double a = b.heading_deg * std::numbers::pi / 180, dx = v.where.x_mm - b.x_mm, dy = v.where.y_mm - b.y_mm;
+    const double lx = std::cos(a) * dx + std::sin(a) * dy, ly = -std::sin(a) * dx + std::cos(a) * dy;
+    const double gap = std::hypot(std::max(0.0, std::abs(lx) - size[0] / 2), std::max(0.0, std::abs(ly) - size[1] / 2)) - radius;
+    if (gap <= best) {
+      best = gap;
+      c.box = w.kind(j) == box_kind::heavy ? 2 : 1;
+    }
+  }
+  return c;
 }
 
 }  // namespace
@@ -184,7 +217,7 @@ std::uint64_t world_fingerprint(const world& w) {
 
 trial_result run_trial(const compiled_rules& rules, const scenario& scen,
                        const std::string& situation, int index, std::uint64_t base_seed,
-                       double time_limit_s, const run_options& extra, bool coverage) {
+                       double time_limit_s, const run_options& extra, bool coverage, bool history) {
   const std::uint64_t seed = derive_seed(base_seed, situation, index);
   run_options o = extra;
   if (!o.stop) o.stop = &batch_stop_flag();
@@ -192,21 +225,33 @@ trial_result run_trial(const compiled_rules& rules, const scenario& scen,
   o.stop_at_success = true;
   o.watch_lines = true;  // the paper's worlds have a few robots: the watch costs nothing to speak of
   std::uint64_t fingerprint = 0;
+  const world* started = nullptr;  // lives through the run; read in on_cycle, before the step
   o.on_start = [&, chained = extra.on_start](const world& w) {
     fingerprint = world_fingerprint(w);
+    started = &w;
     if (chained) chained(w);
   };
   // One counter for the run: every robot-cycle, pauses included, as `sbs run --trace` rows.
   coverage_counter counter;
-  if (coverage)
+  std::map<std::string, std::vector<trial_change>> changes;
+  std::vector<int> last_situation;  // per robot index; -2 before its first cycle
+  if (coverage || history)
     o.on_cycle = [&, chained = extra.on_cycle](const cycle_view& v) {
-      counter.count(v.record.situation, v.record.states);
+      if (coverage) counter.count(v.record.situation, v.record.states);
+      if (history) {
+        if (v.robot >= last_situation.size()) last_situation.resize(v.robot + 1, -2);
+        if (v.record.situation != last_situation[v.robot] && started) {
+          last_situation[v.robot] = v.record.situation;
+          changes[v.name].push_back(change_at(*started, v));
+        }
+      }
       if (chained) chained(v);
     };
   auto t = summarize_trial(run_scenario(rules, scen, seed, o), situation, index, seed,
                            rule_situation(rules.model, situation));
   t.world = fingerprint;
   if (coverage) t.coverage = counter.named(rules);
+  t.changes = std::move(changes);
   return t;
 }
 
@@ -354,7 +399,7 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
           changes[i] = run_transition(*rules, scen, t.from, t.to, c.seed);
         else
           trials[i] = run_trial(*rules, scen, t.situation, t.index, c.seed, c.time_limit_s, {},
-                                c.coverage);
+                                c.coverage, true);
       },
       progress);
   for (std::size_t i = 0; i < tasks.size(); ++i) {

@@ -20,6 +20,21 @@
 
 namespace sbs::sim {
 
+/// One robot's situation change in a static trial (the results JSON's `changes`).
+struct trial_change {
+  double time_s = 0;    ///< the cycle it happened in, simulated s
+  std::string to;       ///< the situation entered (the rule file's name; "?" for none)
+  /// The nearest other robot on the table then, centre to centre, whole mm; -1 when alone.
+  double near_mm = -1;
+  /// The box within trial_change_box_mm of the robot's body then (the nearest): 0 none, 1 light, 2 heavy.
+  int box = 0;
+  bool operator==(const trial_change&) const = default;
+};
+
+/// A box counts as the one a robot pushes when its outline is within this of the robot's body,
+/// edge to edge, mm (the proximity sensors' reach).
+inline constexpr double trial_change_box_mm = 50;
+
 /// One static trial: one random initial placement of one situation's scenario.
 struct trial_result {
   std::string situation;     ///< "S1".."S4": the scenario and the true situation
@@ -38,6 +53,9 @@ struct trial_result {
   /// Fingerprint of the world at its start (every robot's and box's pose, every box's size):
   /// the same for any rules on the same trial (`sbs compare` checks it).
   std::uint64_t world = 0;
+  /// Per robot name, its situation changes in order, the first at its first cycle (recorded by
+  /// run_trial with `history`; empty in results written before they were).
+  std::map<std::string, std::vector<trial_change>> changes;
   /// Robot-cycles per set and state (experiment_config::coverage; summed into
   /// experiment_data::coverage and not kept per trial in the JSON).
   run_coverage coverage;
@@ -158,11 +176,12 @@ std::vector<experiment_task> shard_tasks(const experiment_config& c);
 void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& job,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// Runs one static trial (scenario of its situation) and condenses the run.
+/// Runs one static trial (scenario of its situation) and condenses the run; with `history`
+/// it keeps each robot's situation changes (trial_result::changes).
 trial_result run_trial(const compiled_rules& rules, const scenario& scen,
                        const std::string& situation, int index, std::uint64_t base_seed,
                        double time_limit_s, const run_options& extra = {},
-                       bool coverage = false);
+                       bool coverage = false, bool history = false);
 
 /// Fingerprint of a world's start: robot and box poses and box sizes (FNV-1a of their bits).
 std::uint64_t world_fingerprint(const world& w);

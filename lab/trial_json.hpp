@@ -23,10 +23,11 @@ T json_key(const nlohmann::json& j, const char* key, const std::string& file) {
   }
 }
 
-/// The trial as an object: situation, index, seed, success, the times (s), fired, world, and
-/// with `lines` its line counts.
+/// The trial as an object: situation, index, seed, success, the times (s), fired, world, with
+/// `lines` its line counts, and `changes` (each robot's situation changes) when it has them.
 nlohmann::json trial_to_json(const trial_result& t, bool lines);
-/// Reads an object written by trial_to_json (`lines`: it must carry the line counts).
+/// Reads an object written by trial_to_json (`lines`: it must carry the line counts); throws
+/// experiment_error naming the trial and robot for a `changes` entry it cannot read.
 trial_result trial_from_json(const nlohmann::json& j, const std::string& file, bool lines);
 
 }  // namespace sbs::sim
