@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lab/experiment.hpp"
+#include "lab/trial_json.hpp"
 #include "lang/file_reader.hpp"
 
 namespace sbs::cli {
@@ -38,6 +39,50 @@ bool expand_folders(const std::string& cmd, const std::vector<std::string>& give
     std::sort(inside.begin(), inside.end());
     files.insert(files.end(), inside.begin(), inside.end());
   }
+  return true;
+}
+
+// Each static trial's situation changes in results `j` (file `f`) as one history per trial,
+// appended to `traces`. Results written before the histories were kept give none: a note says
+// so (their coverage still counts). False, with the message printed, on a record it cannot read.
+bool add_histories(const std::string& cmd, const nlohmann::json& j, const compiled_rules& rules, const std::string& f,
+                   std::vector<run_trace>& traces) {
+  const auto& m = rules.model;
+  std::size_t found = 0;
+  try {
+    const bool lines = j.contains("lines_counted") && j["lines_counted"] == true;
+    for (const auto& record : sim::json_key<nlohmann::json>(j, "trial_results", f)) {
+      const auto t = sim::trial_from_json(record, f, lines);
+      if (t.changes.empty()) continue;
+      run_trace tr;
+      tr.file = fmt::format("{} {} #{}", f, t.situation, t.index);
+      tr.history = true;
+      for (const auto& [robot, changes] : t.changes) {
+        tr.robots.push_back(robot);
+        auto& cycles = tr.cycles.emplace_back();
+        for (const auto& c : changes) {
+          trace_cycle q;
+          q.time_s = c.time_s;
+          q.situation = m.find_situation(c.to);
+          if (q.situation < 0 && c.to != "?")
+            throw sim::experiment_error(fmt::format("{}: trial {} #{}: robot {}'s situation '{}' is not one of {}'s", f,
+                                                    t.situation, t.index, robot, c.to, m.file));
+          set_inputs_from_situation(m, q);
+          q.near_mm = c.near_mm;
+          q.box = c.box;
+          cycles.push_back(q);
+        }
+      }
+      traces.push_back(std::move(tr));
+      ++found;
+    }
+  } catch (const sim::experiment_error& e) {
+    fmt::print(stderr, "sbs {}: error: --runs: {}\n", cmd, e.what());
+    return false;
+  }
+  if (found == 0)
+    fmt::print(stderr, "sbs {}: note: --runs: '{}' holds no situation changes (results written before they were "
+                       "kept): its coverage counts, but no flapping can be read from it\n", cmd, f);
   return true;
 }
 
@@ -78,6 +123,7 @@ bool load_runs(const std::string& cmd, const std::vector<std::string>& given, co
           return false;
         }
         out.add(c);
+        if (traces && !add_histories(cmd, j, rules, f, *traces)) return false;
       } else {
         out.add(coverage_from_trace(text, rules, f));
         if (traces) traces->push_back(read_run_trace(text, rules, f));

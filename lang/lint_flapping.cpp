@@ -70,6 +70,7 @@ double nearest_robot_mm(const run_trace& tr, std::size_t r, const trace_cycle& a
 // The changes into one situation: which input flipped which way, robots near, states held.
 struct change_stats {
   long changes = 0, M_rose = 0, M_fell = 0, T_rose = 0, T_fell = 0, near = 0, posed = 0;
+  long boxed = 0, heavy = 0, light = 0;  // changes whose box is known; of them at the heavy / a light box
   std::vector<long> true_count;  // per state
 };
 
@@ -89,6 +90,7 @@ struct pair_report {
   long moments = 0;               // what true_count counts over
   std::map<std::string, long> situations;  // oscillation: cycles per situation
   long longest = 0;
+  bool history = false;           // flapping: some of it read from results' histories
   std::string longest_where;      // oscillation: "r2 at 869.2 s"
 };
 
@@ -175,6 +177,16 @@ run_trace read_run_trace(std::string_view csv, const compiled_rules& rules, cons
   return out;
 }
 
+void set_inputs_from_situation(const model& m, trace_cycle& c) {
+  int found = 0;
+  for (int v = 0; v < 4 && c.situation >= 0; ++v)
+    if (m.situation_of(v & 1, v & 2) == c.situation) {
+      ++found;
+      c.M = v & 1, c.T = v & 2;
+    }
+  c.inputs_known = found == 1;
+}
+
 diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<run_trace>& traces,
                                  const flapping_options& opt) {
   const auto& m = rules.model;
@@ -201,6 +213,7 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
         auto& rep = flaps[pair];
         rep.robots.push_back({robot_label(traces, t, r), static_cast<long>(js.size())});
         rep.total += static_cast<long>(js.size());
+        rep.history = rep.history || tr.history;
         std::set<std::size_t> at;  // the changes of these returns, each once
         for (auto j : js) {
           rep.stays_s.push_back(cs[changes[j + 1]].time_s - cs[changes[j]].time_s);
@@ -213,19 +226,30 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
           auto& c = rep.into[now.situation];
           if (c.true_count.empty()) c.true_count.assign(m.states.size(), 0);
           ++c.changes;
-          c.M_rose += now.M && !before.M;
-          c.M_fell += !now.M && before.M;
-          c.T_rose += now.T && !before.T;
-          c.T_fell += !now.T && before.T;
-          if (now.has_pose) {
+          if (now.inputs_known && before.inputs_known) {
+            c.M_rose += now.M && !before.M;
+            c.M_fell += !now.M && before.M;
+            c.T_rose += now.T && !before.T;
+            c.T_fell += !now.T && before.T;
+          }
+          if (!std::isnan(now.near_mm)) {
+            ++c.posed;
+            c.near += now.near_mm >= 0 && now.near_mm <= opt.near_robot_mm;
+          } else if (now.has_pose) {
             ++c.posed;
             c.near += nearest_robot_mm(tr, r, now) <= opt.near_robot_mm;
+          }
+          if (now.box >= 0) {
+            ++c.boxed;
+            c.heavy += now.box == 2;
+            c.light += now.box == 1;
           }
           count_states(c.true_count, now.states);
         }
       }
       // Behaviors: stretches where each cycle's behavior is the one of two cycles before and
-      // not the one before it.
+      // not the one before it (a history has no cycles).
+      if (tr.history) continue;
       std::map<std::pair<int, int>, long> robot_cycles;
       for (std::size_t q = 2, start = 0; q <= cs.size(); ++q) {
         const bool alternating = q < cs.size() && cs[q].behavior == cs[q - 2].behavior && cs[q].behavior != cs[q - 1].behavior;
@@ -283,8 +307,10 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
       std::string flips;
       for (auto [n, what] : {std::pair{c.T_rose, "T rose"}, {c.T_fell, "T fell"}, {c.M_rose, "M rose"}, {c.M_fell, "M fell"}})
         if (n > 0) flips += fmt::format("{}{} at {}", flips.empty() ? "" : ", ", what, n);
-      where += fmt::format("; into {} ({} changes): {}", m.situations[static_cast<std::size_t>(to)].name, c.changes, flips);
+      where += fmt::format("; into {} ({} changes): {}", m.situations[static_cast<std::size_t>(to)].name, c.changes,
+                           flips.empty() ? "no input known to flip" : flips);
       if (c.posed > 0) where += fmt::format(", another robot within {:g} mm at {}", opt.near_robot_mm, c.near);
+      if (c.boxed > 0) where += fmt::format(", at the heavy box at {}, at a light box at {}", c.heavy, c.light);
       const std::string states = common_states(m, c.true_count, c.changes);
       if (!states.empty()) where += ", holding " + states;
     }
@@ -295,6 +321,9 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
         robots_text(rep.robots, " times"), rep.total, rep.stays_s.front(), rep.stays_s.back(),
         rep.stays_s[rep.stays_s.size() / 2], where);
     d.notes.push_back({B.pos, fmt::format("{} is declared here", B.name)});
+    if (rep.history)
+      d.notes.push_back({A.pos, "read from results' situation changes (sbs experiment --json): the inputs from the "
+                                "situations' definitions; behaviors that alternate cycle by cycle need traces (sbs run --trace)"});
     flap_ds.push_back({rep.total, std::move(d)});
   }
   for (auto& [pair, rep] : oscillations) {

@@ -8,6 +8,7 @@
 //   k cycles (the classic oscillation of behavior-based control), with the situation and
 //   states in which it happened.
 #include <array>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,12 +26,19 @@ struct trace_cycle {
   int situation = -1;              ///< index into model::situations; -1 "?"
   int behavior = -1;               ///< index into model::behaviors; -1 default, -2 pause
   bool M = false, T = false;       ///< the recognizer's inputs
+  bool inputs_known = true;        ///< false when M and T are not known (a history's situation covers several)
   state_vector states = 0;         ///< bit i = model::states[i]
+  /// A history's (not a trace's): the nearest other robot, centre to centre, mm (-1 alone;
+  /// NaN: not recorded, from the poses when there are any).
+  double near_mm = std::numeric_limits<double>::quiet_NaN();
+  int box = -1;                    ///< a history's: the box pushed, 0 none, 1 light, 2 heavy; -1 not known
 };
 
-/// One trace CSV: each robot's cycles in time order.
+/// One trace CSV (each robot's cycles in time order), or one trial's situation history from a
+/// results JSON (`history`: one entry per change, no behaviors: no oscillation is read from it).
 struct run_trace {
   std::string file;
+  bool history = false;
   std::vector<std::string> robots;                ///< names, in order of first row
   std::vector<std::vector<trace_cycle>> cycles;   ///< per robot
 };
@@ -39,6 +47,10 @@ struct run_trace {
 /// coverage_error (run_coverage.hpp) with FILE:LINE on a row that is not a trace row, a
 /// behavior or situation the rules lack, or a trace of other rules (a state without column).
 run_trace read_run_trace(std::string_view csv, const compiled_rules& rules, const std::string& file);
+
+/// Sets a history entry's M and T from its situation's definition (the (M, T) its condition
+/// holds in; inputs_known false when it holds in several or none, or the situation is "?").
+void set_inputs_from_situation(const model& m, trace_cycle& c);
 
 /// The thresholds of the two findings.
 struct flapping_options {
