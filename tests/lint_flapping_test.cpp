@@ -225,3 +225,67 @@ TEST_CASE("sbs lint --runs: the paper's S3 run flaps between S2 and S3 on T, in 
   CHECK(sbs_test::run_cli("lint " + rules + " --flap-returns 3", dir).code == 2);
   CHECK(sbs_test::run_cli("lint " + rules + " --runs " + (dir / "s1.csv").string() + " --flap-cycles 1", dir).code == 2);
 }
+
+TEST_CASE("sbs lint --runs: an experiment's JSON names the S2/S3 flapping from its histories; S1 and old results do not") {
+  const auto dir = sbs_test::make_scratch_dir("sbs_lint_flapping_batch");
+  const std::string rules = test::paper_path();
+  auto batch = [&](const std::string& situation, const fs::path& out) {
+    auto r = sbs_test::run_cli("experiment " + rules + " --situation " + situation + " --trials 3 --seed 1 --json " + out.string(), dir);
+    REQUIRE(fs::exists(out));
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  };
+  fs::create_directories(dir / "runs");
+  const auto s3 = batch("S3", dir / "runs" / "s3.json");
+  // Every trial record carries each robot's changes, the first at its first cycle.
+  REQUIRE(s3["trial_results"].size() == 3);
+  for (const auto& t : s3["trial_results"]) {
+    REQUIRE(t.contains("changes"));
+    CHECK(t["changes"].size() == 4);
+    const auto r1 = t["changes"]["r1"].get<std::string>();  // "0.6 S4 265 -; 6.9 S3 290 h; ..."
+    CHECK(r1.find(" S4 ") != std::string::npos);
+  }
+  auto text = sbs_test::run_cli("lint " + rules + " --runs " + (dir / "runs" / "s3.json").string(), dir);
+  INFO(text.err);
+  CHECK(text.code == 0);
+  CHECK(text.err.find("warning: S2 and S3 flap: ") != std::string::npos);
+  CHECK(text.err.find("(s3.json S3 #0)") != std::string::npos);
+  // The input that flipped comes from the situations' definitions: S3 = M and not T, S2 = M and T.
+  CHECK(text.err.find("into S2 (") != std::string::npos);
+  CHECK(text.err.find("T rose at") != std::string::npos);
+  CHECK(text.err.find("T fell at") != std::string::npos);
+  CHECK(text.err.find("M rose") == std::string::npos);
+  CHECK(text.err.find("another robot within 150 mm at") != std::string::npos);
+  CHECK(text.err.find("at the heavy box at") != std::string::npos);
+  CHECK(text.err.find("need traces (sbs run --trace)") != std::string::npos);
+  // A folder of them reads the same; JSON output has the one finding.
+  auto json = sbs_test::run_cli("lint " + rules + " --format json --runs " + (dir / "runs").string(), dir);
+  REQUIRE(json.code == 0);
+  const auto found = nlohmann::json::parse(json.out);
+  int flaps = 0;
+  for (const auto& d : found["diagnostics"]) flaps += d["code"] == "flapping";
+  CHECK(flaps == 1);
+
+  // An S1 batch (one robot alone) does not flap.
+  batch("S1", dir / "s1.json");
+  auto quiet = sbs_test::run_cli("lint " + rules + " --runs " + (dir / "s1.json").string(), dir);
+  CHECK(quiet.code == 0);
+  CHECK(quiet.err.find("[flapping]") == std::string::npos);
+
+  // Results of the older shape (no histories) are read for their coverage, with a note.
+  auto old = s3;
+  for (auto& t : old["trial_results"]) t.erase("changes");
+  { std::ofstream(dir / "old.json") << old.dump(2) << "\n"; }
+  auto older = sbs_test::run_cli("lint " + rules + " --runs " + (dir / "old.json").string(), dir);
+  CHECK(older.code == 0);
+  CHECK(older.err.find("holds no situation changes") != std::string::npos);
+  CHECK(older.err.find("[flapping]") == std::string::npos);
+
+  // A history that cannot be read is refused with its place.
+  auto bad = s3;
+  bad["trial_results"][1]["changes"]["r2"] = "0 S3 90";
+  { std::ofstream(dir / "bad.json") << bad.dump(2) << "\n"; }
+  auto refused = sbs_test::run_cli("lint " + rules + " --runs " + (dir / "bad.json").string(), dir);
+  CHECK(refused.code == 2);
+  CHECK(refused.err.find("trial S3 1: changes of 'r2': change '0 S3 90' is not 'TIME SITUATION NEAR BOX'") != std::string::npos);
+}
