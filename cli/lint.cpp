@@ -123,9 +123,9 @@ const sbs::cli::command_registration lint_command{"lint", [](CLI::App& app, int&
   auto* runs = cmd->add_option("--runs", args->runs,
                   "rank coverage gaps by the robot-time of these runs: sbs experiment --json "
                   "results or sbs run --trace CSVs, or folders of them; notes on behaviors that never won a cycle; "
-                  "from traces, situations and behaviors that flap");
+                  "situations that flap (from traces and results), behaviors that oscillate (from traces)");
   sbs::cli::add_integer_option(cmd, "--flap-returns", args->flapping.returns, 0, 1000000,
-                               "with --runs traces: report a robot whose situation went A -> B -> A (the stay "
+                               "with --runs: report a robot whose situation went A -> B -> A (the stay "
                                "shorter than t_M) more than N times (default 2)")
       ->type_name("N")
       ->needs(runs);
