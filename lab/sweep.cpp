@@ -276,7 +276,7 @@ sweep_data run_sweep(const std::vector<std::shared_ptr<const compiled_rules>>& r
         const auto& t = tasks[i];
         scenario scen = scenarios.at(t.situation);
         apply_physics_overrides(scen, point_overrides(c, t.point));  // checked above: cannot throw
-        results[i] = run_trial(*rules.at(t.file), scen, t.situation, t.index, c.seed, c.time_limit_s);
+        results[i] = run_trial(*rules.at(t.file), scen, t.situation, t.index, c.seed, c.time_limit_s, {}, false, true);
         if (left[t.point].fetch_sub(1) == 1) points_done.fetch_add(1);
       },
       [&](std::size_t done, std::size_t count) {
