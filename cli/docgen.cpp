@@ -168,12 +168,13 @@ std::string man_sbs(const CLI::App& app, const std::string& version) {
 }
 
 /// A Markdown table (its rows, header first, the `| --- |` line left out) as a tbl table:
-/// boxed, the header bold, each cell a text block that wraps.
+/// boxed, the header bold, each cell a text block that wraps, ragged right (a narrow cell
+/// cannot be justified without troff's "cannot adjust line" warnings).
 std::string roff_table(const std::vector<std::vector<std::string>>& rows) {
   if (rows.empty()) return {};
   std::size_t n = 0;
   for (const auto& r : rows) n = std::max(n, r.size());
-  std::string o = ".TS\nallbox tab(|);\n";
+  std::string o = ".na\n.TS\nallbox tab(|);\n";
   for (std::size_t i = 0; i < n; ++i) o += i ? " lb" : "lb";
   o += "\n";
   for (std::size_t i = 0; i < n; ++i) o += i ? " lx" : "lx";
@@ -182,7 +183,7 @@ std::string roff_table(const std::vector<std::vector<std::string>>& rows) {
     for (std::size_t i = 0; i < n; ++i) o += (i ? "|" : "") + std::string("T{\n") + roff_inline(i < r.size() ? r[i] : "") + "\nT}";
     o += "\n";
   }
-  return o + ".TE\n";
+  return o + ".TE\n.ad\n";
 }
 
 /// A Markdown table row's cells, trimmed: "| a | b |" -> {"a", "b"}.

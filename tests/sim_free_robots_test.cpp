@@ -76,7 +76,7 @@ TEST_CASE("no contact begins while a robot moves outside the solver, in the pape
 TEST_CASE("no contact begins while a robot moves outside the solver, in a crowd where boxes come and go") {
   // Events add and remove boxes in the cycles the crowd's sensing grid is in use (over 32 bodies):
   // a robot must see a box added in that cycle, and no robot may meet a box that is gone.
-  std::string text = "[arena]\nwidth_mm = 1500\nheight_mm = 1200\n[[robots]]\ncount = 90\n[[boxes]]\nkind = \"light\"\ncount = 6\n";
+  std::string text = "[arena]\nwidth_mm = 2200\nheight_mm = 1800\n[[robots]]\ncount = 90\n[[boxes]]\nkind = \"light\"\ncount = 6\n";
   // A box added every 0.5 s from 0.35 s (light and heavy in turn), each removed 1 s later.
   for (int k = 0; k < 20; ++k) {
     const double t = 0.35 + 0.5 * k;
