@@ -25,6 +25,7 @@ for r in yamada-saito steady-push; do
     grep -q '<svg' "$out/img/$r/$s.svg" 2>/dev/null || { echo "FAIL: no trajectory $r/$s.svg"; fail=1; }
   done
 done
+grep -q '<svg' "$out/img/yamada-saito-summary.svg" || { echo "FAIL: no yamada-saito-summary.svg"; fail=1; }
 grep -q '<html\|<!DOCTYPE' "$out/img/yamada-saito/S3.html" || { echo "FAIL: no replay S3.html"; fail=1; }
 [ -z "$(ls -A "$out/study"/*.part 2>/dev/null)" ] || { echo "FAIL: a .part file was left"; fail=1; }
 [ "$fail" = 0 ] && echo "script/figures: $n sweep figures, 8 trajectories, 1 replay"
