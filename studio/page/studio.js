@@ -342,6 +342,9 @@ $('zoom-in').onclick = zoomCentre(1.5);
 $('zoom-out').onclick = zoomCentre(1 / 1.5);
 $('zoom-fit').onclick = () => { if (arena) { arena.resetView(); dirty = true; } };
 $('trails').onchange = () => { trailsTouched = true; dirty = true; };
+// A click on the summary is the person's choice at once: the toggle event comes later, after a
+// state update may already have folded the list again.
+$('summary').addEventListener('click', () => { listTouched = true; });
 $('list').addEventListener('toggle', () => { if (studio.state && $('list').open !== (studio.state.robots.length <= 20)) listTouched = true; dirty = true; });
 for (const id of ['filter-situation', 'filter-behavior', 'filter-name']) $(id).addEventListener('input', () => { dirty = true; });
 window.addEventListener('resize', () => { dirty = true; });
