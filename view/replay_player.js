@@ -211,7 +211,7 @@ const SbsPlayer = (() => {
       this.byName = {};
       this.events = [];   // [{t, label}]
       this.more = new Set();  // robots past maxStrips: counted, not drawn
-      this.strip = 12; this.gap = 4; this.top = 16; this.axis = 24;  // px
+      Object.assign(this, Timeline.layout);
       this.endS = 1;
       // Lined up with the arena's table: 0 s at its left wall, the end at the goal wall.
       this.width = arena.cv.width;
@@ -290,6 +290,12 @@ const SbsPlayer = (() => {
   }
 
   Timeline.maxStrips = 16;  // robots given a strip (as the SVG's timeline)
+  Timeline.layout = {strip: 12, gap: 4, top: 16, axis: 24};  // px
+  // The timeline's height for `robots` robots, px: what a page keeps free under the table.
+  Timeline.heightFor = robots => {
+    const L = Timeline.layout, n = Math.min(robots, Timeline.maxStrips);
+    return L.top + n * (L.strip + L.gap) + L.axis + (robots > n ? 14 : 0);
+  };
 
   // A legend: one coloured dot per situation, what else the table shows (lamp, goal wall, box,
   // heading tick, switched-off robot); with `withLines` the band that marks a line.

@@ -56,9 +56,10 @@ function accept(s) {
 }
 
 // The room the table may take: the window less the side panel, below the toolbar.
-function fitBox() {
+function fitBox(robots) {
   const top = $('view').getBoundingClientRect().top + window.scrollY;
-  return {w: Math.max(300, window.innerWidth - $('side').offsetWidth - 48), h: Math.max(240, window.innerHeight - top - 40)};  // the legend's line under it
+  const under = 40 + SbsPlayer.Timeline.heightFor(robots);  // the legend's line and the timeline
+  return {w: Math.max(300, window.innerWidth - $('side').offsetWidth - 48), h: Math.max(240, window.innerHeight - top - under)};
 }
 
 function robotLine(r) {
@@ -125,9 +126,10 @@ function draw() {
   const s = studio.state;
   if (!s) return;
   const t0 = performance.now();
-  const key = JSON.stringify(s.arena) + '|' + window.innerWidth + 'x' + window.innerHeight;
+  const key = JSON.stringify(s.arena) + '|' + window.innerWidth + 'x' + window.innerHeight + '|' +
+      Math.min(s.robots.length, SbsPlayer.Timeline.maxStrips + 1);  // the timeline's strips
   if (key !== arenaKey) {
-    arena = new SbsPlayer.Arena($('view'), {arena: {w: s.arena.w, h: s.arena.h}, lamp: s.arena.lamp, robot_d: s.arena.robot_d}, fitBox());
+    arena = new SbsPlayer.Arena($('view'), {arena: {w: s.arena.w, h: s.arena.h}, lamp: s.arena.lamp, robot_d: s.arena.robot_d}, fitBox(s.robots.length));
     arenaKey = key;
     studio.arena = arena;
   }
