@@ -88,6 +88,10 @@ struct robot_model {
   /// 0..ir_reading_max; beyond the last distance 0 (nothing sensed).
   response_curve proximity_curve{{0, 8, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120},
                                  {1023, 1023, 1000, 450, 275, 190, 150, 125, 110, 100, 90, 80, 0}};
+  /// The proximity sensors' reach, mm edge to edge: another robot's (or a box's) body this near
+  /// counts as within sensing range in a run's statistics (sim/runner.hpp, near_cycles). Khepera:
+  /// 50, where its curve reads 150, the paper's presence-threshold. Less than curve_zero_mm.
+  double proximity_reach_mm = 50;
   /// Ambient light facing the lamp against distance to it, 50 W lamp (docs/khepera.md); LOWER is
   /// brighter.
   response_curve light_curve{{0, 75, 100, 200, 400, 550, 750, 900, 1500},

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "lang/file_reader.hpp"
+#include "runtime/proximity_levels.hpp"
 #include "runtime/serial_rates.hpp"
 #include "runtime/toml_reader.hpp"
 
@@ -110,8 +111,14 @@ class reader : public toml_reader {
     m.ir_reading_max = integer(need(ir, "ir", "max_reading"), "ir.max_reading", 1, 65535);
     mounts(ir, m);
     auto& prox = sub(ir, "ir", "proximity");
-    only(prox, "ir.proximity", {"distance_mm", "reading"}, true);
+    only(prox, "ir.proximity", {"distance_mm", "reading", "reach_mm"}, true);
     m.proximity_curve = curve(prox, "ir.proximity", m.ir_reading_max);
+    m.proximity_reach_mm = num(prox, "ir.proximity", "reach_mm", 0, 1e6);
+    // A reach where the curve reads 0 would count robots the sensors cannot see as near.
+    if (const double zero = curve_zero_mm(m.proximity_curve); !(m.proximity_reach_mm < zero))
+      fail(prox.get("reach_mm"), "ir.proximity.reach_mm",
+           fmt::format("{:g} mm is beyond the proximity curve, which reads 0 from {:g} mm (ir.proximity.distance_mm)",
+                       m.proximity_reach_mm, zero));
     auto& light = sub(ir, "ir", "light");
     only(light, "ir.light", {"distance_mm", "reading", "dark_reading"}, true);
     m.light_curve = curve(light, "ir.light", m.ir_reading_max);

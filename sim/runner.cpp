@@ -35,37 +35,38 @@ void flush_fired(robot_slot& s, robot_summary& sum, const compiled_rules& rules)
 }
 
 /// The robots' poses at a cycle's start and a grid of cells over them, so that "is another
-/// robot within gap_mm, edge to edge" costs a few cells, not every robot (swarm-10k: 10^8
-/// pairs a cycle). The same exact test on the same poses as a scan of every robot; each
-/// robot's body is its own model's (a world may mix robots).
+/// robot within robot i's sensing reach, edge to edge" costs a few cells, not every robot
+/// (swarm-10k: 10^8 pairs a cycle). The same exact test on the same poses as a scan of every
+/// robot; each robot's body and reach are its own model's (a world may mix robots).
 struct near_index {
-  double gap_mm;
   std::vector<pose> poses;        ///< per robot index, world::robot_pose
   std::vector<double> r_mm;       ///< per robot index: its body radius
+  std::vector<double> reach_mm;   ///< per robot index: its robot_model::proximity_reach_mm
   std::vector<char> present;      ///< not removed
-  /// The present robots by cell, cells of the largest centre-to-centre reach (2 r_max + gap),
+  /// The present robots by cell, cells of the largest centre-to-centre reach (2 r_max + reach_max),
   /// above scan_max robots.
   cell_grid<std::size_t> grid;
   /// Up to this many robots, the scan of them all is cheaper than the grid.
   static constexpr std::size_t scan_max = 32;
 
-  explicit near_index(double gap) : gap_mm(gap) {}
-
   void build(const world& w, std::size_t n) {
     poses.resize(n);
     present.resize(n);
     r_mm.resize(n);
-    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300, r_max = 0;
+    reach_mm.resize(n);
+    double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300, r_max = 0, reach_max = 0;
     for (std::size_t k = 0; k < n; ++k) {
       poses[k] = w.robot_pose(k);
       present[k] = w.state(k) != robot_state::removed;
       r_mm[k] = w.model(k).body_diameter_mm / 2;
+      reach_mm[k] = w.model(k).proximity_reach_mm;
       if (!present[k]) continue;
       r_max = std::max(r_max, r_mm[k]);
+      reach_max = std::max(reach_max, reach_mm[k]);
       xlo = std::min(xlo, poses[k].x_mm), xhi = std::max(xhi, poses[k].x_mm);
       ylo = std::min(ylo, poses[k].y_mm), yhi = std::max(yhi, poses[k].y_mm);
     }
-    const double cell_mm = 2 * r_max + gap_mm;
+    const double cell_mm = 2 * r_max + reach_max;
     if (n <= scan_max || !(xhi >= xlo) || !(yhi >= ylo)) return;
     // Cells of the largest reach (clamped at the edges: a robot within reach is still in one
     // of the 3 x 3 cells around), at most about 4 per robot.
@@ -78,7 +79,7 @@ struct near_index {
   }
 
   bool close(std::size_t i, std::size_t k) const {
-    const double near_mm = r_mm[i] + r_mm[k] + gap_mm;  // centre to centre
+    const double near_mm = r_mm[i] + r_mm[k] + reach_mm[i];  // centre to centre; i observes
     const double dx = poses[k].x_mm - poses[i].x_mm, dy = poses[k].y_mm - poses[i].y_mm;
     // hypot's answer where it is certain without the call (1% either side of the line).
     const double d2 = dx * dx + dy * dy;
@@ -87,7 +88,7 @@ struct near_index {
     return std::hypot(dx, dy) <= near_mm;
   }
 
-  /// Another robot on the table (not removed) within gap_mm of robot i's body, edge to edge.
+  /// Another robot on the table (not removed) within robot i's reach of its body, edge to edge.
   bool any_near(std::size_t i) const {
     const std::size_t n = poses.size();
     if (n <= scan_max) {
@@ -209,10 +210,8 @@ run_result run_scenario(std::shared_ptr<const compiled_rules> rules, const scena
   run_result res;
   const double limit = o.time_limit_s > 0 ? o.time_limit_s : scen.time_limit_s;
   const double cycle = w.cycle_s();
-  // Edge to edge distance at which another robot is within the IR's ~50 mm reach.
-  constexpr double near_gap_mm = 50;
   std::vector<robot_slot> slots;
-  near_index nearby(near_gap_mm);
+  near_index nearby;
   std::vector<cycle_record> recs;  ///< this cycle's, per robot
   std::vector<char> ran;           ///< the robot's controller ran this cycle
   worker_pool pool(o.threads);

@@ -87,8 +87,9 @@ struct robot_summary {
   std::map<std::string, long> behavior_fired;   ///< selections per behavior ID ("default" too)
   long pause_cycles = 0;                        ///< cycles in the recognizer's pause
   long still_cycles = 0;                        ///< cycles its wheels were still (M can be checked)
-  /// Cycles another active robot's body was within sensing range (edge to edge <= 50 mm), and
-  /// of those, cycles our wheels were still: the chances to notice it (design note, docs/simulator.md).
+  /// Cycles another active robot's body was within sensing range (edge to edge <= this robot's
+  /// model's proximity_reach_mm: Khepera 50 mm, e-puck 35), and of those, cycles our wheels were
+  /// still: the chances to notice it (design note, docs/simulator.md).
   long near_cycles = 0, near_still_cycles = 0;
   /// Share of active time in situation `s`, 0..1.
   double share(const std::string& s) const {

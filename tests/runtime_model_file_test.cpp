@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "runtime/proximity_levels.hpp"
 #include "runtime/robot_model_file.hpp"
 
 using namespace sbs;
@@ -77,6 +78,7 @@ channel = 0
 [ir.proximity]
 distance_mm = [0, 10, 100]
 reading = [4500, 3000, 0]
+reach_mm = 40
 [ir.light]
 distance_mm = [0, 1000]
 reading = [100, 4000]
@@ -131,6 +133,8 @@ TEST_CASE("robots/khepera.toml is the built-in Khepera, field by field") {
   CHECK(file.wheel_force_max_n == def.wheel_force_max_n);
   CHECK(file.proximity_curve.distance_mm == def.proximity_curve.distance_mm);
   CHECK(file.proximity_curve.reading == def.proximity_curve.reading);
+  CHECK(file.proximity_reach_mm == def.proximity_reach_mm);
+  CHECK(file.proximity_reach_mm == 50);
   CHECK(file.light_curve.distance_mm == def.light_curve.distance_mm);
   CHECK(file.light_curve.reading == def.light_curve.reading);
   CHECK(file.light_dark_reading == def.light_dark_reading);
@@ -160,6 +164,11 @@ TEST_CASE("robots/e-puck.toml loads with the e-puck's figures") {
   CHECK(m.speed_steps(64.4) == 500);
   CHECK(m.speed_steps(300) == 1000);
   CHECK(m.speed_steps(-300) == -1000);
+  // Its reach is where its curve reads what the Khepera's reads at 50 mm (150 counts).
+  CHECK(m.proximity_reach_mm == 35);
+  const robot_model k;
+  CHECK(curve_reading(k.proximity_curve, k.proximity_reach_mm) == 150);
+  CHECK(curve_reading(m.proximity_curve, m.proximity_reach_mm) == doctest::Approx(150).epsilon(0.05));
 }
 
 TEST_CASE("a robot no C++ knows loads from its file") {
@@ -176,6 +185,7 @@ TEST_CASE("a robot no C++ knows loads from its file") {
   CHECK(m.light_dark_reading == 4500);
   CHECK(m.ir_reading_max == 5000);
   CHECK(m.control_cycle_s == 0.1);  // not in the file: the paper's cycle
+  CHECK(m.proximity_reach_mm == 40);
 }
 
 TEST_CASE("is_robot_model_path: a path, or a name (found by sim/data_dir)") {
@@ -235,6 +245,14 @@ TEST_CASE("bad robot files: the place and the key") {
   SUBCASE("distances that do not increase") {
     CHECK(error_of(with("distance_mm = [0, 10", "distance_mm = [0, 10, 10]")) ==
           "bad.toml:61:23: key 'ir.proximity.distance_mm[2]': distances must increase");
+  }
+  SUBCASE("a reach that is missing, negative or where the curve reads 0") {
+    CHECK(error_of(with("reach_mm", "")) == "bad.toml:60:1: key 'ir.proximity.reach_mm': missing");
+    CHECK(error_of(with("reach_mm", "reach_mm = -5")) ==
+          "bad.toml:63:12: key 'ir.proximity.reach_mm': -5 is out of range [0, 1000000]");
+    CHECK(error_of(with("reach_mm", "reach_mm = 100")) ==
+          "bad.toml:63:12: key 'ir.proximity.reach_mm': 100 mm is beyond the proximity curve, which reads 0 from "
+          "100 mm (ir.proximity.distance_mm)");
   }
   SUBCASE("curves of different lengths") {
     CHECK(error_of(with("distance_mm = [0, 1000]", "distance_mm = [0, 500, 1000]")).find(

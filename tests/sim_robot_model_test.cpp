@@ -164,3 +164,43 @@ TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's world
   cycle_hashes(scen, 3, 5, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
   CHECK(outer.seconds() > 0);
 }
+
+TEST_CASE("near another robot: within the observing robot's own model's reach (Khepera 50 mm, e-puck 35)") {
+  // Three still pairs 42 mm apart edge to edge, between the two reaches: two Kheperas, two
+  // e-pucks, a Khepera and an e-puck.
+  const double gap = 42;
+  const std::string dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  auto robot = [](const std::string& name, const char* model, double x, double y) {
+    return fmt::format("[[robots]]\nname = \"{}\"\nmodel = \"{}\"\nx_mm = {}\ny_mm = {}\nheading_deg = 90\n", name,
+                       model, x, y);
+  };
+  const std::string text = "[physics]\nwheel_speed_noise_relative = 0\n" +
+                           robot("k1", "khepera", 200, 200) + robot("k2", "khepera", 200 + 55 + gap, 200) +
+                           robot("e1", "e-puck", 200, 500) + robot("e2", "e-puck", 200 + 70 + gap, 500) +
+                           robot("k3", "khepera", 650, 350) + robot("e3", "e-puck", 650 + 27.5 + 35 + gap, 350);
+  const auto scen = sim::parse_scenario(text, dir + "/reach.toml", dir);
+  sim::run_options o;
+  o.time_limit_s = 2;
+  o.stop_at_success = false;
+  const auto r = sim::run_scenario(compile(std::string(SBS_SOURCE_DIR) + "/tests/rules/stand-still.sbs"), scen, 1, o);
+  REQUIRE(r.robots.size() == 6);
+  const long cycles = 20;
+  for (const auto& s : r.robots) {
+    CAPTURE(s.name);
+    const bool khepera = s.model == "khepera";
+    CHECK(s.near_cycles == (khepera ? cycles : 0));
+    CHECK(s.still_cycles > 0);
+  }
+  // The reach is the model file's: the same e-puck pair with a reach of 45 mm is near.
+  const sim::scenario wider = [&] {
+    auto s = scen;
+    for (auto& [name, m] : s.models)
+      if (m.name == "e-puck") m.proximity_reach_mm = 45;
+    return s;
+  }();
+  const auto r45 = sim::run_scenario(compile(std::string(SBS_SOURCE_DIR) + "/tests/rules/stand-still.sbs"), wider, 1, o);
+  CHECK(r45.robots[2].near_cycles == cycles);
+  CHECK(r45.robots[3].near_cycles == cycles);
+  CHECK(r45.robots[5].near_cycles == cycles);  // e3 sees the Khepera 42 mm away
+  CHECK(r45.robots[0].near_cycles == cycles);
+}

@@ -208,7 +208,7 @@ TEST_CASE("a made-up robot model file is a robot of the simulator, no C++ change
     f << "name = \"wide\"\n[body]\ndiameter_mm = 110\nmass_g = 270\n[wheels]\nbase_mm = 95\ndiameter_mm = 43\n"
          "force_max_n = 0.8\n[speed]\nstep_mm_s = 0.5\nlimit_steps = 400\n[encoders]\nmm_per_pulse = 0.05\n"
          "[serial]\ndialect = \"e-puck\"\nbaud = 115200\n[ir]\nmax_reading = 5000\n"
-      << mounts << "[ir.proximity]\ndistance_mm = [0, 10, 100]\nreading = [4500, 3000, 0]\n"
+      << mounts << "[ir.proximity]\ndistance_mm = [0, 10, 100]\nreading = [4500, 3000, 0]\nreach_mm = 50\n"
       << "[ir.light]\ndistance_mm = [0, 1000]\nreading = [100, 4000]\ndark_reading = 4500\n";
   }
   const auto s = parse_scenario("[[robots]]\nmodel = \"wide\"\nx_mm = 300\ny_mm = 450\nheading_deg = 0\n"

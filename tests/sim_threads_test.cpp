@@ -92,9 +92,9 @@ TEST_CASE("the same seed gives the same run on 1, 2 and 3 threads") {
   CHECK(run(2, 8).hashes.front() != one.hashes.front());
 }
 
-TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair, by each robot's body") {
-  // The crowd with 30 e-pucks (70 mm) among the Kheperas (55 mm): "near" is another robot's
-  // body within 50 mm of one's own, edge to edge, each body its own model's.
+TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair, by each robot's body and reach") {
+  // The crowd with 30 e-pucks (70 mm, 35 mm reach) among the Kheperas (55 mm, 50 mm): "near" is
+  // another robot's body within the observer's reach of its own, edge to edge, each its own model's.
   scenario s = crowd();
   {
     std::string text = "[[robots]]\ncount = 30\nmodel = \"e-puck\"\n";
@@ -110,14 +110,15 @@ TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair, 
   o.on_start = [&](const world& w) { wp = &w; };
   // The hook runs before the world steps: the poses are those the runner tested.
   o.on_cycle = [&](const cycle_view& v) {
-    const double r = wp->model(v.robot).body_diameter_mm / 2;
+    const double r = wp->model(v.robot).body_diameter_mm / 2, reach = wp->model(v.robot).proximity_reach_mm;
     bool near = false, near_khepera = false;
     for (std::size_t k = 0; k < wp->robot_count(); ++k) {
       if (k == v.robot || wp->state(k) == robot_state::removed) continue;
       const pose p = wp->robot_pose(k);
       const double d = std::hypot(p.x_mm - v.where.x_mm, p.y_mm - v.where.y_mm);
-      near = near || d <= r + wp->model(k).body_diameter_mm / 2 + 50;
-      near_khepera = near_khepera || d <= s.physics.robot.body_diameter_mm + 50;  // every body a Khepera's
+      near = near || d <= r + wp->model(k).body_diameter_mm / 2 + reach;
+      // every body and reach a Khepera's
+      near_khepera = near_khepera || d <= s.physics.robot.body_diameter_mm + s.physics.robot.proximity_reach_mm;
     }
     scan[v.robot] += near;
     by_khepera[v.robot] += near_khepera;
@@ -133,5 +134,5 @@ TEST_CASE("near-robot counts from the runner's grid equal a scan of every pair, 
     total_khepera += by_khepera[i];
   }
   CHECK(total > 100);            // the robots do meet: the test compares something
-  CHECK(total > total_khepera);  // and the e-pucks' bodies count: a Khepera's would miss some
+  CHECK(total != total_khepera);  // and the e-pucks' bodies and reach count: a Khepera's differ
 }
