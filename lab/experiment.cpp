@@ -42,8 +42,9 @@ trial_change change_at(const world& w, const cycle_view& v) {
     if (c.near_mm < 0 || d < c.near_mm) c.near_mm = d;
   }
   if (c.near_mm >= 0) c.near_mm = std::round(c.near_mm);
+  // The box it pushes: the nearest outline within its proximity sensors' reach of its body.
   const double radius = w.model(v.robot).body_diameter_mm / 2;
-  double best = trial_change_box_mm;
+  double best = w.model(v.robot).proximity_reach_mm;
   for (std::size_t j = 0; j < w.box_count(); ++j) {
     if (!w.box_present(j)) continue;
     // The robot's centre in the box's frame, then its distance to the box's outline.

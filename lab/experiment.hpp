@@ -26,14 +26,11 @@ struct trial_change {
   std::string to;       ///< the situation entered (the rule file's name; "?" for none)
   /// The nearest other robot on the table then, centre to centre, whole mm; -1 when alone.
   double near_mm = -1;
-  /// The box within trial_change_box_mm of the robot's body then (the nearest): 0 none, 1 light, 2 heavy.
+  /// The box within the robot's sensing reach of its body then (the nearest; robot_model::
+  /// proximity_reach_mm, edge to edge): 0 none, 1 light, 2 heavy.
   int box = 0;
   bool operator==(const trial_change&) const = default;
 };
-
-/// A box counts as the one a robot pushes when its outline is within this of the robot's body,
-/// edge to edge, mm (the proximity sensors' reach).
-inline constexpr double trial_change_box_mm = 50;
 
 /// One static trial: one random initial placement of one situation's scenario.
 struct trial_result {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -268,4 +269,24 @@ TEST_CASE("every trial's record counts its line events; a line that holds is one
   CHECK(sums[0].line_events == 2);
   CHECK(sums[0].trials_with_line == 2);
   CHECK(format_table(fixed).find("S1: 2 line events in 2 of 2 trials, 0 followed by a side-push") != std::string::npos);
+}
+
+TEST_CASE("a change's box is the one within the robot model's sensing reach (Khepera 50 mm, e-puck 35)") {
+  // A robot that stands still facing a light box 42 mm from its body, between the two reaches.
+  auto still = compile_file(std::string(SBS_SOURCE_DIR) + "/tests/rules/stand-still.sbs");
+  REQUIRE(still.rules);
+  const std::string dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  for (const auto& [model, radius, box] : {std::tuple{"khepera", 27.5, 1}, std::tuple{"e-puck", 35.0, 0}}) {
+    CAPTURE(model);
+    const double face = 500 - 35;  // the 70 mm box's west face
+    const auto scen = parse_scenario(fmt::format("[[boxes]]\nkind = \"light\"\nx_mm = 500\ny_mm = 450\nangle_deg = 0\n"
+                                                 "[[robots]]\nname = \"r\"\nmodel = \"{}\"\nx_mm = {}\ny_mm = 450\n"
+                                                 "heading_deg = 0\n",
+                                                 model, face - 42 - radius),
+                                     dir + "/box-reach.toml", dir);
+    const auto t = run_trial(*still.rules, scen, "S1", 0, 1, 1, {}, false, true);
+    REQUIRE(t.changes.count("r") == 1);
+    REQUIRE(!t.changes.at("r").empty());
+    CHECK(t.changes.at("r").front().box == box);
+  }
 }
