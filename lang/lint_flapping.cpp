@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "csv.hpp"
 #include "run_coverage.hpp"
+#include "trace_csv.hpp"
 
 namespace sbs {
 namespace {
@@ -100,68 +100,33 @@ run_trace read_run_trace(std::string_view csv, const compiled_rules& rules, cons
   const auto& m = rules.model;
   run_trace out;
   out.file = file;
-  csv_reader reader(csv);
-  std::vector<std::string> cells;
-  std::map<std::string, std::size_t> col;
-  std::vector<std::pair<std::size_t, int>> state_cols;
   std::map<std::string, std::size_t> robot_index;
-  std::size_t columns = 0;
-  bool header = true;
-  for (;;) {
-    try {
-      if (!reader.next(cells)) break;
-    } catch (const csv_error& e) {
-      throw coverage_error(fmt::format("{}:{}: not CSV: {}", file, e.line, e.what()));
-    }
-    const int line = reader.line();
-    if (header) {
-      header = false;
-      columns = cells.size();
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        col.emplace(cells[c], c);
-        if (int s = m.find_state(cells[c]); s >= 0) state_cols.emplace_back(c, s);
-      }
-      for (const char* need : {"time", "robot", "situation", "behavior", "M", "T"})
-        if (!col.count(need)) throw coverage_error(fmt::format("{}:1: not a trace: no '{}' column", file, need));
-      for (std::size_t i = 0; i < m.states.size(); ++i)
-        if (std::none_of(state_cols.begin(), state_cols.end(), [&](auto& c) { return c.second == static_cast<int>(i); }))
-          throw coverage_error(fmt::format("{}:1: no column for state '{}' of {}: not a trace of these rules", file,
-                                           m.states[i].name, m.file));
-      continue;
-    }
-    if (cells.size() != columns)
-      throw coverage_error(fmt::format("{}:{}: {} fields, the header has {}", file, line, cells.size(), columns));
-    auto cell = [&](const char* name) -> const std::string& { return cells[col.at(name)]; };
+  trace_csv trace(csv, m, file, {"time", "robot", "situation", "behavior", "M", "T"});
+  const std::size_t x = trace.column("x"), y = trace.column("y");
+  while (trace.next()) {
+    auto cell = [&](const char* name) -> const std::string& { return trace.cell(std::string_view(name)); };
     trace_cycle c;
-    if (!parse_double(cell("time"), c.time_s))
-      throw coverage_error(fmt::format("{}:{}: time '{}' is not a number", file, line, cell("time")));
-    if (col.count("x") && col.count("y") && !cells[col["x"]].empty()) {
-      if (!parse_double(cells[col["x"]], c.x_mm) || !parse_double(cells[col["y"]], c.y_mm))
-        throw coverage_error(fmt::format("{}:{}: x, y '{}', '{}' are not numbers", file, line, cells[col["x"]], cells[col["y"]]));
+    if (!parse_double(cell("time"), c.time_s)) trace.fail(fmt::format("time '{}' is not a number", cell("time")));
+    if (x != std::string::npos && y != std::string::npos && !trace.cell(x).empty()) {
+      if (!parse_double(trace.cell(x), c.x_mm) || !parse_double(trace.cell(y), c.y_mm))
+        trace.fail(fmt::format("x, y '{}', '{}' are not numbers", trace.cell(x), trace.cell(y)));
       c.has_pose = true;
     }
     const std::string& sit = cell("situation");
     c.situation = m.find_situation(sit);
-    if (c.situation < 0 && sit != "?")
-      throw coverage_error(fmt::format("{}:{}: situation '{}' is not one of {}'s", file, line, sit, m.file));
+    if (c.situation < 0 && sit != "?") trace.fail(fmt::format("situation '{}' is not one of {}'s", sit, m.file));
     const std::string& beh = cell("behavior");
     if (beh == "pause") c.behavior = -2;
     else if (beh == "default") c.behavior = -1;
     else if ((c.behavior = m.find_behavior(beh)) < 0)
-      throw coverage_error(fmt::format("{}:{}: behavior '{}' is not one of {}'s", file, line, beh, m.file));
+      trace.fail(fmt::format("behavior '{}' is not one of {}'s", beh, m.file));
     for (const char* in : {"M", "T"}) {
       const std::string& v = cell(in);
-      if (v != "0" && v != "1") throw coverage_error(fmt::format("{}:{}: {} is '{}', not 0 or 1", file, line, in, v));
+      if (v != "0" && v != "1") trace.fail(fmt::format("{} is '{}', not 0 or 1", in, v));
     }
     c.M = cell("M") == "1";
     c.T = cell("T") == "1";
-    for (auto [cc, i] : state_cols) {
-      const std::string& v = cells[cc];
-      if (v == "1") c.states |= state_vector{1} << i;
-      else if (v != "0" && !v.empty())
-        throw coverage_error(fmt::format("{}:{}: state column '{}' is '{}', not 0 or 1", file, line,
-                                         m.states[static_cast<std::size_t>(i)].name, v));
-    }
+    c.states = trace.states();
     auto [it, added] = robot_index.emplace(cell("robot"), out.robots.size());
     if (added) {
       out.robots.push_back(cell("robot"));
@@ -169,8 +134,8 @@ run_trace read_run_trace(std::string_view csv, const compiled_rules& rules, cons
     }
     auto& seq = out.cycles[it->second];
     if (!seq.empty() && c.time_s < seq.back().time_s)
-      throw coverage_error(fmt::format("{}:{}: time {} s is before robot {}'s previous row ({} s)", file, line,
-                                       cell("time"), cell("robot"), seq.back().time_s));
+      trace.fail(fmt::format("time {} s is before robot {}'s previous row ({} s)", cell("time"), cell("robot"),
+                             seq.back().time_s));
     seq.push_back(c);
   }
   if (out.robots.empty()) throw coverage_error(fmt::format("{}: an empty run: no robot-cycle to count", file));

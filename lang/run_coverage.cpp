@@ -1,11 +1,10 @@
 #include "run_coverage.hpp"
 
 #include <algorithm>
-#include <charconv>
 
 #include <fmt/format.h>
 
-#include "lang/csv.hpp"
+#include "lang/trace_csv.hpp"
 
 namespace sbs {
 
@@ -126,53 +125,13 @@ run_coverage coverage_from_trace(std::string_view csv, const compiled_rules& rul
                                  const std::string& file) {
   const auto& m = rules.model;
   coverage_counter counter;
-  int line_no = 0;
-  int col_situation = -1;
-  std::vector<std::pair<int, int>> state_cols;  // column -> state index
-  std::size_t columns = 0;
   long rows = 0;
-  csv_reader reader(csv);
-  std::vector<std::string> cells;
-  bool header = true;
-  for (;;) {
-    try {
-      if (!reader.next(cells)) break;
-    } catch (const csv_error& e) {
-      throw coverage_error(fmt::format("{}:{}: not CSV: {}", file, e.line, e.what()));
-    }
-    line_no = reader.line();
-    if (header) {
-      header = false;
-      columns = cells.size();
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c] == "situation") col_situation = static_cast<int>(c);
-        int s = m.find_state(cells[c]);
-        if (s >= 0) state_cols.emplace_back(static_cast<int>(c), s);
-      }
-      if (col_situation < 0)
-        throw coverage_error(fmt::format("{}:1: not a trace: no 'situation' column", file));
-      // A trace of the file has a column per state it declares: one missing (another file's
-      // trace, a renamed or dropped column) would count cycles in the wrong states.
-      for (std::size_t i = 0; i < m.states.size(); ++i)
-        if (std::none_of(state_cols.begin(), state_cols.end(), [&](auto& c) { return c.second == static_cast<int>(i); }))
-          throw coverage_error(fmt::format("{}:1: no column for state '{}' of {}: not a trace of these rules", file,
-                                           m.states[i].name, m.file));
-      continue;
-    }
-    if (cells.size() != columns)
-      throw coverage_error(fmt::format("{}:{}: {} fields, the header has {}", file, line_no,
-                                       cells.size(), columns));
-    const int sit = m.find_situation(cells[static_cast<std::size_t>(col_situation)]);
+  trace_csv trace(csv, m, file, {"situation"});
+  const std::size_t col_situation = trace.column("situation");
+  while (trace.next()) {
+    const int sit = m.find_situation(trace.cell(col_situation));
     if (sit < 0) continue;
-    state_vector s = 0;
-    for (auto [c, i] : state_cols) {
-      auto v = cells[static_cast<std::size_t>(c)];
-      if (v == "1") s |= state_vector{1} << i;
-      else if (v != "0" && !v.empty())
-        throw coverage_error(fmt::format("{}:{}: state column '{}' is '{}', not 0 or 1", file,
-                                         line_no, m.states[static_cast<std::size_t>(i)].name, v));
-    }
-    counter.count(sit, s);
+    counter.count(sit, trace.states());
     ++rows;
   }
   if (rows == 0) throw coverage_error(fmt::format("{}: an empty run: no robot-cycle to count", file));
