@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -11,6 +10,7 @@
 
 #include "lab/experiment.hpp"
 #include "sim/physics_keys.hpp"
+#include "svg_canvas.hpp"
 #include "xml_escape.hpp"
 
 namespace sbs::sim {
@@ -49,17 +49,6 @@ std::string rate_colour(double r) {
   return fmt::format("#{:02x}{:02x}{:02x}", ch(0), ch(1), ch(2));
 }
 
-struct canvas {
-  fmt::memory_buffer b;
-  template <class... A>
-  void put(fmt::format_string<A...> f, A&&... a) {
-    fmt::format_to(std::back_inserter(b), f, std::forward<A>(a)...);
-  }
-  void text(double x, double y, const std::string& s, const char* anchor = "start", const std::string& extra = "") {
-    put("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"{}\"{}>{}</text>\n", x, y, anchor, extra, xml_escape(s));
-  }
-};
-
 /// The figure's title lines: what is drawn, the files, the trials and the seed.
 std::vector<std::string> title_lines(const sweep_data& d, const std::string& what) {
   const auto& c = d.config;
@@ -79,7 +68,7 @@ std::vector<std::string> title_lines(const sweep_data& d, const std::string& wha
   return out;
 }
 
-void header(canvas& k, double width, double height, const std::vector<std::string>& title) {
+void header(svg_canvas& k, double width, double height, const std::vector<std::string>& title) {
   k.put("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
         "font-family=\"sans-serif\" font-size=\"12\">\n",
         width, height, width, height);
@@ -100,7 +89,7 @@ std::string legend_name(const sweep_config& c, std::size_t f) {
 }
 
 /// One key: per situation a panel, success rate (0..100%) against the key, a line per file.
-void line_figure(canvas& k, const sweep_data& d) {
+void line_figure(svg_canvas& k, const sweep_data& d) {
   const auto& c = d.config;
   const auto& axis = c.axes.front();
   const auto cells = sweep_statistics(d);
@@ -188,7 +177,7 @@ void line_figure(canvas& k, const sweep_data& d) {
 }
 
 /// Two keys: per situation (rows) and file (side by side) a heat map of the success rate.
-void heat_figure(canvas& k, const sweep_data& d) {
+void heat_figure(svg_canvas& k, const sweep_data& d) {
   const auto& c = d.config;
   const auto &ax = c.axes[0], &ay = c.axes[1];
   const auto cells = sweep_statistics(d);
@@ -268,7 +257,8 @@ std::string sweep_svg_problem(const sweep_config& c) {
 
 void write_sweep_svg(std::ostream& out, const sweep_data& d) {
   if (const auto why = sweep_svg_problem(d.config); !why.empty()) throw std::invalid_argument(why);
-  canvas k;
+  fmt::memory_buffer b;
+  svg_canvas k{b};
   if (d.config.axes.size() == 1) line_figure(k, d);
   else heat_figure(k, d);
   k.put("</svg>\n");
