@@ -85,56 +85,59 @@ class scenario_reader : public toml_reader {
     return true;
   }
 
-  void robots(const toml::node& n) {
+  /// Each table of the array of tables `key` ([[robots]], [[boxes]], [[events]]) in turn:
+  /// f(the table, its key as messages name it ("robots[2]"), its line).
+  template <class F>
+  void each_table(const toml::node& n, const char* key, F&& f) {
     auto a = n.as_array();
-    if (!a) fail(&n, "robots", "expected an array of tables ([[robots]])");
+    if (!a) fail(&n, key, fmt::format("expected an array of tables ([[{}]])", key));
     for (std::size_t i = 0; i < a->size(); ++i) {
-      std::string prefix = fmt::format("robots[{}]", i);
+      const std::string prefix = fmt::format("{}[{}]", key, i);
       auto& t = table((*a)[i], prefix);
-      only(t, prefix, {"name", "count", "x_mm", "y_mm", "heading_deg", "model"});
+      f(t, prefix, static_cast<int>(t.source().begin.line));
+    }
+  }
+
+  /// [[robots]] or [[boxes]]: each table's `count` copies (a group of more takes no name or
+  /// position) onto `out`; read(table, key, spec) reads what is the kind's own, before the place.
+  template <class Spec, class Read>
+  void bodies(const toml::node& n, const char* key, std::initializer_list<std::string_view> keys,
+              std::optional<double> Spec::*angle, std::string_view angle_key, std::vector<Spec>& out, Read&& read) {
+    each_table(n, key, [&](const toml::table& t, const std::string& prefix, int line) {
+      only(t, prefix, keys);
       int count = 1;
       opt_int(t, prefix, "count", count, 1, 100000);
-      robot_spec r;
-      model(t, prefix, r.model);
-      r.line = static_cast<int>(t.source().begin.line);
-      r.file = file(), r.key = prefix;
-      name(t, prefix, "name", r.name);
-      place(t, prefix, r, r.heading_deg, "heading_deg");
-      if (count > 1 && (r.x_mm || r.y_mm || !r.name.empty()))
+      Spec sp;
+      sp.line = line;
+      sp.file = file(), sp.key = prefix;
+      read(t, prefix, sp);
+      place(t, prefix, sp, sp.*angle, angle_key);
+      if (count > 1 && (sp.x_mm || sp.y_mm || !sp.name.empty()))
         fail(t.get("count"), prefix + ".count", "a group (count > 1) takes no name or position");
-      for (int c = 0; c < count; ++c) s_.robots.push_back(r);
-    }
+      for (int c = 0; c < count; ++c) out.push_back(sp);
+    });
+  }
+
+  void robots(const toml::node& n) {
+    bodies(n, "robots", {"name", "count", "x_mm", "y_mm", "heading_deg", "model"}, &robot_spec::heading_deg,
+           "heading_deg", s_.robots, [&](const toml::table& t, const std::string& prefix, robot_spec& r) {
+             model(t, prefix, r.model);
+             name(t, prefix, "name", r.name);
+           });
   }
 
   void boxes(const toml::node& n) {
-    auto a = n.as_array();
-    if (!a) fail(&n, "boxes", "expected an array of tables ([[boxes]])");
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      std::string prefix = fmt::format("boxes[{}]", i);
-      auto& t = table((*a)[i], prefix);
-      only(t, prefix, {"name", "count", "kind", "x_mm", "y_mm", "angle_deg"});
-      int count = 1;
-      opt_int(t, prefix, "count", count, 1, 100000);
-      box_spec b;
-      b.line = static_cast<int>(t.source().begin.line);
-      b.file = file(), b.key = prefix;
-      name(t, prefix, "name", b.name);
-      b.kind = kind(t, prefix);
-      place(t, prefix, b, b.angle_deg, "angle_deg");
-      if (count > 1 && (b.x_mm || b.y_mm || !b.name.empty()))
-        fail(t.get("count"), prefix + ".count", "a group (count > 1) takes no name or position");
-      for (int c = 0; c < count; ++c) s_.boxes.push_back(b);
-    }
+    bodies(n, "boxes", {"name", "count", "kind", "x_mm", "y_mm", "angle_deg"}, &box_spec::angle_deg, "angle_deg",
+           s_.boxes, [&](const toml::table& t, const std::string& prefix, box_spec& b) {
+             name(t, prefix, "name", b.name);
+             b.kind = kind(t, prefix);
+           });
   }
 
   void events(const toml::node& n) {
-    auto a = n.as_array();
-    if (!a) fail(&n, "events", "expected an array of tables ([[events]])");
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      std::string prefix = fmt::format("events[{}]", i);
-      auto& t = table((*a)[i], prefix);
+    each_table(n, "events", [&](const toml::table& t, const std::string& prefix, int line) {
       event_spec e;
-      e.line = static_cast<int>(t.source().begin.line);
+      e.line = line;
       e.file = file(), e.key = prefix;
       if (!opt_num(t, prefix, "time_s", e.time_s, 0, 1e9)) fail(&t, prefix + ".time_s", "missing");
       std::string act;
@@ -174,7 +177,7 @@ class scenario_reader : public toml_reader {
           break;
       }
       s_.events.push_back(std::move(e));
-    }
+    });
   }
 
   void physics(const toml::table& t) {
