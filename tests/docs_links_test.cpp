@@ -80,6 +80,14 @@ std::string broken(const fs::path& rel, std::string target) {
   return fs::exists(p) ? "" : "no such file";
 }
 
+// The findings, one a line in the failure's message: none expected.
+void check_none(const std::vector<std::string>& found) {
+  std::string list;
+  for (auto& f : found) list += f + "\n";
+  CAPTURE(list);
+  CHECK(found.empty());
+}
+
 }  // namespace
 
 TEST_CASE("no file refers to the contracts outside the repository, except script/ tools") {
@@ -98,10 +106,7 @@ TEST_CASE("no file refers to the contracts outside the repository, except script
         if (lines[i].find(n) != std::string::npos) found.push_back(rel.generic_string() + ":" + std::to_string(i + 1) + ": " + lines[i]);
   }
   CHECK(scanned > 100);  // the tree was found
-  std::string list;
-  for (auto& f : found) list += f + "\n";
-  CAPTURE(list);
-  CHECK(found.empty());
+  check_none(found);
 }
 
 TEST_CASE("every relative link and image in README.md, CHANGELOG.md, docs/ and rules/ names a file that exists") {
@@ -122,10 +127,7 @@ TEST_CASE("every relative link and image in README.md, CHANGELOG.md, docs/ and r
     }
   }
   CHECK(links > 50);  // the docs were read
-  std::string list;
-  for (auto& b : bad) list += b + "\n";
-  CAPTURE(list);
-  CHECK(bad.empty());
+  check_none(bad);
 }
 
 TEST_CASE("every docs/NAME.md that a source file or a doc names exists") {
@@ -145,10 +147,7 @@ TEST_CASE("every docs/NAME.md that a source file or a doc names exists") {
       }
   }
   CHECK(mentions > 50);
-  std::string list;
-  for (auto& b : bad) list += b + "\n";
-  CAPTURE(list);
-  CHECK(bad.empty());
+  check_none(bad);
 }
 
 TEST_CASE("the link reader: links and images outside code, anchors dropped, absolute paths refused") {

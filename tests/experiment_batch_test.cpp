@@ -41,6 +41,14 @@ experiment_config quick() {
   return c;
 }
 
+// quick() on S1 alone for 2 s: a batch that only has to exist.
+experiment_config quick_s1() {
+  auto c = quick();
+  c.situations = {"S1"};
+  c.time_limit_s = 2;
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the whole") {
@@ -73,9 +81,7 @@ TEST_CASE("a real batch: same JSON with 1 and 2 threads; shards merge to the who
 }
 
 TEST_CASE("the CSV: a header, one row per trial with as many fields, the physics as columns") {
-  auto c = quick();
-  c.situations = {"S1"};
-  c.time_limit_s = 2;
+  auto c = quick_s1();
   auto d = run_experiment(paper_rules(), c, 1);
   REQUIRE(!d.trials.empty());
   const std::string csv = trials_csv(d);
@@ -108,9 +114,7 @@ TEST_CASE("the CSV: a header, one row per trial with as many fields, the physics
 }
 
 TEST_CASE("times in the CSV and the JSON are the decimals of their cycles") {
-  auto c = quick();
-  c.situations = {"S1"};
-  c.time_limit_s = 2;
+  auto c = quick_s1();
   auto d = run_experiment(paper_rules(), c, 1);
   REQUIRE(!d.trials.empty());
   // Times summed from cycles in floating point, as a run adds them up.
@@ -142,9 +146,7 @@ TEST_CASE("times in the CSV and the JSON are the decimals of their cycles") {
 
 TEST_CASE("a batch records the physics in effect; --physics sets it; parts of other physics do not merge") {
   auto rules = paper_rules();
-  auto c = quick();
-  c.situations = {"S1"};
-  c.time_limit_s = 2;
+  auto c = quick_s1();
   auto shipped = run_experiment(rules, c, 1);
   auto j = nlohmann::json::parse(to_json_text(shipped));
   REQUIRE(j.contains("physics"));
