@@ -1,17 +1,22 @@
-// `sbs check FILE... [--model NAME|FILE]`: parse and compile each file; print every diagnostic,
-// and what each proximity threshold written in mm becomes on the robot model (each shipped
-// one without --model).
+// `sbs check FILE... [--model NAME|FILE] [--format text|json]`: parse and compile each file; print
+// every diagnostic, and what each proximity threshold written in mm becomes on the robot model
+// (each shipped one without --model); text to stderr, json to stdout.
 #include <algorithm>
 
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "check_file.hpp"
 #include "command.hpp"
 #include "diagnostics_output.hpp"
 #include "model_option.hpp"
-#include "runtime/robot_fit.hpp"
+#include "lang/diagnostic_json.hpp"
 
 namespace {
 struct check_args {
   std::vector<std::string> files;
   std::string model;  ///< --model; empty = every shipped model
+  std::string format = "text";  ///< --format: text (stderr) or json (stdout)
 };
 
 const sbs::cli::command_registration check_command{"check", [](CLI::App& app, int& result) {
@@ -21,6 +26,7 @@ const sbs::cli::command_registration check_command{"check", [](CLI::App& app, in
   cmd->add_option("--model", a->model,
                   "robot model (robots/NAME.toml or a .toml file) for thresholds given in mm; "
                   "default: each shipped model");
+  cmd->add_option("--format", a->format, "text (stderr) or json (stdout)")->check(CLI::IsMember({"text", "json"}));
   cmd->callback([&result, a] {
     // 2 if a file or the model could not be read (usage), else 1 if one has errors.
     result = sbs::cli::exit_ok;
@@ -39,22 +45,18 @@ const sbs::cli::command_registration check_command{"check", [](CLI::App& app, in
     // Beyond the curve: an error on the model the user named, a warning on a shipped one
     // tried for them (the file may be meant for another robot).
     const auto beyond = a->model.empty() ? sbs::severity::warning : sbs::severity::error;
+    nlohmann::json out = nlohmann::json::array();
     for (auto& f : a->files) {
-      int code = sbs::cli::exit_ok;
       std::string text;
-      auto rules = sbs::cli::compile_and_report(f, &code, &text);
-      if (!rules) {
-        result = std::max(result, code);
-        continue;
-      }
-      for (auto& robot : robots) {
-        auto ds = sbs::threshold_diagnostics(rules->model, robot, true, beyond);
-        auto readings = sbs::reading_diagnostics(rules->model, robot, text);  // levels no reading reaches
-        ds.insert(ds.end(), readings.begin(), readings.end());
-        sbs::cli::report(ds, text);
-        if (sbs::has_errors(ds)) result = std::max<int>(result, sbs::cli::exit_failure);
-      }
+      auto c = sbs::cli::check_compiled(sbs::compile_file(f, text), text, robots, beyond);
+      if (a->format == "json")
+        for (auto& d : c.found) out.push_back(sbs::diagnostic_json(d, f));
+      else
+        sbs::cli::report(c.found, text);
+      if (c.unreadable) result = std::max<int>(result, sbs::cli::exit_usage);
+      else if (sbs::has_errors(c.found)) result = std::max<int>(result, sbs::cli::exit_failure);
     }
+    if (a->format == "json") fmt::print("{}\n", nlohmann::json{{"diagnostics", out}}.dump(2));
   });
 }};
 }  // namespace

@@ -16,6 +16,7 @@
 #include "lang/csv.hpp"
 #include "lang/disassembly.hpp"
 #include "lang/suggest.hpp"
+#include "lang/table_json.hpp"
 #include "runtime/proximity_levels.hpp"
 
 namespace {
@@ -75,40 +76,6 @@ void print_csv_rows(const compiled_rules& r, int set) {
                  csv_field(rg.behavior < 0 ? "default" : m.behaviors[static_cast<size_t>(rg.behavior)].id),
                  csv_field(action_name(m, a)), csv_field(fmt::format("{}", fmt::join(lits, " and "))));
     }
-}
-
-nlohmann::json set_json(const compiled_rules& r, int set) {
-  auto& m = r.model;
-  auto& bs = m.sets[static_cast<size_t>(set)];
-  auto& t = r.tables[static_cast<size_t>(set)];
-  auto names = state_names(m);
-  nlohmann::json j;
-  j["name"] = bs.name;
-  j["description"] = bs.description;
-  j["extends"] = bs.extends >= 0 ? nlohmann::json(m.sets[static_cast<size_t>(bs.extends)].name) : nlohmann::json();
-  j["form"] = t.form();
-  j["size"] = t.size();
-  j["members"] = nlohmann::json::array();
-  for (int b : bs.members) {
-    auto& bd = m.behaviors[static_cast<size_t>(b)];
-    j["members"].push_back({{"id", bd.id},
-                            {"propositions", bd.propositions.size()},
-                            {"condition", expr_text(bd.condition, names)},
-                            {"action", action_name(m, bd.action)}});
-  }
-  bool truncated = false;
-  j["rows"] = nlohmann::json::array();
-  for (auto& rg : winning_regions(m, set, truncated))
-    for (size_t k = 0; k < rg.cubes.size(); ++k) {
-      int a = rg.behavior < 0 ? m.default_action : m.behaviors[static_cast<size_t>(rg.behavior)].action;
-      j["rows"].push_back(
-          {{"conditions", cube_literals(rg.cubes[k], names)},
-           {"behavior", rg.behavior < 0 ? nlohmann::json() : nlohmann::json(m.behaviors[static_cast<size_t>(rg.behavior)].id)},
-           {"action", action_name(m, a)},
-           {"states", rg.feasible[k]}});
-    }
-  if (truncated) j["truncated"] = true;
-  return j;
 }
 
 struct table_options {
@@ -190,7 +157,7 @@ const sbs::cli::command_registration table_command{"table", [](CLI::App& app, in
       j["default"] = action_name(rules->model, rules->model.default_action);
       if (auto t = thresholds_json(rules->model, robot); !t.empty()) j["thresholds"] = t;
       j["sets"] = nlohmann::json::array();
-      for (int s : sets) j["sets"].push_back(set_json(*rules, s));
+      for (int s : sets) j["sets"].push_back(set_table_json(*rules, s));
       fmt::print("{}\n", j.dump(2));
     } else if (o->format == "csv") {
       fmt::print("set,behavior,action,conditions\n");

@@ -1,5 +1,6 @@
 #include "lint_report.hpp"
 
+#include "diagnostic_json.hpp"
 #include "diagnostic_printer.hpp"
 
 #include <fmt/format.h>
@@ -13,26 +14,7 @@ nlohmann::json count_json(lint_bdd::count_t n) {
 
 void append_lint_json(const lint_result& r, const std::string& file, nlohmann::json& diagnostics,
                       nlohmann::json& coverage) {
-  for (auto& d : r.diagnostics) {
-    nlohmann::json j = {{"file", d.file.empty() ? file : d.file},
-                        {"line", d.pos.line},
-                        {"column", d.pos.column},
-                        {"severity", severity_name(d.severity)},
-                        {"code", d.code},
-                        {"message", d.message},
-                        {"subject", d.subject}};
-    nlohmann::json notes = nlohmann::json::array();
-    for (auto& n : d.notes)
-      notes.push_back({{"line", n.pos.line}, {"column", n.pos.column}, {"message", n.message}});
-    j["notes"] = notes;
-    if (!d.exact) j["exact"] = false;
-    if (d.estimate) {
-      j["share"] = d.estimate->share;
-      j["interval"] = {d.estimate->low, d.estimate->high};
-      j["samples"] = d.estimate->samples;
-    }
-    diagnostics.push_back(std::move(j));
-  }
+  for (auto& d : r.diagnostics) diagnostics.push_back(diagnostic_json(d, file));
   for (auto& c : r.coverage) {
     nlohmann::json cubes = nlohmann::json::array();
     for (auto& cube : c.cubes) cubes.push_back(cube);
