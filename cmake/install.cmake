@@ -68,6 +68,18 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libfmt-dev, nlohmann-json3-dev, libtomlplusplus-dev, cmake, g++, make")
+if(TARGET sbs_python)  # the Python module (python/): Debian's python3 of the build, numpy
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "${CPACK_DEBIAN_PACKAGE_RECOMMENDS}, python3 (>= ${SBS_PYTHON_VERSION}), python3 (<< ${SBS_PYTHON_NEXT_VERSION}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/sbs")
-set(CPACK_STRIP_FILES ON)
+# As distributions package: the installed files carry no debug information; the executable's
+# and the Python module's go to sbs-dbgsym_VERSION_ARCH.ddeb as /usr/lib/debug/.build-id/NN/REST.debug
+# (gdb finds them by the build-id), the static libraries' are dropped as dh_strip drops them.
+set(CPACK_STRIP_FILES OFF)  # the dbgsym split strips, after copying the debug information out
+set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
+set(CPACK_PRE_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/cmake/strip_static_libraries.cmake)
+install(CODE "if(CMAKE_INSTALL_DO_STRIP)  # cmake --install --strip: the static libraries too
+  set(DIR \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
+  include(\"${PROJECT_SOURCE_DIR}/cmake/strip_static_libraries.cmake\")
+endif()")
 include(CPack)

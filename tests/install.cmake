@@ -6,7 +6,8 @@ set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 600)
 
 # The .deb (script/package) unpacked into a bare root of the packages it declares (Depends,
 # Recommends, their dependencies, the Essential shell tools) and used there by chroot from /:
-# sbs check, sbs experiment --trials 2, examples/embed against /usr/lib/cmake/sbs (script/deb-test).
+# sbs check, sbs experiment --trials 2, examples/embed against /usr/lib/cmake/sbs, import sbs;
+# the files stripped, their debug information in the -dbgsym package (script/deb-test).
 add_test(NAME install_deb_bare_root COMMAND ${PROJECT_SOURCE_DIR}/script/deb-test ${PROJECT_BINARY_DIR})
 set_tests_properties(install_deb_bare_root PROPERTIES LABELS install TIMEOUT 900)
 

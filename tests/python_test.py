@@ -187,7 +187,12 @@ def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
     assert p.poll() is None
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
-    stdout, stderr = p.communicate(timeout=60)
+    try:
+        stdout, stderr = p.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.communicate()
+        raise AssertionError("Ctrl-C did not end the batch within 60 s")
     # Promptly: each run ends at its next cycle (a generous bound on a loaded machine).
     assert time.monotonic() - sent < 20
     assert p.returncode == 3 and stdout == "KeyboardInterrupt\n", stderr
