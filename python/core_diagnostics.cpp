@@ -74,13 +74,14 @@ std::string lint(const std::string& text, const std::string& file, const std::st
   return nlohmann::json{{"diagnostics", diagnostics}, {"coverage", coverage}}.dump();
 }
 
-// A file that cannot be read: the `[file]` diagnostic, as the commands give it.
+// A file that cannot be read: the `[file]` diagnostic, as `sbs lint --format json` gives it.
 std::optional<std::string> read_or_report(const std::string& path, std::string& json) {
   std::string error;
   auto text = read_source_file(path, error);
   if (!text)
-    json = diagnostics_text({{path, {}, severity::error, "file", fmt::format("cannot read `{}`: {}", path, error), path, {}}},
-                            path);
+    json = nlohmann::json{{"diagnostics", {{{"file", path}, {"line", 0}, {"column", 0}, {"severity", "error"},
+                                            {"code", "file"}, {"message", fmt::format("cannot read `{}`: {}", path, error)},
+                                            {"subject", path}}}}}.dump();
   return text;
 }
 }  // namespace

@@ -95,9 +95,12 @@ def test_check_takes_text():
     assert got and all(d.file == "<text>" for d in got) and got[0].severity == "error"
 
 
-def test_lint_gives_the_findings_of_sbs_lint_json():
-    shell = cli("lint", "--format", "json", PAPER)
-    assert [d.raw for d in sbs.lint(PAPER)] == json.loads(shell.stdout)["diagnostics"]
+@pytest.mark.parametrize("name", ["paper", "missing"])
+def test_lint_gives_the_findings_of_sbs_lint_json(tmp_path, name):
+    path = PAPER if name == "paper" else str(tmp_path / "missing.sbs")
+    shell = cli("lint", "--format", "json", path, check=False)
+    assert [d.raw for d in sbs.lint(path)] == json.loads(shell.stdout)["diagnostics"]
+    assert name == "paper" or sbs.lint(path)[0].code == "file"
 
 
 def test_rules_table_and_explain_are_sbs_table_and_explain_json():
