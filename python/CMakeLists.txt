@@ -59,6 +59,9 @@ install(CODE "
   endif()
   file(INSTALL DESTINATION \"\${sbs_py_dest}\" TYPE FILE FILES ${sbs_python_sources})
   file(INSTALL DESTINATION \"\${sbs_py_dest}\" TYPE MODULE FILES \"$<TARGET_FILE:sbs_python>\")
+  if(CMAKE_INSTALL_DO_STRIP)  # cmake --install --strip (the .deb strips it when splitting the debug information)
+    execute_process(COMMAND \"${CMAKE_STRIP}\" \"\$ENV{DESTDIR}\${sbs_py_dest}/$<TARGET_FILE_NAME:sbs_python>\")
+  endif()
 ")
 set(SBS_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)  # the tests' interpreter (tests/python.cmake)
 # The .deb's python3 (cmake/install.cmake): the minor version the extension was built for.
