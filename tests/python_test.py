@@ -200,3 +200,30 @@ def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
     assert time.monotonic() - sent < 20
     assert p.returncode == 3 and stdout == "KeyboardInterrupt\n", stderr
     assert sorted(os.listdir(tmp_path)) == []  # neither file, nor a temporary of one
+
+
+SPINNER = """
+import os, signal, sys, threading, sbs
+state = {"running": False}
+
+def spin():
+    while not state["running"]:
+        pass
+    sum(range(10**7))  # Python work, which needs the lock
+    print("spun during the batch" if state["running"] else "spun after it", flush=True)
+    os.kill(os.getpid(), signal.SIGINT)  # then end the batch
+
+threading.Thread(target=spin, daemon=True).start()
+state["running"] = True
+try:
+    sbs.experiment(sys.argv[1], trials=500, jobs=1)
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+state["running"] = False
+"""
+
+
+def test_other_python_threads_run_while_a_batch_runs():
+    # Were the lock held through the batch, the spinner would wait for its end (minutes).
+    p = subprocess.run([sys.executable, "-c", SPINNER, PAPER], capture_output=True, text=True, timeout=120)
+    assert p.stdout == "spun during the batch\nKeyboardInterrupt\n", p.stderr
