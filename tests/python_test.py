@@ -227,3 +227,18 @@ def test_other_python_threads_run_while_a_batch_runs():
     # Were the lock held through the batch, the spinner would wait for its end (minutes).
     p = subprocess.run([sys.executable, "-c", SPINNER, PAPER], capture_output=True, text=True, timeout=120)
     assert p.stdout == "spun during the batch\nKeyboardInterrupt\n", p.stderr
+
+
+def test_values_out_of_range_and_unknown_names_are_refused_before_any_run():
+    with pytest.raises(ValueError, match="time=-1"):
+        sbs.experiment(PAPER, situation="S1", trials=2, time=-1)
+    with pytest.raises(ValueError, match="trials=0"):
+        sbs.experiment(PAPER, situation="S1", trials=0)
+    with pytest.raises(ValueError, match="situation='S9'"):
+        sbs.experiment(PAPER, situation="S9")
+    with pytest.raises(ValueError, match="time=0"):
+        sbs.run(PAPER, "s1", time=0)
+    with pytest.raises(KeyError, match="no state `forward-objet`"):
+        sbs.Rules(PAPER).explain("SBS-1", "forward-objet")
+    with pytest.raises(ValueError, match="heavy_box_mas"):
+        sbs.sweep(PAPER, {"heavy_box_mas": [90, 100]}, situation="S1", trials=1)

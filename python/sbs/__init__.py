@@ -80,6 +80,15 @@ class Rules:
         return f"sbs.Rules({self.path!r})"
 
 
+def _time(time):
+    """time= (s) as the flags' --time: None for the scenario's, else greater than 0."""
+    if time is None:
+        return 0.0
+    if not float(time) > 0:
+        raise ValueError(f"time={time}: give a run length greater than 0 s")
+    return float(time)
+
+
 def _rules(rules):
     return rules if isinstance(rules, Rules) else Rules(rules)
 
@@ -168,12 +177,10 @@ def run(rules, scenario, seed=None, time=None, physics=None, jobs=0, paths=True)
     --physics KEY=VALUE), `jobs` (threads, 0 = all cores: the same run for any number).
     `paths=False` keeps no paths (no plot). Ctrl-C raises KeyboardInterrupt."""
     r = _rules(rules)
-    if time is not None and not time > 0:
-        raise ValueError(f"time={time}: give a run length greater than 0 s")
     if seed is not None and not 0 <= int(seed) < 2**64:
         raise ValueError(f"seed={seed}: give 0 to 2^64-1")
     return Run(_core.run(r._core, _os.fspath(scenario), None if seed is None else int(seed),
-                         float(time or 0), _physics(physics), int(jobs), bool(paths)))
+                         _time(time), _physics(physics), int(jobs), bool(paths)))
 
 
 def _number(text):
@@ -229,7 +236,7 @@ def experiment(rules, situation="all", trials=30, seed=1, jobs=0, time=None, sce
     rows of --csv; summary: the JSON's situations; transitions: its changes. json, csv: files to
     write as --json and --csv do (only when the batch is whole)."""
     r = _rules(rules)
-    texts = _core.experiment(r._core, situation, int(trials), int(seed), int(jobs), float(time or 0),
+    texts = _core.experiment(r._core, situation, int(trials), int(seed), int(jobs), _time(time),
                              _os.fspath(scenarios or ""), _physics(physics), bool(coverage),
                              _outputs(json=json, csv=csv))
     return Batch(texts, lambda b: _csv_records(b.csv), lambda b: _records(b.json["situations"]),
@@ -242,7 +249,7 @@ def compare(a, b, situation="all", trials=30, seed=1, jobs=0, time=None, scenari
     rows of --csv (A's, then B's); summary: per situation the successes, B - A with its
     interval, the p-value and the verdict; changes: the changes of situation."""
     texts = _core.compare(_rules(a)._core, _rules(b)._core, situation, int(trials), int(seed), int(jobs),
-                          float(time or 0), _os.fspath(scenarios or ""), _physics(physics),
+                          _time(time), _os.fspath(scenarios or ""), _physics(physics),
                           _outputs(json=json, csv=csv))
     return Batch(texts, lambda x: _csv_records(x.csv), lambda x: _records(x.json["situations"]),
                  changes=lambda x: _records(x.json["changes"]))
@@ -265,6 +272,6 @@ def sweep(rules, vary, physics=None, situation="all", trials=30, seed=1, jobs=0,
     situation; trials: the JSON's trial_results."""
     files = [rules] if isinstance(rules, (str, _os.PathLike, Rules)) else list(rules)
     texts = _core.sweep([_rules(f)._core for f in files], _vary(vary), _physics(physics), situation, int(trials),
-                        int(seed), int(jobs), float(time or 0), _os.fspath(scenarios or ""), int(max_points),
+                        int(seed), int(jobs), _time(time), _os.fspath(scenarios or ""), int(max_points),
                         _outputs(json=json, csv=csv, svg=svg))
     return Batch(texts, lambda b: _records(b.json["trial_results"]), lambda b: _csv_records(b.csv))
