@@ -180,13 +180,26 @@ print("finished", flush=True)
 """
 
 
-def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
+LONG_RUN = """
+import sys, sbs
+print("started", flush=True)
+try:
+    sbs.run(sys.argv[1], "s3", seed=1, time=10**6, paths=False)  # heavy boxes: hours of simulated time
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+    sys.exit(3)
+print("finished", flush=True)
+"""
+
+
+@pytest.mark.parametrize("script", ["batch", "run"])
+def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path, script):
     out, table = tmp_path / "batch.json", tmp_path / "batch.csv"
     env = dict(os.environ)
-    p = subprocess.Popen([sys.executable, "-c", LONG_BATCH, PAPER, str(out), str(table)], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=env)
+    p = subprocess.Popen([sys.executable, "-c", {"batch": LONG_BATCH, "run": LONG_RUN}[script], PAPER, str(out),
+                          str(table)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     assert p.stdout.readline() == "started\n"
-    time.sleep(1)  # inside the batch (500 trials per situation: minutes)
+    time.sleep(1)  # inside the batch (500 trials per situation: minutes) or the run
     assert p.poll() is None
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
