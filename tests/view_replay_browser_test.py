@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""The static replay's situation timeline in a real browser (headless Chromium through Selenium
-and chromedriver, as tests/studio_browser_test.py drives the studio): under the arena one strip
-per robot in the colour of its situation, a robot added by an event starts its strip there, the
-events are marked, and a click on a strip moves the replay's time to the time under the pointer.
+"""The static replay in a real browser (headless Chromium through Selenium and chromedriver, as
+tests/studio_browser_test.py drives the studio): under the arena one strip per robot in the
+colour of its situation, a robot added by an event starts its strip there, the events are
+marked, and a click on a strip moves the replay's time to the time under the pointer; the boxes
+at the goal, of how many, and when each arrived follow the playhead, playing and seeking.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
   view_replay_browser_test.py --sbs build/sbs --source . --out build
@@ -89,9 +90,64 @@ def test_timeline(args, d, work):
           const p = g.getImageData(Math.round(timeline.xOf(arguments[0])), 2, 1, 1).data; return [p[0], p[1], p[2], p[3]];""", clock_s(d))
         if not (head[0] > 200 and 100 < head[1] < 180 and head[2] < 80 and head[3] > 0):
             fail("no playhead at the clicked time (pixel %s)" % head)
+        # The heavy box goes at 120 s and two light ones come: the count is of the boxes then.
+        want = "boxes at the goal: 0 of %d" % (2 if t > 120 else 1)
+        if progress(d) != want:
+            fail("at %.0f s the replay says '%s', want '%s'" % (t, progress(d), want))
     check_no_console_error(d, "timeline use")
     d.save_screenshot(os.path.join(args.out, "replay-timeline.png"))
     print("timeline: ok (%d strip colours checked, 2 clicks)" % checked)
+
+
+def progress(d):
+    return d.find_element(By.ID, "progress").text
+
+
+def seek(d, cycle):
+    js(d, "const s = document.getElementById('time'); s.value = %d; s.dispatchEvent(new Event('input'));" % cycle)
+
+
+def test_progress(args, d, work):
+    """The paper's S2, seed 1: b2 reaches the goal at 15.6 s, b1 at 476 s (the task done)."""
+    html = os.path.join(work, "progress-replay.html")
+    subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario", "s2",
+                    "--seed", "1", "--html", html], check=False, stdout=subprocess.DEVNULL)
+    if not os.path.exists(html):
+        fail("sbs run --html wrote no replay")
+    d.get("file://" + html)
+    eventually("the replay draws", lambda: clock_s(d) is not None)
+    # When each box first touched the goal, in cycles, from the page's data (the world's own test).
+    first = js(d, "return run.boxes.map(b => [b.name, b.goal.length ? b.goal[0][0] : null]);")
+    if [n for n, _ in first] != ["b1", "b2"] or any(k is None for _, k in first) or not first[1][1] < first[0][1]:
+        fail("the replay's boxes do not say when they reached the goal: %s" % first)
+    (b1, k1), (b2, k2) = first
+    if abs(k2 * 0.1 - 15.6) > 0.05 or abs(k1 * 0.1 - 476.0) > 0.05:
+        fail("b2 and b1 reached the goal at %.1f and %.1f s, the run says 15.6 and 476.0" % (k2 * 0.1, k1 * 0.1))
+    if progress(d) != "boxes at the goal: 0 of 2":
+        fail("at 0 s the replay says '%s'" % progress(d))
+    for cycle, want in [(k2 - 1, "boxes at the goal: 0 of 2"),
+                        (k2, "boxes at the goal: 1 of 2 (b2 at %.1f s)" % (k2 * 0.1)),
+                        (k1, "boxes at the goal: 2 of 2 (b2 at %.1f s, b1 at %.1f s): task done" % (k2 * 0.1, k1 * 0.1)),
+                        (k1 - 1, "boxes at the goal: 1 of 2 (b2 at %.1f s)" % (k2 * 0.1)),
+                        (10, "boxes at the goal: 0 of 2")]:
+        seek(d, cycle)
+        eventually("the playhead at cycle %d" % cycle, lambda: clock_s(d) is not None and abs(clock_s(d) - cycle * 0.1) < 1e-6)
+        if progress(d) != want:
+            fail("at %.1f s the replay says '%s', want '%s'" % (cycle * 0.1, progress(d), want))
+    if js(d, "return document.getElementById('progress').className;") != "":
+        fail("the progress is marked done before the task is")
+    # Playing over b2's arrival at 1x: the count follows.
+    seek(d, k2 - 5)
+    js(d, "document.getElementById('speed').value = '1';")
+    d.find_element(By.ID, "play").click()
+    eventually("the count follows the playing replay", lambda: progress(d).startswith("boxes at the goal: 1 of 2"))
+    d.find_element(By.ID, "play").click()
+    seek(d, k1)
+    eventually("the end", lambda: progress(d).endswith("task done"))
+    if js(d, "return document.getElementById('progress').className;") != "done":
+        fail("the progress is not marked done at the end")
+    check_no_console_error(d, "progress")
+    print("progress: ok (b2 at %.1f s, b1 at %.1f s)" % (k2 * 0.1, k1 * 0.1))
 
 
 def main():
@@ -107,6 +163,7 @@ def main():
     d = browser(work)
     try:
         test_timeline(args, d, work)
+        test_progress(args, d, work)
     finally:
         d.quit()
         shutil.rmtree(work, ignore_errors=True)

@@ -220,3 +220,40 @@ TEST_CASE("the replay and the plot draw each robot by its model's body") {
   const auto [e, unused] = radius_after(next);
   CHECK(e / k == doctest::Approx(70.0 / 55.0).epsilon(0.02));
 }
+
+TEST_CASE("the replay's boxes carry their names and the cycles they touched the goal, as the world saw it") {
+  // The paper's S2, seed 1: b2 reaches the goal at 15.6 s, b1 at 476 s, when the task is done.
+  const auto scen = sim::load_scenario(std::string(SBS_SOURCE_DIR) + "/sim/scenarios/s2.toml");
+  sim::run_options o;
+  o.keep_paths = true;
+  std::vector<std::vector<long>> at_goal(scen.boxes.size());  // per box, the cycles the world said so
+  o.on_step = [&](sim::world& w) {
+    for (std::size_t j = 0; j < w.box_count() && j < at_goal.size(); ++j)
+      if (w.box_present(j) && w.box_at_goal(j)) at_goal[j].push_back(std::lround(w.time_s() / scen.physics.robot.control_cycle_s));
+  };
+  const auto r = sim::run_scenario(paper_rules(), scen, 1, o);
+  REQUIRE(r.success);
+  std::ostringstream html;
+  sim::write_replay_html(html, scen, r, "S2");
+  const auto d = replay_data(html.str());
+  REQUIRE(d["boxes"].size() == 2);
+  std::vector<long> first;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const auto& b = d["boxes"][j];
+    CHECK(b["name"] == scen.boxes[j].name);
+    std::vector<long> spanned;  // the spans' cycles, one by one
+    for (const auto& g : b["goal"]) {
+      REQUIRE(g.size() == 2);
+      CHECK(g[0].get<long>() <= g[1].get<long>());
+      for (long k = g[0].get<long>(); k <= g[1].get<long>(); ++k) spanned.push_back(k);
+    }
+    CHECK(spanned == at_goal[j]);
+    REQUIRE(!spanned.empty());
+    first.push_back(spanned.front());
+    CHECK(spanned.back() == std::lround(r.end_s / scen.physics.robot.control_cycle_s));  // at the goal at the end
+  }
+  // The task was done when the later of the two arrived, for the last time.
+  const long last_arrival = std::max(d["boxes"][0]["goal"].back()[0].get<long>(), d["boxes"][1]["goal"].back()[0].get<long>());
+  CHECK(last_arrival == std::lround(*r.success_s / scen.physics.robot.control_cycle_s));
+  CHECK(first[1] < first[0]);
+}

@@ -46,6 +46,22 @@ void write_frames(It it, const std::vector<path_point>& path, double cycle_s, bo
   fmt::format_to(it, "]");
 }
 
+// The box at `p` (w x h mm) touches the goal: its rightmost corner is at or past the goal line,
+// the test the world makes (sim/world_impl.hpp, at_goal), on the recorded pose.
+bool box_touches_goal(const scenario& s, const pose& p, double w, double h) {
+  const double a = p.heading_deg * M_PI / 180;
+  return p.x_mm + std::abs(std::cos(a)) * w / 2 + std::abs(std::sin(a)) * h / 2 >= goal_line_mm(s);
+}
+
+// The boxes' names in the world's order: the scenario's boxes, then those its events add.
+std::vector<std::string> box_names(const scenario& s, std::size_t count) {
+  std::vector<std::string> names;
+  for (const auto& b : s.boxes) names.push_back(b.name);
+  for (const auto& e : s.events)
+    if (e.action == event_action::add_box) names.push_back(e.box.name);
+  for (std::size_t j = names.size(); j < count; ++j) names.push_back(fmt::format("b{}", j + 1));
+  return names;
+}
 
 }  // namespace
 
@@ -67,7 +83,8 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
   fmt::format_to(it,
                  "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\n"
                  "<style>body{{font-family:sans-serif;margin:16px}} pre{{margin:4px 0}} "
-                 "#bar{{margin:6px 0}} #time{{width:600px;vertical-align:middle}}</style></head>\n"
+                 "#bar{{margin:6px 0}} #time{{width:600px;vertical-align:middle}} "
+                 "#progress{{margin:4px 0}} #progress.done{{color:#1a7f1a;font-weight:bold}}</style></head>\n"
                  "<body><h3>{0}</h3>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
                  "<div id=\"bar\"><button id=\"play\">play</button> speed <select id=\"speed\">"
                  "<option value=\"1\">1x</option><option value=\"10\">10x</option>"
@@ -75,7 +92,7 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
                  "<option value=\"300\">300x</option></select> "
                  "<input id=\"time\" type=\"range\" min=\"0\" value=\"0\"> <span id=\"clock\"></span> "
                  "<label><input id=\"trails\" type=\"checkbox\" checked> trails (20 s)</label></div>\n"
-                 "<div id=\"legend\"></div><pre id=\"info\"></pre>\n",
+                 "<div id=\"progress\"></div><div id=\"legend\"></div><pre id=\"info\"></pre>\n",
                  xml_escape(title));
   fmt::format_to(it, "<script type=\"application/json\" id=\"run\">{{");
   fmt::format_to(it, "\"title\":{},\"scenario\":{},\"cycle_s\":{},\"end_s\":{:.1f},\"success_s\":{},",
@@ -104,13 +121,26 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
     fmt::format_to(it, "}}");
   }
   fmt::format_to(it, "],\"boxes\":[");
+  const auto names = box_names(s, r.box_paths.size());
   for (size_t j = 0; j < r.box_paths.size(); ++j) {
     double w = s.physics.light_box_size_x_mm, h = s.physics.light_box_size_y_mm;
     if (j < r.box_sizes_mm.size()) w = r.box_sizes_mm[j][0], h = r.box_sizes_mm[j][1];
     // A box's last frame is the end of the run unless an event took it away.
     bool on_table = !r.box_paths[j].empty() && r.box_paths[j].back().time_s >= r.end_s - cycle_s / 2;
-    fmt::format_to(it, "{}{{\"w\":{},\"h\":{},\"on_table_at_end\":{},", j ? "," : "", w, h, on_table);
-    write_frames(it, r.box_paths[j], cycle_s, false);
+    fmt::format_to(it, "{}{{\"name\":{},\"w\":{},\"h\":{},\"on_table_at_end\":{},", j ? "," : "",
+                   json_string(names[j]), w, h, on_table);
+    // "goal": the spans of cycles [first, last] in which it touched the goal, in order.
+    fmt::format_to(it, "\"goal\":[");
+    const auto& path = r.box_paths[j];
+    for (size_t q = 0, spans = 0; q < path.size(); ++q) {
+      if (!box_touches_goal(s, path[q].where, w, h)) continue;
+      const size_t first = q;
+      while (q + 1 < path.size() && box_touches_goal(s, path[q + 1].where, w, h)) ++q;
+      fmt::format_to(it, "{}[{},{}]", spans++ ? "," : "", std::lround(path[first].time_s / cycle_s),
+                     std::lround(path[q].time_s / cycle_s));
+    }
+    fmt::format_to(it, "],");
+    write_frames(it, path, cycle_s, false);
     fmt::format_to(it, "}}");
   }
   // The scenario's events before the end, for the timeline: "t" s, "label" ("+r3", "-box b1").

@@ -1,9 +1,10 @@
 #pragma once
 // A replay of one simulated run that a browser plays: one self-contained HTML file (no
 // network, no library) holding the run's poses, one per robot and box per 100 ms cycle, and
-// a small player: play / pause, speed, a time slider, each robot coloured by its situation
-// with the behavior that ran, boxes turning, the lamp and the goal wall, trails, and lines of
-// robots (a head pushing a box, robots queued behind it) marked while they hold.
+// a small player: play / pause, speed, a time slider, the boxes at the goal (and when each
+// arrived), each robot coloured by its situation with the behavior that ran, boxes turning,
+// the lamp and the goal wall, trails, and lines of robots (a head pushing a box, robots
+// queued behind it) marked while they hold.
 #include <ostream>
 #include <string>
 #include <vector>

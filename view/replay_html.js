@@ -6,6 +6,7 @@ const arena = new SbsPlayer.Arena(document.getElementById('view'), run);
 const slider = document.getElementById('time'), label = document.getElementById('clock');
 const play = document.getElementById('play'), speed = document.getElementById('speed');
 const trails = document.getElementById('trails'), info = document.getElementById('info');
+const progress = document.getElementById('progress');
 const endK = Math.round(run.end_s / run.cycle_s);
 const trailCycles = Math.round(20 / run.cycle_s);
 slider.max = endK;
@@ -50,13 +51,19 @@ function linesAt(kk) {
   }
   return [];
 }
+// Box b on the table at cycle kk (frame i): at the goal now, and since when it first was (s).
+function goalAt(b, kk) {
+  const spans = (b.goal || []).filter(g => g[0] <= kk);
+  return {name: b.name, at_goal: spans.some(g => kk <= g[1]), at_goal_s: spans.length ? spans[0][0] * run.cycle_s : null};
+}
 function draw() {
-  const frame = {boxes: [], robots: [], boxTrails: [], robotTrails: [], lines: []}, rows = [];
+  const frame = {boxes: [], robots: [], boxTrails: [], robotTrails: [], lines: []}, rows = [], goal = [];
   for (const b of run.boxes) {
     const i = frameAt(b, k);
     if (i < 0 || (i === b.k.length - 1 && k > b.k[i] + 1 && !b.on_table_at_end)) continue;
     if (trails.checked) frame.boxTrails.push(trail(b, i, 3));
     frame.boxes.push({x: b.f[3 * i], y: b.f[3 * i + 1], a: b.f[3 * i + 2], w: b.w, h: b.h});
+    goal.push(goalAt(b, k));
   }
   for (const r of run.robots) {
     const i = frameAt(r, k);
@@ -85,8 +92,8 @@ function draw() {
   frame.hover = hover;
   arena.draw(frame);
   const t = k * run.cycle_s;
-  label.textContent = t.toFixed(1) + ' s of ' + run.end_s.toFixed(1) + ' s' +
-      (run.success_s !== null && t >= run.success_s ? '  (task done)' : '');
+  label.textContent = t.toFixed(1) + ' s of ' + run.end_s.toFixed(1) + ' s';
+  SbsPlayer.progress(progress, goal);
   info.textContent = rows.join('\n');
   slider.value = k;
   timeline.draw(t, run.end_s);

@@ -8,6 +8,7 @@
 //               boxTrails: [[[x, y], ...]], robotTrails: [[[x, y, sit], ...]], selected: NAME,
 //               lines: [[[x, y], ...]]});   // lines of robots: the head's centre first
 //   SbsPlayer.legend(element, situations, withLines)
+//   SbsPlayer.progress(element, [{name, at_goal, at_goal_s}])  // the boxes on the table now
 //   arena.robotAt(clientX, clientY) -> the robot's name under the pointer, or null
 //   const tl = new SbsPlayer.Timeline(canvas, situations, t => seek(t), arena);  // under the arena
 //   tl.record(name, t, sit); tl.mark(t, label); tl.draw(now, endS)   // s; a click seeks there
@@ -321,5 +322,19 @@ const SbsPlayer = (() => {
     }
   }
 
-  return {Arena, Timeline, colours, colourOf, legend, lineColour, offColour};
+  // "boxes at the goal: k of n (b1 at 80.5 s, ...)" for the boxes on the table now: k at the
+  // goal, and when each that has arrived first did (at_goal_s, s; null not yet), in that order;
+  // ": task done" and the class "done" once every one is there. `boxes` null: blank.
+  function progress(element, boxes) {
+    if (!boxes) { element.textContent = ''; element.className = ''; return; }
+    const arrived = boxes.filter(b => b.at_goal_s !== null && b.at_goal_s !== undefined)
+                         .sort((a, b) => a.at_goal_s - b.at_goal_s);
+    const done = boxes.length > 0 && boxes.every(b => b.at_goal);
+    element.className = done ? 'done' : '';
+    element.textContent = 'boxes at the goal: ' + boxes.filter(b => b.at_goal).length + ' of ' + boxes.length +
+        (arrived.length ? ' (' + arrived.map(b => b.name + ' at ' + b.at_goal_s.toFixed(1) + ' s').join(', ') + ')' : '') +
+        (done ? ': task done' : '');
+  }
+
+  return {Arena, Timeline, colours, colourOf, legend, progress, lineColour, offColour};
 })();

@@ -98,15 +98,8 @@ function robotList(s) {
       .concat((s.lines || []).map(l => 'line at ' + l.box + ': ' + l.robots.join(' < '))).join('\n');
 }
 
-// Boxes at the goal, of how many, and when each arrived.
-function progress(s) {
-  const at = s.boxes.filter(b => b.at_goal_s !== null && b.at_goal_s !== undefined).sort((a, b) => a.at_goal_s - b.at_goal_s);
-  const done = s.boxes.length > 0 && s.boxes.every(b => b.at_goal);
-  $('progress').className = done ? 'done' : '';
-  $('progress').textContent = s.loading ? '' : 'boxes at the goal: ' + s.boxes.filter(b => b.at_goal).length + ' of ' +
-      s.boxes.length + (at.length ? ' (' + at.map(b => b.name + ' at ' + b.at_goal_s.toFixed(1) + ' s').join(', ') + ')' : '') +
-      (done ? ': task done' : '');
-}
+// Boxes at the goal, of how many, and when each arrived (the replay says it the same way).
+function progress(s) { SbsPlayer.progress($('progress'), s.loading ? null : s.boxes); }
 
 function frameOf(s) {
   const at = new Map(s.robots.map(r => [r.name, [r.x_mm, r.y_mm]]));
