@@ -3,7 +3,8 @@
 tests/studio_browser_test.py drives the studio): under the arena one strip per robot in the
 colour of its situation, a robot added by an event starts its strip there, the events are
 marked, and a click on a strip moves the replay's time to the time under the pointer; the boxes
-at the goal, of how many, and when each arrived follow the playhead, playing and seeking.
+at the goal, of how many, and when each arrived follow the playhead, playing and seeking. The
+trajectory SVG's texts, as Chromium lays them out, lie inside its picture.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
   view_replay_browser_test.py --sbs build/sbs --source . --out build
@@ -150,6 +151,40 @@ def test_progress(args, d, work):
     print("progress: ok (b2 at %.1f s, b1 at %.1f s)" % (k2 * 0.1, k1 * 0.1))
 
 
+def test_svg_text(args, d, work):
+    """`sbs run --svg` in a window 1000 px wide: every text inside the viewBox and the window,
+    measured by the browser (getBBox, getBoundingClientRect): the paper's S3 over 1800 s,
+    S4 -> S2 cut at 121 s (its events' label by the strips' end) and swarm-400's 11 m table."""
+    d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {"width": 1000, "height": 900, "deviceScaleFactor": 1, "mobile": False})
+    try:
+        for name, extra in [("s3", ["--seed", "1"]), ("s4-to-s2", ["--seed", "7", "--time", "121"]),
+                            ("swarm-400", ["--seed", "1", "--time", "2"])]:
+            svg = os.path.join(work, name + ".svg")
+            subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario", name,
+                            "--svg", svg] + extra, check=False, stdout=subprocess.DEVNULL)
+            if not os.path.exists(svg):
+                fail("sbs run --svg wrote no picture")
+            d.get("file://" + svg)
+            out = eventually("the SVG loads", lambda: js(d, """
+              const s = document.documentElement; if (!s || s.tagName !== 'svg') return null;
+              // the viewBox, or without one the picture's size
+              const v = s.viewBox.baseVal && s.viewBox.baseVal.width ? s.viewBox.baseVal
+                      : {x: 0, y: 0, width: s.width.baseVal.value, height: s.height.baseVal.value};
+              const texts = [...s.querySelectorAll('text')];
+              return [v.width, v.height, texts.length, texts.map(t => { const b = t.getBBox(), c = t.getBoundingClientRect();
+                return [t.textContent, b.x, b.y, b.x + b.width, b.y + b.height, c.right]; })
+                .filter(([_, x0, y0, x1, y1, right]) => x0 < v.x || y0 < v.y || x1 > v.x + v.width || y1 > v.y + v.height ||
+                                                        right > window.innerWidth)];"""))
+            w, h, n, outside = out
+            if outside:
+                fail("%s: texts past the %gx%g picture or the 1000 px window: %s" % (name, w, h, outside[:5]))
+            if n < 20:
+                fail("%s: only %d texts in the picture" % (name, n))
+            print("svg %s: ok (%d texts inside %gx%g)" % (name, n, w, h))
+    finally:
+        d.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sbs", required=True)
@@ -164,6 +199,7 @@ def main():
     try:
         test_timeline(args, d, work)
         test_progress(args, d, work)
+        test_svg_text(args, d, work)
     finally:
         d.quit()
         shutil.rmtree(work, ignore_errors=True)

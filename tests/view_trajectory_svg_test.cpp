@@ -16,6 +16,7 @@
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 #include "view/path_simplify.hpp"
+#include "view/text_extent.hpp"
 #include "view/trajectory_svg.hpp"
 
 using namespace sbs;
@@ -84,6 +85,33 @@ std::vector<trail_piece> trail_of(const std::string& svg, const std::string& rob
     pieces.push_back(std::move(t));
   }
   return pieces;
+}
+
+// A <text>'s estimated box, px: its anchor, font and content as the SVG gives them.
+struct text_box {
+  std::string text;
+  double x0, x1, y0, y1;
+};
+std::vector<text_box> text_boxes(const std::string& svg) {
+  const auto timeline = svg.find("<g class=\"timeline\"");  // its texts are 10 px, the rest 12 px
+  std::vector<text_box> out;
+  for (auto p : elements(svg, "<text ")) {
+    const auto close = svg.find('>', p);
+    auto has = [&](const std::string& a) {
+      const auto at = svg.find(" " + a + "=\"", p);
+      return at != std::string::npos && at < close;
+    };
+    std::string text = svg.substr(close + 1, svg.find("</text>", close) - close - 1);
+    for (const std::string e : {"&lt;", "&gt;", "&amp;", "&quot;"})
+      for (auto q = text.find(e); q != std::string::npos; q = text.find(e, q + 1)) text.replace(q, e.size(), "x");
+    const double size = has("font-size") ? std::stod(attribute(svg, p, "font-size")) : timeline != std::string::npos && p > timeline ? 10 : 12;
+    const double w = sim::estimated_text_width_px(text, size, has("font-weight"));
+    const double x = std::stod(attribute(svg, p, "x")), y = std::stod(attribute(svg, p, "y"));
+    const std::string anchor = has("text-anchor") ? attribute(svg, p, "text-anchor") : "start";
+    const double x0 = anchor == "end" ? x - w : anchor == "middle" ? x - w / 2 : x;
+    out.push_back({text, x0, x0 + w, y - size, y + 0.3 * size});
+  }
+  return out;
 }
 
 double distance_to_segment(const sim::plot_point& p, const sim::plot_point& a, const sim::plot_point& b) {
@@ -179,7 +207,7 @@ TEST_CASE("an 1800 s run of four robots stays under 300 KB, drawn to every robot
     CHECK(opacities.size() == 2);
     CHECK(opacities.count(1) == 1);
   }
-  CHECK(windowed.find("before the last 120 s") != std::string::npos);
+  CHECK(windowed.find("the last 120 s in full, faint before") != std::string::npos);
 }
 
 TEST_CASE("the timeline has a strip per robot, a mark at each change and the scenario's events") {
@@ -231,4 +259,72 @@ TEST_CASE("the timeline has a strip per robot, a mark at each change and the sce
   CHECK(text.find("+box") != std::string::npos);
   CHECK(svg.find(">0 s</text>", timeline) != std::string::npos);
   CHECK(svg.find(">100 s</text>", timeline) != std::string::npos);
+}
+
+TEST_CASE("every text of the plot, the legend's rows too, lies inside its picture, at any table's width") {
+  // The paper's S3 over 1800 s (a 1100 mm table), a robot added and boxes swapped at 120 s of
+  // 121 (the events' label by the end), a table of 500 mm and one of 11 m: the legend in rows
+  // under the table, within the width.
+  const std::string dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  struct plot_case {
+    std::string what;
+    sim::scenario scen;
+    double seconds;
+    std::string caption;
+  };
+  std::vector<plot_case> cases;
+  cases.push_back({"S3 1800 s", sim::load_scenario(scenario_file("s3.toml")), 1800, "S3 - yamada-saito.sbs - seed 1"});
+  cases.push_back({"S4 to S2", sim::load_scenario(scenario_file("s4-to-s2.toml")), 121, ""});  // its events near the end
+  cases.push_back({"500 mm", sim::parse_scenario("include = \"base.toml\"\nname = \"small table\"\n[arena]\nwidth_mm = 500\n"
+                                                 "height_mm = 400\n[lamp]\nx_mm = 600\ny_mm = 200\n[placement]\n"
+                                                 "box_goal_clearance_mm = 60\n[[robots]]\n[[boxes]]\nkind = \"light\"\n",
+                                                 "small.toml", dir),
+                   20, "small table - yamada-saito.sbs - trial 3, seed 12345"});
+  cases.push_back({"swarm-400", sim::load_scenario(scenario_file("swarm-400.toml")), 2, ""});
+  auto rules = compile_file(test::paper_path());
+  REQUIRE(rules.rules);
+  for (const auto& c : cases) {
+    CAPTURE(c.what);
+    sim::run_options o;
+    o.keep_paths = true;
+    o.time_limit_s = c.seconds;
+    const auto r = sim::run_scenario(*rules.rules, c.scen, 1, o);
+    const std::string svg = plot(c.scen, r, {0, c.caption});
+    const auto root = svg.find("<svg ");
+    const std::string view_box = attribute(svg, root, "viewBox");
+    double vx, vy, vw, vh;
+    std::istringstream(view_box) >> vx >> vy >> vw >> vh;
+    CHECK(vx == 0);
+    CHECK(vy == 0);
+    CHECK(vw == std::stod(attribute(svg, root, "width")));
+    CHECK(vh == std::stod(attribute(svg, root, "height")));
+    const auto legend = svg.find("<g class=\"legend\">");
+    REQUIRE(legend != std::string::npos);
+    const auto legend_end = svg.find("</g>", legend);
+    std::vector<text_box> in_legend;
+    std::size_t texts = 0;
+    const auto boxes = text_boxes(svg);
+    const auto at = elements(svg, "<text ");
+    for (std::size_t q = 0; q < boxes.size(); ++q) {
+      const auto& t = boxes[q];
+      CAPTURE(t.text);
+      CHECK(t.x0 >= 0);
+      CHECK(t.x1 <= vw);
+      CHECK(t.y0 >= 0);
+      CHECK(t.y1 <= vh);
+      if (at[q] > legend && at[q] < legend_end) in_legend.push_back(t);
+      ++texts;
+    }
+    REQUIRE(in_legend.size() >= 9);  // what the run came to, four situations, trail, box, start, end
+    CHECK(in_legend.front().text.find("boxes at the goal") != std::string::npos);
+    // The legend's texts do not run into one another.
+    for (std::size_t i = 0; i < in_legend.size(); ++i)
+      for (std::size_t j = i + 1; j < in_legend.size(); ++j) {
+        const auto &a = in_legend[i], &b = in_legend[j];
+        CAPTURE(a.text);
+        CAPTURE(b.text);
+        CHECK((a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0));
+      }
+    MESSAGE(c.what << ": " << vw << " x " << vh << " px, " << texts << " texts");
+  }
 }

@@ -2,6 +2,7 @@
 
 #include "run_marks.hpp"
 #include "situation_colours.hpp"
+#include "text_extent.hpp"
 #include "xml_escape.hpp"
 
 #include <algorithm>
@@ -78,12 +79,15 @@ void append_situation_timeline(fmt::memory_buffer& b, const scenario& s, const r
                    axis_y + 4);
     fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g} s</text>\n", T(t), axis_y + 15, t);
   }
-  // the events: a dashed line across every strip, labelled above them
+  // the events: a dashed line across every strip, labelled above them (right of the line, or
+  // left of it when the label would run past the strips' end)
   for (const auto& m : run_marks(s, r)) {
+    const bool left = T(m.time_s) + 2 + estimated_text_width_px(m.label, 10) > at.left + at.width;
     fmt::format_to(it,
                    "<g class=\"event\"><line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#000\" "
-                   "stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\">{5}</text></g>\n",
-                   T(m.time_s), at.top + 2, axis_y, T(m.time_s) + 2, at.top + 10, xml_escape(m.label));
+                   "stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\"{5}>{6}</text></g>\n",
+                   T(m.time_s), at.top + 2, axis_y, T(m.time_s) + (left ? -2 : 2), at.top + 10,
+                   left ? " text-anchor=\"end\"" : "", xml_escape(m.label));
   }
   if (r.robot_paths.size() > n)
     fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">and {} more robots (the first {} shown)</text>\n", at.left,

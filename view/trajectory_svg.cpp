@@ -3,15 +3,22 @@
 #include "path_simplify.hpp"
 #include "situation_colours.hpp"
 #include "situation_timeline_svg.hpp"
+#include "text_extent.hpp"
 #include "xml_escape.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace sbs::sim {
 namespace {
+
+constexpr double legend_font_px = 12, legend_row_px = 18, legend_gap_px = 18;
+constexpr double swatch_px = 24, swatch_gap_px = 6;  // an item's sample, then its text
 
 // A faded trail's age bands: the last 30 s in full, then each doubling of age about halves
 // the opacity, down to a faint trace beyond 240 s, so that a run of any length shows where the
@@ -41,21 +48,82 @@ std::string polyline_points(const std::vector<plot_point>& pts, std::size_t from
   return o;
 }
 
+// The legend, in rows from x = left to at most x = right, the first row's baseline at y = top:
+// what the run came to, then a sample and a text per item. Returns the last row's bottom, px.
+double append_legend(fmt::memory_buffer& b, const scenario& s, const run_result& r, const trajectory_style& style,
+                     double left, double right, double top) {
+  auto it = std::back_inserter(b);
+  struct item {
+    std::string text;
+    bool bold = false, new_row = false;
+    std::function<void(double x, double y)> sample;  // drawn at (x, y - 4), swatch_px wide; none: text only
+  };
+  std::vector<item> items;
+  items.push_back({fmt::format("{}: {:.1f} s, {} of {} boxes at the goal", s.name, r.end_s, r.boxes_at_goal, r.boxes_present),
+                   true, false, nullptr});
+  auto line = [&](std::string colour, double w, double opacity) {
+    return [&b, colour, w, opacity](double x, double y) {
+      fmt::format_to(std::back_inserter(b), "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\"{} stroke-width=\"{:g}\"/>\n",
+                     x, y - 4, x + swatch_px, y - 4, colour, opacity < 1 ? fmt::format(" stroke-opacity=\"{:g}\"", opacity) : "", w);
+    };
+  };
+  for (std::size_t k = 0; k < r.situation_names.size(); ++k)
+    items.push_back({"robot in " + r.situation_names[k], false, k == 0, line(situation_colour(static_cast<int>(k)), 3, 1)});
+  // the trail's age: three pieces at the opacities of its newest, middle and faint bands
+  items.push_back({style.window_s > 0 ? fmt::format("trail: the last {:g} s in full, faint before", style.window_s)
+                                      : fmt::format("trail: the last {:g} s in full, fading, faint past {:g} s", band_ages_s[0],
+                                                    band_ages_s[faint_band - 1]),
+                   false, false, [&b, &style](double x, double y) {
+                     const double third = swatch_px / 3;
+                     const double ops[] = {band_opacities[faint_band], style.window_s > 0 ? band_opacities[faint_band] : band_opacities[2],
+                                           band_opacities[full_band]};
+                     for (int q = 0; q < 3; ++q)
+                       fmt::format_to(std::back_inserter(b), "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-opacity=\"{:g}\" stroke-width=\"3\"/>\n",
+                                      x + q * third, y - 4, x + (q + 1) * third, y - 4, ops[q]);
+                   }});
+  items.push_back({"box path", false, false, line(box_path_colour, 4, 1)});
+  items.push_back({"start", false, false, [&b](double x, double y) {
+    fmt::format_to(std::back_inserter(b), "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"none\" stroke=\"#000\" stroke-dasharray=\"2 2\"/>\n", x + 12, y - 4);
+  }});
+  items.push_back({"end (heading)", false, false, [&b](double x, double y) {
+    fmt::format_to(std::back_inserter(b), "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"#000\" fill-opacity=\"0.25\" stroke=\"#000\"/>\n", x + 12, y - 4);
+  }});
+  fmt::format_to(it, "<g class=\"legend\">\n");
+  double x = left, y = top;
+  for (const auto& i : items) {
+    const double text_x = i.sample ? swatch_px + swatch_gap_px : 0;
+    const double w = text_x + estimated_text_width_px(i.text, legend_font_px, i.bold);
+    if (x > left && (i.new_row || x + w > right)) {
+      x = left;
+      y += legend_row_px;
+    }
+    if (i.sample) i.sample(x, y);
+    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\"{}>{}</text>\n", x + text_x, y, i.bold ? " font-weight=\"bold\"" : "",
+                   xml_escape(i.text));
+    x += w + legend_gap_px;
+  }
+  fmt::format_to(it, "</g>\n");
+  return y + legend_row_px - legend_font_px;
+}
+
 }  // namespace
 
 void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r, const trajectory_style& style) {
   const std::string& caption = style.caption;
-  const double scale = 0.6;  // px per mm
   const double margin = 30;
   const double W = s.arena.width_mm, H = s.arena.height_mm;
   const double lamp_extra = std::max(0.0, s.lamp.x_mm - W) + 40;
-  const double legend_w = 190;
-  const double width = margin * 2 + (W + lamp_extra) * scale + legend_w;
-  // under the table: the scale bar and the caption, then the timeline
-  const double timeline_top = margin + H * scale + 48;
-  const double height = timeline_top + situation_timeline_height(r.robot_paths.size()) + margin;
+  // px per mm: 0.6, the paper's table 774 px wide with its lamp; a larger table within 900 px
+  const double scale = std::min(0.6, 900 / (W + lamp_extra));
+  const double thin = std::max(0.3, scale / 0.6);  // lines thinner on a table drawn smaller (a swarm's)
+  const double width = margin * 2 + (W + lamp_extra) * scale;
   auto X = [&](double x) { return margin + x * scale; };
   auto Y = [&](double y) { return margin + (H - y) * scale; };
+  // under the table: the scale bar and the caption, the legend in rows, then the timeline
+  fmt::memory_buffer legend;
+  const double legend_bottom = append_legend(legend, s, r, style, X(0), width - 10, Y(0) + 58);
+  const double timeline_top = legend_bottom + 14;
+  const double height = timeline_top + situation_timeline_height(r.robot_paths.size()) + margin;
   auto to_plot = [&](const std::vector<path_point>& path) {
     std::vector<plot_point> pts;
     pts.reserve(path.size());
@@ -65,7 +133,7 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
   fmt::format_to(it,
-                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
+                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
                  "font-family=\"sans-serif\" font-size=\"12\">\n",
                  width, height);
   fmt::format_to(it, "<title>{} - {:.1f} s{}</title>\n", xml_escape(caption.empty() ? s.name : caption), r.end_s,
@@ -97,8 +165,8 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     if (path.empty()) continue;
     std::string name = i < r.robots.size() ? r.robots[i].name : fmt::format("r{}", i + 1);
     const auto pts = to_plot(path);
-    fmt::format_to(it, "<g class=\"trail\" data-robot=\"{}\" fill=\"none\" stroke-width=\"2\" stroke-linejoin=\"round\">\n",
-                   xml_escape(name));
+    fmt::format_to(it, "<g class=\"trail\" data-robot=\"{}\" fill=\"none\" stroke-width=\"{:g}\" stroke-linejoin=\"round\">\n",
+                   xml_escape(name), 2 * thin);
     auto band = [&](std::size_t q) { return age_band(path[q].time_s, r.end_s, style); };
     for (std::size_t k = 0; k < path.size();) {
       std::size_t e = k;
@@ -108,7 +176,7 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
       fmt::format_to(it, "<polyline stroke=\"{}\"{} points=\"{}\"/>\n", situation_colour(path[k].situation),
                      level == full_band ? std::string()
                                         : fmt::format(" stroke-opacity=\"{:g}\" stroke-width=\"{:g}\"", band_opacities[level],
-                                                      level == faint_band ? 1.2 : 2),
+                                                      (level == faint_band ? 1.2 : 2) * thin),
                      polyline_points(pts, k, stop));
       k = e + 1;
     }
@@ -119,10 +187,10 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
   for (const auto& path : r.box_paths) {
     if (path.empty()) continue;
     const std::string points = polyline_points(to_plot(path), 0, path.size() - 1);
-    fmt::format_to(it, "<polyline fill=\"none\" stroke=\"#fff\" stroke-width=\"8\" stroke-opacity=\"0.8\" "
-                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", points);
-    fmt::format_to(it, "<polyline class=\"box-path\" fill=\"none\" stroke=\"{}\" stroke-width=\"4\" "
-                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", box_path_colour, points);
+    fmt::format_to(it, "<polyline fill=\"none\" stroke=\"#fff\" stroke-width=\"{:g}\" stroke-opacity=\"0.8\" "
+                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", 8 * thin, points);
+    fmt::format_to(it, "<polyline class=\"box-path\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:g}\" "
+                       "stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"{}\"/>\n", box_path_colour, 4 * thin, points);
   }
   for (size_t j = 0; j < r.box_paths.size(); ++j) {
     const auto& path = r.box_paths[j];
@@ -150,46 +218,16 @@ void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result
     double rr = d / 2 * scale;
     std::string name = i < r.robots.size() ? r.robots[i].name : fmt::format("r{}", i + 1);
     fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"none\" stroke=\"#000\" stroke-dasharray=\"2 2\"/>\n", X(a.x_mm), Y(a.y_mm), rr);
-    fmt::format_to(it, "<circle class=\"robot-end\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"{}\" fill-opacity=\"0.6\" stroke=\"#000\" stroke-width=\"1.5\"/>\n",
-                   X(z.x_mm), Y(z.y_mm), rr, situation_colour(path.back().situation));
+    fmt::format_to(it, "<circle class=\"robot-end\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"{}\" fill-opacity=\"0.6\" stroke=\"#000\" stroke-width=\"{:g}\"/>\n",
+                   X(z.x_mm), Y(z.y_mm), rr, situation_colour(path.back().situation), 1.5 * thin);
     double hx = std::cos(z.heading_deg * M_PI / 180) * rr, hy = std::sin(z.heading_deg * M_PI / 180) * rr;
-    fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-width=\"2\"/>\n",
-                   X(z.x_mm), Y(z.y_mm), X(z.x_mm) + hx, Y(z.y_mm) - hy);
-    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", X(z.x_mm) + rr + 2, Y(z.y_mm) - rr, xml_escape(name));
+    fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-width=\"{:g}\"/>\n",
+                   X(z.x_mm), Y(z.y_mm), X(z.x_mm) + hx, Y(z.y_mm) - hy, 2 * thin);
+    if (2 * rr >= 12)  // a body under 12 px: its name would outweigh it (and bury the others)
+      fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", X(z.x_mm) + rr + 2, Y(z.y_mm) - rr, xml_escape(name));
   }
 
-  // legend
-  double lx = margin * 2 + (W + lamp_extra) * scale, ly = margin + 10;
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", lx, ly, xml_escape(s.name));
-  ly += 18;
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{:.1f} s, {} of {} boxes at goal</text>\n", lx, ly, r.end_s, r.boxes_at_goal, r.boxes_present);
-  ly += 22;
-  for (size_t k = 0; k < r.situation_names.size(); ++k) {
-    fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"3\"/>\n", lx, ly - 4, lx + 24, ly - 4,
-                   situation_colour(static_cast<int>(k)));
-    fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">robot in {}</text>\n", lx + 30, ly, xml_escape(r.situation_names[k]));
-    ly += 18;
-  }
-  fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#000\" stroke-opacity=\"{:.2f}\" stroke-width=\"3\"/>\n",
-                 lx, ly - 4, lx + 24, ly - 4, band_opacities[faint_band]);
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly,
-                 style.window_s > 0 ? fmt::format("before the last {:g} s", style.window_s)
-                                    : fmt::format("trail older than {:g} s", band_ages_s[faint_band - 1]));
-  ly += 18;
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n", lx, ly,
-                 style.window_s > 0 ? std::string("(the trail's last part in full)")
-                                    : fmt::format("(full for the last {:g} s, fading after)", band_ages_s[0]));
-  ly += 18;
-  fmt::format_to(it, "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"4\"/>\n", lx, ly - 4, lx + 24, ly - 4,
-                 box_path_colour);
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">box path</text>\n", lx + 30, ly);
-  ly += 18;
-  fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"none\" stroke=\"#000\" stroke-dasharray=\"2 2\"/>\n", lx + 12, ly - 4);
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">start</text>\n", lx + 30, ly);
-  ly += 18;
-  fmt::format_to(it, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"6\" fill=\"#000\" fill-opacity=\"0.25\" stroke=\"#000\"/>\n", lx + 12, ly - 4);
-  fmt::format_to(it, "<text x=\"{:.1f}\" y=\"{:.1f}\">end (heading)</text>\n", lx + 30, ly);
-
+  fmt::format_to(it, "{}", std::string_view(legend.data(), legend.size()));
   append_situation_timeline(b, s, r, {X(0), timeline_top, W * scale});
   fmt::format_to(it, "</svg>\n");
   out.write(b.data(), static_cast<std::streamsize>(b.size()));

@@ -1,7 +1,7 @@
 #pragma once
 // A trajectory plot in the style of the paper's figures 9-13: the table, the goal wall, the
 // lamp, each robot's path coloured by the situation it was in and fading with its age, each
-// box's path in bold, start and end marks, a legend, and under the table a situation timeline
+// box's path in bold, start and end marks, and under the table a legend and a situation timeline
 // (view/situation_timeline_svg.hpp). Paths are thinned within the drawing's resolution, so a
 // long run stays small: 1800 s of four robots is under 300 KB.
 #include <ostream>
@@ -26,8 +26,9 @@ struct trajectory_style {
 /// The plot's resolution: points closer than this to the drawn line are dropped, px.
 inline constexpr double trajectory_tolerance_px = 0.5;
 
-/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table, with a scale bar and
-/// the situation timeline under it.
+/// Writes an SVG of `r` (run with run_options::keep_paths) on `s`'s table (0.6 px/mm, less for a
+/// table that would pass 900 px), with a scale bar, the legend in rows within the picture's width
+/// and the situation timeline under it.
 void write_trajectory_svg(std::ostream& out, const scenario& s, const run_result& r,
                           const trajectory_style& style = {});
 
