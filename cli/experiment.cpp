@@ -168,13 +168,12 @@ int run_experiment_command(const experiment_options& o) {
         }
         auto& [svg, html] = plots.at(s);
         std::string path = svg->path(), replay_path = html->path();
-        sim::write_trajectory_svg(svg->stream(), scen, res,
-                                  {o.svg_window_s, fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file,
-                                                               first->index, first->seed)});
+        // named by the rules' file name: "S3 - yamada-saito.sbs - trial 0, seed 1"
+        const std::string caption = fmt::format("{} - {} - trial {}, seed {}", s, fs::path(o.rules_file).filename().string(),
+                                                first->index, first->seed);
+        sim::write_trajectory_svg(svg->stream(), scen, res, {o.svg_window_s, caption});
         if (!commit_output("experiment", *svg)) return exit_failure;
-        sim::write_replay_html(html->stream(), scen, res,
-                               fmt::format("{} - {} - trial {}, seed {}", s, o.rules_file, first->index, first->seed),
-                               sim::behavior_actions(rules->model, res));
+        sim::write_replay_html(html->stream(), scen, res, caption, sim::behavior_actions(rules->model, res));
         if (!commit_output("experiment", *html)) return exit_failure;
         fmt::print(stderr, "sbs experiment: {} trial {} (seed {}) plotted in {} and {}\n", s, first->index,
                    first->seed, path, replay_path);

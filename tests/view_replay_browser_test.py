@@ -4,7 +4,9 @@ tests/studio_browser_test.py drives the studio): under the arena one strip per r
 colour of its situation, a robot added by an event starts its strip there, the events are
 marked, and a click on a strip moves the replay's time to the time under the pointer; the boxes
 at the goal, of how many, and when each arrived follow the playhead, playing and seeking. The
-trajectory SVG's texts, as Chromium lays them out, lie inside its picture.
+page is headed by the rules' file name, seed and scenario, and at 1000 and 1500 px its legend
+and controls wrap between their items, inside the page. The trajectory SVG's texts, as Chromium
+lays them out, lie inside its picture.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
   view_replay_browser_test.py --sbs build/sbs --source . --out build
@@ -149,6 +151,31 @@ def test_progress(args, d, work):
         fail("the progress is not marked done at the end")
     check_no_console_error(d, "progress")
     print("progress: ok (b2 at %.1f s, b1 at %.1f s)" % (k2 * 0.1, k1 * 0.1))
+    # Run with the rules' absolute path: the page names the file, not the path.
+    want = "S2 - yamada-saito.sbs - seed 1"
+    if d.find_element(By.TAG_NAME, "h3").text != want or d.title != want:
+        fail("the replay is titled '%s' ('%s'), want '%s'" % (d.find_element(By.TAG_NAME, "h3").text, d.title, want))
+    for width in (1000, 1500):
+        d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {"width": width, "height": 900, "deviceScaleFactor": 1, "mobile": False})
+        try:
+            d.refresh()
+            eventually("the replay draws at %d px" % width, lambda: clock_s(d) is not None)
+            bad = js(d, """
+              const page = document.documentElement.clientWidth, out = [];
+              const items = [...document.querySelectorAll('#legend > *, #bar > *')];
+              if (items.length < 12) out.push('only ' + items.length + ' legend and control items');
+              for (const e of items.concat([...document.querySelectorAll('h3, #progress, #legend, #bar, canvas')])) {
+                const r = [...e.getClientRects()];
+                if (items.includes(e) && r.length !== 1) out.push(e.textContent + ': broken over ' + r.length + ' lines');
+                if (r.some(b => b.right > page)) out.push(e.textContent + ' ' + e.id + ': past the page (' + page + ' px)');
+              }
+              if (document.documentElement.scrollWidth > page) out.push('the page scrolls sideways');
+              return out;""")
+            if bad:
+                fail("at %d px: %s" % (width, bad))
+        finally:
+            d.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    print("layout: ok (title, legend and controls at 1000 and 1500 px)")
 
 
 def test_svg_text(args, d, work):

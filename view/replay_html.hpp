@@ -18,8 +18,8 @@ namespace sbs::sim {
 
 /// Writes the replay of `r` (run with run_options::keep_paths) on `s`'s table; a run that also
 /// watched lines (run_options::watch_lines) has its lines marked while they hold. `title` heads
-/// the page (e.g. "S3, trial 0, seed 123"). About 25 bytes a body a cycle: 1800 s with four
-/// robots and a box is ~2 MB.
+/// the page (e.g. "S3 - yamada-saito.sbs - seed 1"). About 25 bytes a body a cycle: 1800 s
+/// with four robots and a box is ~2 MB.
 /// `actions[b]` is the action behavior r.behavior_ids[b] runs (behavior_actions), shown beside it.
 void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title,
                        const std::vector<std::string>& actions = {});

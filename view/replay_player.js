@@ -299,12 +299,14 @@ const SbsPlayer = (() => {
   };
 
   // A legend: one coloured dot per situation, what else the table shows (lamp, goal wall, box,
-  // heading tick, switched-off robot); with `withLines` the band that marks a line.
+  // heading tick, switched-off robot); with `withLines` the band that marks a line. Each item
+  // is one unbroken box: a narrow page wraps the legend between items, never inside one.
   function legend(element, situations, withLines) {
     element.textContent = '';
     const item = (text, style) => {
       const e = document.createElement('span');
-      e.textContent = text + '  '; Object.assign(e.style, style || {});
+      e.textContent = text;
+      Object.assign(e.style, {display: 'inline-block', whiteSpace: 'nowrap', marginRight: '1em'}, style || {});
       element.appendChild(e);
       return e;
     };
@@ -314,12 +316,7 @@ const SbsPlayer = (() => {
     item('\u25a0 box', {color: '#b8864b'});
     item('\u2503 goal wall', {color: '#c00', fontWeight: 'bold'});
     item('\u25cf lamp', {color: '#d4a800'});
-    if (withLines) {
-      const e = document.createElement('span');
-      e.className = 'legend-line';
-      e.textContent = '\u2501 line: robots queued behind one pushing a box'; e.style.color = lineLabel;
-      element.appendChild(e);
-    }
+    if (withLines) item('\u2501 line: robots queued behind one pushing a box', {color: lineLabel}).className = 'legend-line';
   }
 
   // "boxes at the goal: k of n (b1 at 80.5 s, ...)" for the boxes on the table now: k at the
