@@ -4,8 +4,9 @@ tests/studio_browser_test.py drives the studio): under the arena one strip per r
 colour of its situation, a robot added by an event starts its strip there, the events are
 marked, and a click on a strip moves the replay's time to the time under the pointer; the boxes
 at the goal, of how many, and when each arrived follow the playhead, playing and seeking. The
-page is headed by the rules' file name, seed and scenario, and at 1000 and 1500 px its legend
-and controls wrap between their items, inside the page. The trajectory SVG's texts, as Chromium
+page is headed by the rules' file name, seed and scenario, its controls are above the arena in
+the window as it opens, and at 1000 and 1500 px its legend and controls wrap between their
+items, inside the page; swarm-400's robot list is folded under a summary. The trajectory SVG's texts, as Chromium
 lays them out, lie inside its picture.
 Every wait polls for a condition with a generous bound: nothing depends on timing.
 
@@ -178,6 +179,39 @@ def test_progress(args, d, work):
     print("layout: ok (title, legend and controls at 1000 and 1500 px)")
 
 
+def test_list(args, d, work):
+    """At 1400x900 the controls and the progress are above the arena, in the window; two robots'
+    list is open, swarm-400's 400 folded under a summary that counts them."""
+    html = os.path.join(work, "swarm-replay.html")
+    subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario", "swarm-400",
+                    "--seed", "1", "--time", "3", "--html", html], check=False, stdout=subprocess.DEVNULL)
+    if not os.path.exists(html):
+        fail("sbs run --html wrote no replay")
+    d.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", {"width": 1400, "height": 900, "deviceScaleFactor": 1, "mobile": False})
+    try:
+        for page, robots in [(os.path.join(work, "progress-replay.html"), 2), (html, 400)]:
+            d.get("file://" + page)
+            eventually("the replay draws", lambda: clock_s(d) is not None)
+            where = js(d, """const r = id => document.getElementById(id).getBoundingClientRect();
+              return [r('bar').bottom, r('progress').bottom, r('view').top, window.innerHeight];""")
+            if not (where[0] <= where[2] and where[1] <= where[2] and where[1] <= where[3]):
+                fail("%d robots: the controls and progress (bottom %s, %s px) are not above the arena (top %s px) in the %s px window"
+                     % (robots, where[0], where[1], where[2], where[3]))
+            folded = not js(d, "return document.getElementById('list').open;")
+            summary = d.find_element(By.ID, "summary").text
+            if folded != (robots > 20) or not summary.startswith("%d robots: " % robots):
+                fail("%d robots: the list is %s, its summary '%s'" % (robots, "folded" if folded else "open", summary))
+            height = js(d, "return document.documentElement.scrollHeight;")
+            if height > 1400:
+                fail("%d robots: the page is %d px tall" % (robots, height))
+        d.find_element(By.TAG_NAME, "summary").click()
+        eventually("the unfolded list lists every robot", lambda: len(d.find_element(By.ID, "info").text.splitlines()) >= 400)
+        check_no_console_error(d, "robot list")
+    finally:
+        d.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    print("list: ok (controls above the arena, 400 robots folded, %d px tall)" % height)
+
+
 def test_svg_text(args, d, work):
     """`sbs run --svg` in a window 1000 px wide: every text inside the viewBox and the window,
     measured by the browser (getBBox, getBoundingClientRect): the paper's S3 over 1800 s,
@@ -226,6 +260,7 @@ def main():
     try:
         test_timeline(args, d, work)
         test_progress(args, d, work)
+        test_list(args, d, work)
         test_svg_text(args, d, work)
     finally:
         d.quit()

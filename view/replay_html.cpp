@@ -80,22 +80,25 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
   const double cycle_s = s.physics.robot.control_cycle_s;
-  // The controls wrap between their items on a narrow page, never inside one (nor the slider
-  // below 200 px); the legend's items wrap the same way (SbsPlayer.legend).
+  // The controls and the progress above the arena (in view as the page opens, whatever the
+  // table's height); they wrap between their items on a narrow page, never inside one (nor the
+  // slider below 200 px); the legend's items wrap the same way (SbsPlayer.legend). The robot
+  // list under it is folded above 20 robots, its summary counting them by situation.
   fmt::format_to(it,
                  "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\n"
                  "<style>body{{font-family:sans-serif;margin:16px}} pre{{margin:4px 0}} "
                  "#bar{{display:flex;flex-wrap:wrap;align-items:center;gap:4px 10px;margin:6px 0}} "
                  "#bar>*{{white-space:nowrap}} #time{{flex:0 1 600px;min-width:200px}} "
                  "#progress{{margin:4px 0}} #progress.done{{color:#1a7f1a;font-weight:bold}}</style></head>\n"
-                 "<body><h3>{0}</h3>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
+                 "<body><h3>{0}</h3>\n"
                  "<div id=\"bar\"><button id=\"play\">play</button> <label>speed <select id=\"speed\">"
                  "<option value=\"1\">1x</option><option value=\"10\">10x</option>"
                  "<option value=\"30\" selected>30x</option><option value=\"100\">100x</option>"
                  "<option value=\"300\">300x</option></select></label> "
                  "<input id=\"time\" type=\"range\" min=\"0\" value=\"0\"> <span id=\"clock\"></span> "
                  "<label><input id=\"trails\" type=\"checkbox\" checked> trails (20 s)</label></div>\n"
-                 "<div id=\"progress\"></div><div id=\"legend\"></div><pre id=\"info\"></pre>\n",
+                 "<div id=\"progress\"></div>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
+                 "<div id=\"legend\"></div><details id=\"list\"><summary id=\"summary\"></summary><pre id=\"info\"></pre></details>\n",
                  xml_escape(title));
   fmt::format_to(it, "<script type=\"application/json\" id=\"run\">{{");
   fmt::format_to(it, "\"title\":{},\"scenario\":{},\"cycle_s\":{},\"end_s\":{:.1f},\"success_s\":{},",

@@ -6,7 +6,9 @@ const arena = new SbsPlayer.Arena(document.getElementById('view'), run);
 const slider = document.getElementById('time'), label = document.getElementById('clock');
 const play = document.getElementById('play'), speed = document.getElementById('speed');
 const trails = document.getElementById('trails'), info = document.getElementById('info');
-const progress = document.getElementById('progress');
+const progress = document.getElementById('progress'), list = document.getElementById('list');
+const summary = document.getElementById('summary');
+list.open = run.robots.length <= 20;  // 400 lines bury the page
 const endK = Math.round(run.end_s / run.cycle_s);
 const trailCycles = Math.round(20 / run.cycle_s);
 slider.max = endK;
@@ -58,6 +60,7 @@ function goalAt(b, kk) {
 }
 function draw() {
   const frame = {boxes: [], robots: [], boxTrails: [], robotTrails: [], lines: []}, rows = [], goal = [];
+  const count = new Map(), tally = k => count.set(k, (count.get(k) || 0) + 1);  // robots by situation or state
   for (const b of run.boxes) {
     const i = frameAt(b, k);
     if (i < 0 || (i === b.k.length - 1 && k > b.k[i] + 1 && !b.on_table_at_end)) continue;
@@ -69,17 +72,21 @@ function draw() {
     const i = frameAt(r, k);
     if (i < 0) {
       // On the table but not switched on yet (placement.start_spread_s): where it will start.
-      if (r.k.length && k * run.cycle_s >= r.added_s - 1e-9) { frame.robots.push(robotAt(r, 0, false)); rows.push(r.name + ': switched off'); }
+      if (r.k.length && k * run.cycle_s >= r.added_s - 1e-9) {
+        frame.robots.push(robotAt(r, 0, false)); rows.push(r.name + ': switched off'); tally('switched off');
+      }
       continue;
     }
     const live = k <= r.k[i] + 1;
-    if (!live && !r.on_table_at_end) { rows.push(r.name + ': removed'); continue; }
+    if (!live && !r.on_table_at_end) { rows.push(r.name + ': removed'); tally('removed'); continue; }
     if (trails.checked && live) frame.robotTrails.push(trail(r, i, 5));
     frame.robots.push(robotAt(r, i, live));
     const sit = r.f[5 * i + 3];
     const b = r.f[5 * i + 4], act = b >= 0 && run.actions && run.actions[b] ? ' -> ' + run.actions[b] : '';
     rows.push(r.name + ': ' + (live ? (sit >= 0 ? run.situations[sit] : '?') + ', ' + behaviorName(b) + act : 'stopped'));
+    tally(live ? 'in ' + (sit >= 0 ? run.situations[sit] : '?') : 'stopped');
   }
+  let lines = 0;
   for (const line of linesAt(k)) {
     const points = [];
     for (const q of line) {
@@ -88,13 +95,17 @@ function draw() {
     }
     if (points.length > 1) frame.lines.push(points);
     rows.push('line: ' + line.map(q => run.robots[q] ? run.robots[q].name : '?').join(' < '));
+    ++lines;
   }
   frame.hover = hover;
   arena.draw(frame);
   const t = k * run.cycle_s;
   label.textContent = t.toFixed(1) + ' s of ' + run.end_s.toFixed(1) + ' s';
   SbsPlayer.progress(progress, goal);
-  info.textContent = rows.join('\n');
+  const robots = [...count.values()].reduce((a, n) => a + n, 0);
+  summary.textContent = robots + ' robot' + (robots === 1 ? '' : 's') + ': ' + [...count].map(([k, n]) => n + ' ' + k).join(', ') +
+      (lines ? '; ' + lines + ' line' + (lines === 1 ? '' : 's') + ' of robots' : '');
+  if (list.open) info.textContent = rows.join('\n');
   slider.value = k;
   timeline.draw(t, run.end_s);
 }
@@ -115,6 +126,7 @@ slider.oninput = () => { pos = Number(slider.value); show(); };
 // The speed that plays the whole run in about 20 s (at least 1x): a short run is watchable.
 speed.value = [...speed.options].map(o => Number(o.value)).filter(v => v <= Math.max(1, run.end_s / 20)).pop() || 1;
 trails.onchange = show;
+list.addEventListener('toggle', show);
 let hover = null;  // the robot under the pointer: its label shows even where labels do not fit
 arena.cv.addEventListener('mousemove', ev => { const h = arena.robotAt(ev.clientX, ev.clientY); if (h !== hover) { hover = h; show(); } });
 SbsPlayer.legend(document.getElementById('legend'), run.situations, run.lines_watched);
