@@ -2,8 +2,10 @@
 sbs_add_test(view_replay_test SOURCES view_replay_test.cpp LIBS sbs_view nlohmann_json::nlohmann_json TIMEOUT 60)
 # The trajectory plot: size, thinning, fading, the box's path, the situation timeline.
 sbs_add_test(view_trajectory_svg_test SOURCES view_trajectory_svg_test.cpp LIBS sbs_view TIMEOUT 120)
-# The replay's situation timeline in a real browser (headless Chromium via Selenium): strips,
-# events, and a click that moves the time.
+# The replay and the plot in a real browser (headless Chromium via Selenium): the timeline's
+# strips, events, and a click that moves the time; the boxes at the goal as it plays and seeks;
+# the title, the controls above the arena, legend and controls inside 1000 and 1500 px; the
+# folded robot list; every text of the SVG inside its picture and a 1000 px window.
 find_program(SBS_CHROMEDRIVER chromedriver)
 find_program(SBS_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SBS_CHROMEDRIVER AND SBS_SYSTEM_PYTHON3)
