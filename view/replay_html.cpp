@@ -46,6 +46,22 @@ void write_frames(It it, const std::vector<path_point>& path, double cycle_s, bo
   fmt::format_to(it, "]");
 }
 
+// The box at `p` (w x h mm) touches the goal: its rightmost corner is at or past the goal line,
+// the test the world makes (sim/world_impl.hpp, at_goal), on the recorded pose.
+bool box_touches_goal(const scenario& s, const pose& p, double w, double h) {
+  const double a = p.heading_deg * M_PI / 180;
+  return p.x_mm + std::abs(std::cos(a)) * w / 2 + std::abs(std::sin(a)) * h / 2 >= goal_line_mm(s);
+}
+
+// The boxes' names in the world's order: the scenario's boxes, then those its events add.
+std::vector<std::string> box_names(const scenario& s, std::size_t count) {
+  std::vector<std::string> names;
+  for (const auto& b : s.boxes) names.push_back(b.name);
+  for (const auto& e : s.events)
+    if (e.action == event_action::add_box) names.push_back(e.box.name);
+  for (std::size_t j = names.size(); j < count; ++j) names.push_back(fmt::format("b{}", j + 1));
+  return names;
+}
 
 }  // namespace
 
@@ -64,18 +80,25 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
   fmt::memory_buffer b;
   auto it = std::back_inserter(b);
   const double cycle_s = s.physics.robot.control_cycle_s;
+  // The controls and the progress above the arena (in view as the page opens, whatever the
+  // table's height); they wrap between their items on a narrow page, never inside one (nor the
+  // slider below 200 px); the legend's items wrap the same way (SbsPlayer.legend). The robot
+  // list under it is folded above 20 robots, its summary counting them by situation.
   fmt::format_to(it,
                  "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\n"
                  "<style>body{{font-family:sans-serif;margin:16px}} pre{{margin:4px 0}} "
-                 "#bar{{margin:6px 0}} #time{{width:600px;vertical-align:middle}}</style></head>\n"
-                 "<body><h3>{0}</h3>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
-                 "<div id=\"bar\"><button id=\"play\">play</button> speed <select id=\"speed\">"
+                 "#bar{{display:flex;flex-wrap:wrap;align-items:center;gap:4px 10px;margin:6px 0}} "
+                 "#bar>*{{white-space:nowrap}} #time{{flex:0 1 600px;min-width:200px}} "
+                 "#progress{{margin:4px 0}} #progress.done{{color:#1a7f1a;font-weight:bold}}</style></head>\n"
+                 "<body><h3>{0}</h3>\n"
+                 "<div id=\"bar\"><button id=\"play\">play</button> <label>speed <select id=\"speed\">"
                  "<option value=\"1\">1x</option><option value=\"10\">10x</option>"
                  "<option value=\"30\" selected>30x</option><option value=\"100\">100x</option>"
-                 "<option value=\"300\">300x</option></select> "
+                 "<option value=\"300\">300x</option></select></label> "
                  "<input id=\"time\" type=\"range\" min=\"0\" value=\"0\"> <span id=\"clock\"></span> "
                  "<label><input id=\"trails\" type=\"checkbox\" checked> trails (20 s)</label></div>\n"
-                 "<div id=\"legend\"></div><pre id=\"info\"></pre>\n",
+                 "<div id=\"progress\"></div>\n<canvas id=\"view\"></canvas><br><canvas id=\"timeline\"></canvas>\n"
+                 "<div id=\"legend\"></div><details id=\"list\"><summary id=\"summary\"></summary><pre id=\"info\"></pre></details>\n",
                  xml_escape(title));
   fmt::format_to(it, "<script type=\"application/json\" id=\"run\">{{");
   fmt::format_to(it, "\"title\":{},\"scenario\":{},\"cycle_s\":{},\"end_s\":{:.1f},\"success_s\":{},",
@@ -104,13 +127,26 @@ void write_replay_html(std::ostream& out, const scenario& s, const run_result& r
     fmt::format_to(it, "}}");
   }
   fmt::format_to(it, "],\"boxes\":[");
+  const auto names = box_names(s, r.box_paths.size());
   for (size_t j = 0; j < r.box_paths.size(); ++j) {
     double w = s.physics.light_box_size_x_mm, h = s.physics.light_box_size_y_mm;
     if (j < r.box_sizes_mm.size()) w = r.box_sizes_mm[j][0], h = r.box_sizes_mm[j][1];
     // A box's last frame is the end of the run unless an event took it away.
     bool on_table = !r.box_paths[j].empty() && r.box_paths[j].back().time_s >= r.end_s - cycle_s / 2;
-    fmt::format_to(it, "{}{{\"w\":{},\"h\":{},\"on_table_at_end\":{},", j ? "," : "", w, h, on_table);
-    write_frames(it, r.box_paths[j], cycle_s, false);
+    fmt::format_to(it, "{}{{\"name\":{},\"w\":{},\"h\":{},\"on_table_at_end\":{},", j ? "," : "",
+                   json_string(names[j]), w, h, on_table);
+    // "goal": the spans of cycles [first, last] in which it touched the goal, in order.
+    fmt::format_to(it, "\"goal\":[");
+    const auto& path = r.box_paths[j];
+    for (size_t q = 0, spans = 0; q < path.size(); ++q) {
+      if (!box_touches_goal(s, path[q].where, w, h)) continue;
+      const size_t first = q;
+      while (q + 1 < path.size() && box_touches_goal(s, path[q + 1].where, w, h)) ++q;
+      fmt::format_to(it, "{}[{},{}]", spans++ ? "," : "", std::lround(path[first].time_s / cycle_s),
+                     std::lround(path[q].time_s / cycle_s));
+    }
+    fmt::format_to(it, "],");
+    write_frames(it, path, cycle_s, false);
     fmt::format_to(it, "}}");
   }
   // The scenario's events before the end, for the timeline: "t" s, "label" ("+r3", "-box b1").

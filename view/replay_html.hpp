@@ -1,9 +1,10 @@
 #pragma once
 // A replay of one simulated run that a browser plays: one self-contained HTML file (no
 // network, no library) holding the run's poses, one per robot and box per 100 ms cycle, and
-// a small player: play / pause, speed, a time slider, each robot coloured by its situation
-// with the behavior that ran, boxes turning, the lamp and the goal wall, trails, and lines of
-// robots (a head pushing a box, robots queued behind it) marked while they hold.
+// a small player: play / pause, speed, a time slider, the boxes at the goal (and when each
+// arrived), each robot coloured by its situation with the behavior that ran, boxes turning,
+// the lamp and the goal wall, trails, and lines of robots (a head pushing a box, robots
+// queued behind it) marked while they hold.
 #include <ostream>
 #include <string>
 #include <vector>
@@ -17,8 +18,8 @@ namespace sbs::sim {
 
 /// Writes the replay of `r` (run with run_options::keep_paths) on `s`'s table; a run that also
 /// watched lines (run_options::watch_lines) has its lines marked while they hold. `title` heads
-/// the page (e.g. "S3, trial 0, seed 123"). About 25 bytes a body a cycle: 1800 s with four
-/// robots and a box is ~2 MB.
+/// the page (e.g. "S3 - yamada-saito.sbs - seed 1"). About 25 bytes a body a cycle: 1800 s
+/// with four robots and a box is ~2 MB.
 /// `actions[b]` is the action behavior r.behavior_ids[b] runs (behavior_actions), shown beside it.
 void write_replay_html(std::ostream& out, const scenario& s, const run_result& r, const std::string& title,
                        const std::vector<std::string>& actions = {});

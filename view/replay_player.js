@@ -8,6 +8,7 @@
 //               boxTrails: [[[x, y], ...]], robotTrails: [[[x, y, sit], ...]], selected: NAME,
 //               lines: [[[x, y], ...]]});   // lines of robots: the head's centre first
 //   SbsPlayer.legend(element, situations, withLines)
+//   SbsPlayer.progress(element, [{name, at_goal, at_goal_s}])  // the boxes on the table now
 //   arena.robotAt(clientX, clientY) -> the robot's name under the pointer, or null
 //   const tl = new SbsPlayer.Timeline(canvas, situations, t => seek(t), arena);  // under the arena
 //   tl.record(name, t, sit); tl.mark(t, label); tl.draw(now, endS)   // s; a click seeks there
@@ -298,12 +299,14 @@ const SbsPlayer = (() => {
   };
 
   // A legend: one coloured dot per situation, what else the table shows (lamp, goal wall, box,
-  // heading tick, switched-off robot); with `withLines` the band that marks a line.
+  // heading tick, switched-off robot); with `withLines` the band that marks a line. Each item
+  // is one unbroken box: a narrow page wraps the legend between items, never inside one.
   function legend(element, situations, withLines) {
     element.textContent = '';
     const item = (text, style) => {
       const e = document.createElement('span');
-      e.textContent = text + '  '; Object.assign(e.style, style || {});
+      e.textContent = text;
+      Object.assign(e.style, {display: 'inline-block', whiteSpace: 'nowrap', marginRight: '1em'}, style || {});
       element.appendChild(e);
       return e;
     };
@@ -313,13 +316,22 @@ const SbsPlayer = (() => {
     item('\u25a0 box', {color: '#b8864b'});
     item('\u2503 goal wall', {color: '#c00', fontWeight: 'bold'});
     item('\u25cf lamp', {color: '#d4a800'});
-    if (withLines) {
-      const e = document.createElement('span');
-      e.className = 'legend-line';
-      e.textContent = '\u2501 line: robots queued behind one pushing a box'; e.style.color = lineLabel;
-      element.appendChild(e);
-    }
+    if (withLines) item('\u2501 line: robots queued behind one pushing a box', {color: lineLabel}).className = 'legend-line';
   }
 
-  return {Arena, Timeline, colours, colourOf, legend, lineColour, offColour};
+  // "boxes at the goal: k of n (b1 at 80.5 s, ...)" for the boxes on the table now: k at the
+  // goal, and when each that has arrived first did (at_goal_s, s; null not yet), in that order;
+  // ": task done" and the class "done" once every one is there. `boxes` null: blank.
+  function progress(element, boxes) {
+    if (!boxes) { element.textContent = ''; element.className = ''; return; }
+    const arrived = boxes.filter(b => b.at_goal_s !== null && b.at_goal_s !== undefined)
+                         .sort((a, b) => a.at_goal_s - b.at_goal_s);
+    const done = boxes.length > 0 && boxes.every(b => b.at_goal);
+    element.className = done ? 'done' : '';
+    element.textContent = 'boxes at the goal: ' + boxes.filter(b => b.at_goal).length + ' of ' + boxes.length +
+        (arrived.length ? ' (' + arrived.map(b => b.name + ' at ' + b.at_goal_s.toFixed(1) + ' s').join(', ') + ')' : '') +
+        (done ? ': task done' : '');
+  }
+
+  return {Arena, Timeline, colours, colourOf, legend, progress, lineColour, offColour};
 })();

@@ -3,6 +3,7 @@
 #include "run_marks.hpp"
 #include "situation_colours.hpp"
 #include "svg_canvas.hpp"
+#include "text_extent.hpp"
 #include "xml_escape.hpp"
 
 #include <algorithm>
@@ -66,12 +67,15 @@ void append_situation_timeline(fmt::memory_buffer& b, const scenario& s, const r
   std::vector<std::pair<double, std::string>> ticks;
   for (int q = 0; q * step <= end_s + 1e-9; ++q) ticks.emplace_back(T(q * step), fmt::format("{:g} s", q * step));
   svg.axis(axis_y, T(0), T(end_s), ticks);
-  // the events: a dashed line across every strip, labelled above them
+  // the events: a dashed line across every strip, labelled above them (right of the line, or
+  // left of it when the label would run past the strips' end)
   for (const auto& m : run_marks(s, r)) {
+    const bool left = T(m.time_s) + 2 + estimated_text_width_px(m.label, 10) > at.left + at.width;
     svg.put(
                    "<g class=\"event\"><line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#000\" "
-                   "stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\">{5}</text></g>\n",
-                   T(m.time_s), at.top + 2, axis_y, T(m.time_s) + 2, at.top + 10, xml_escape(m.label));
+                   "stroke-width=\"1.2\" stroke-dasharray=\"3 2\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\"{5}>{6}</text></g>\n",
+                   T(m.time_s), at.top + 2, axis_y, T(m.time_s) + (left ? -2 : 2), at.top + 10,
+                   left ? " text-anchor=\"end\"" : "", xml_escape(m.label));
   }
   if (r.robot_paths.size() > n)
     svg.put("<text x=\"{:.1f}\" y=\"{:.1f}\">and {} more robots (the first {} shown)</text>\n", at.left,
