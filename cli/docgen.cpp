@@ -22,6 +22,13 @@ namespace fs = std::filesystem;
 
 struct docgen_options {
   std::string man_dir, bash, zsh, language_md, version;
+  /// Where the pages' reader finds the shipped files and the docs (cmake passes the prefix's).
+  std::string data_dir = "/usr/share/sbs", doc_dir = "/usr/share/doc/sbs";
+};
+
+/// The installed places the pages name instead of the clone's (set from the options).
+struct install_dirs {
+  std::string data, doc;
 };
 
 /// Roff text: backslashes and hyphens escaped, no line starting with a control character.
@@ -108,7 +115,9 @@ const char* exit_status =
     ".TP\n2\nwrong usage, found before any work: an unknown flag, a number out of range, a missing or "
     "unreadable input, an output that is an input\n";
 
-std::string man_command(const CLI::App& cmd, const std::string& version) {
+std::string as_installed(const std::string& s, const install_dirs& d);
+
+std::string man_command(const CLI::App& cmd, const std::string& version, const install_dirs& dirs) {
   std::string name = "sbs-" + cmd.get_name();
   std::string o = header(name, 1, version);
   o += fmt::format(".SH NAME\n{} \\- {}\n", roff(name), roff(cmd.get_description()));
@@ -129,10 +138,10 @@ std::string man_command(const CLI::App& cmd, const std::string& version) {
                                              : "\\fB" + roff(flag_names(*op)) + "\\fR";
     if (!op->get_positional() && op->get_expected_max() != 0 && !op->get_type_name().empty())
       label += " \\fI" + roff(metavar(*op)) + "\\fR";
-    opts += fmt::format(".TP\n{}\n{}\n", label, roff_inline(op->get_description()));
+    opts += fmt::format(".TP\n{}\n{}\n", label, roff_inline(as_installed(op->get_description(), dirs)));
   }
   // The footer's description, examples and output; without one, the NAME line said it all.
-  const std::string footer = man_footer(cmd.get_footer());
+  const std::string footer = man_footer(as_installed(cmd.get_footer(), dirs));
   const auto examples = footer.find(".SH EXAMPLES"), output = footer.find(".SH OUTPUT");
   const auto first = std::min(examples, output);
   if (first != 0 && !footer.empty()) o += ".SH DESCRIPTION\n" + footer.substr(0, first);
@@ -143,7 +152,7 @@ std::string man_command(const CLI::App& cmd, const std::string& version) {
   return o;
 }
 
-std::string man_sbs(const CLI::App& app, const std::string& version) {
+std::string man_sbs(const CLI::App& app, const std::string& version, const install_dirs& dirs) {
   std::string o = header("sbs", 1, version);
   o += fmt::format(".SH NAME\nsbs \\- {}\n", roff(app.get_description().substr(app.get_description().find(':') + 2)));
   o += ".SH SYNOPSIS\n.B sbs\n\\fICOMMAND\\fR [\\fIOPTIONS\\fR]\n.br\n.B sbs \\-\\-version\n";
@@ -155,11 +164,14 @@ std::string man_sbs(const CLI::App& app, const std::string& version) {
     o += fmt::format(".TP\n\\fBsbs {}\\fR\n{} (\\fBsbs\\-{}\\fR(1))\n", roff(c->get_name()), roff(c->get_description()),
                      roff(c->get_name()));
   o += exit_status;
-  o += ".SH FILES\n.TP\n\\fIshare/sbs/rules/\\fR\nthe shipped rule files (yamada\\-saito.sbs: the paper's robots)\n"
-       ".TP\n\\fIshare/sbs/scenarios/\\fR\nthe shipped scenarios (s1.toml .. s4\\-to\\-s3.toml)\n"
-       ".TP\n\\fIshare/sbs/robots/\\fR\nthe shipped robot models (khepera.toml, e\\-puck.toml; also built in)\n"
-       ".SH ENVIRONMENT\n.TP\n\\fBSBS_DATA_DIR\\fR\na folder with \\fIscenarios/\\fR, \\fIrules/\\fR and "
-       "\\fIrobots/\\fR searched for names before the shipped ones\n.TP\n\\fBSBS_SCENARIOS\\fR\na folder of "
+  o += fmt::format(".SH FILES\n.TP\n\\fI{0}/rules/\\fR\nthe shipped rule files (yamada\\-saito.sbs: the paper's robots; "
+                   "README.md: each construct with a command to try)\n"
+                   ".TP\n\\fI{0}/scenarios/\\fR\nthe shipped scenarios (s1.toml .. s4\\-to\\-s3.toml)\n"
+                   ".TP\n\\fI{0}/robots/\\fR\nthe shipped robot models (khepera.toml, e\\-puck.toml; also built in)\n"
+                   ".TP\n\\fI{1}/\\fR\nthe documentation (README.md, tutorial.md, experiments.md, ...)\n",
+                   roff(dirs.data), roff(dirs.doc));
+  o += ".SH ENVIRONMENT\n.TP\n\\fBSBS_DATA_DIR\\fR\na folder whose \\fIscenarios\\fR, \\fIrules\\fR and "
+       "\\fIrobots\\fR subfolders are searched for names before the shipped ones\n.TP\n\\fBSBS_SCENARIOS\\fR\na folder of "
        "scenarios searched first\n";
   o += ".SH SEE ALSO\n\\fBsbs\\fR(5)";
   for (const auto* c : commands(app)) o += fmt::format(", \\fBsbs\\-{}\\fR(1)", roff(c->get_name()));
@@ -204,18 +216,64 @@ std::vector<std::string> table_cells(const std::string& line) {
   return cells;
 }
 
-/// The page is read where sbs is installed: the commands as a user types them.
-std::string as_installed(std::string s) { return std::regex_replace(s, std::regex(R"((^|[^\w/.])build/sbs\b)"), "$1sbs"); }
+/// A path of the clone as installed: rules/X, sim/scenarios/X, robots/X under the data dir,
+/// docs/X.md and README.md under the doc dir; "" for a file only the source tree has.
+std::string installed_path(const std::string& p, const install_dirs& d) {
+  for (auto [from, to] : {std::pair<std::string, std::string>{"rules/", d.data + "/rules/"},
+                          {"sim/scenarios/", d.data + "/scenarios/"}, {"robots/", d.data + "/robots/"},
+                          {"docs/", d.doc + "/"}})
+    if (p.starts_with(from)) return to + p.substr(from.size());
+  return p == "README.md" ? d.doc + "/README.md" : "";
+}
+
+/// The page is read where sbs is installed: the commands as a user types them (sbs, not
+/// build/sbs) and the clone's rules/, sim/scenarios/, robots/ and docs/ where they are installed.
+std::string as_installed(const std::string& s, const install_dirs& d) {
+  std::string o = std::regex_replace(s, std::regex(R"((^|[^\w/.-])build/sbs\b)"), "$1sbs");
+  static const std::regex path(R"((^|[^\w/.-])((rules|sim/scenarios|robots|docs)/[\w./*-]*))");
+  std::string r;
+  auto last = o.cbegin();
+  for (std::sregex_iterator it(o.begin(), o.end(), path), end; it != end; ++it) {
+    r.append(last, (*it)[2].first);
+    r += installed_path((*it)[2].str(), d);
+    last = (*it)[2].second;
+  }
+  return r.append(last, o.cend());
+}
+
+/// A Markdown link of docs/language.md as the installed page names it: [text](target) with a
+/// relative target -> the installed file ("tutorial.md" -> DOC/tutorial.md; text that is not a
+/// file name is kept before it), an anchor or a URL -> its text. A target not installed is an
+/// error: the page would send its reader to a file they do not have.
+std::string installed_links(const std::string& line, const install_dirs& d) {
+  static const std::regex link(R"(\[([^\]]*)\]\(([^)]*)\))");
+  std::string r;
+  auto last = line.cbegin();
+  for (std::sregex_iterator it(line.begin(), line.end(), link), end; it != end; ++it) {
+    r.append(last, (*it)[0].first);
+    last = (*it)[0].second;
+    const std::string text = (*it)[1], target = (*it)[2];
+    if (target.starts_with("#") || target.find("://") != std::string::npos) {
+      r += text;
+      continue;
+    }
+    std::string file = fs::path("docs/" + target.substr(0, target.find('#'))).lexically_normal().generic_string();
+    std::string to = installed_path(file, d);
+    if (to.empty()) throw std::runtime_error("the language page links to `" + file + "`, which is not installed");
+    r += text.ends_with(fs::path(file).filename().string()) ? "`" + to + "`" : text + " (`" + to + "`)";
+  }
+  return r.append(last, line.cend());
+}
 
 /// sbs(5) from the language page: headings, paragraphs, lists, code blocks and tables (as tbl
 /// tables); a paragraph's lines are joined first, so `code` across a line end is one span.
-std::string man_language(const std::string& md, const std::string& version) {
+std::string man_language(const std::string& md, const std::string& version, const install_dirs& dirs) {
   std::string o = header("sbs", 5, version);
   o += ".SH NAME\nsbs \\- the rule language of situated behavior sets (.sbs files)\n";
   std::istringstream in(md);
   std::string line, para;
   std::vector<std::vector<std::string>> table;
-  bool code = false, first_heading = true;
+  bool code = false, first_heading = true, skip = false;
   auto flush = [&] {
     if (!para.empty()) o += roff_inline(para) + "\n";
     para.clear();
@@ -223,7 +281,16 @@ std::string man_language(const std::string& md, const std::string& version) {
     table.clear();
   };
   while (std::getline(in, line)) {
-    line = as_installed(line);
+    // An HTML comment is no text; "source tree only" leaves its paragraph out (it names the code).
+    if (!code && line.starts_with("<!--") && line.ends_with("-->")) {
+      skip = line.find("source tree only") != std::string::npos;
+      continue;
+    }
+    if (skip) {
+      skip = !line.empty();
+      if (skip) continue;
+    }
+    line = as_installed(code ? line : installed_links(line, dirs), dirs);
     if (line.rfind("```", 0) == 0) {
       flush();
       o += code ? ".fi\n.RE\n" : ".RS 4\n.nf\n";
@@ -407,15 +474,16 @@ int run_docgen(const CLI::App& app, const docgen_options& o) {
   try {
     if (!o.man_dir.empty()) {
       fs::create_directories(fs::path(o.man_dir) / "man1");
-      write(fs::path(o.man_dir) / "man1/sbs.1", man_sbs(app, o.version));
+      const install_dirs dirs{o.data_dir, o.doc_dir};
+      write(fs::path(o.man_dir) / "man1/sbs.1", man_sbs(app, o.version, dirs));
       for (const auto* c : commands(app))
-        write(fs::path(o.man_dir) / "man1" / ("sbs-" + c->get_name() + ".1"), man_command(*c, o.version));
+        write(fs::path(o.man_dir) / "man1" / ("sbs-" + c->get_name() + ".1"), man_command(*c, o.version, dirs));
       if (!o.language_md.empty()) {
         std::string why;
         auto text = read_whole_file(o.language_md, why, max_rules_bytes);
         if (!text) throw std::runtime_error("cannot read '" + o.language_md + "': " + why);
         fs::create_directories(fs::path(o.man_dir) / "man5");
-        write(fs::path(o.man_dir) / "man5/sbs.5", man_language(*text, o.version));
+        write(fs::path(o.man_dir) / "man5/sbs.5", man_language(*text, o.version, dirs));
       }
     }
     if (!o.bash.empty()) write(o.bash, bash_completion(app));
@@ -439,6 +507,8 @@ const command_registration docgen_command{"generate-docs", [](CLI::App& app, int
   add_output_option(cmd, "--bash", o->bash, "write the bash completion here");
   add_output_option(cmd, "--zsh", o->zsh, "write the zsh completion here");
   cmd->add_option("--version-text", o->version, "the version the pages carry");
+  cmd->add_option("--data-dir", o->data_dir, "where the pages say the shipped rules, scenarios and models are (default /usr/share/sbs)");
+  cmd->add_option("--doc-dir", o->doc_dir, "where the pages say the docs are (default /usr/share/doc/sbs)");
   register_input(cmd, "--language", &o->language_md, "the language page");
   register_output_dir(cmd, "--man-dir", &o->man_dir, [](const fs::path& name) {  // man1/sbs*.1, man5/sbs.5
     const std::string n = name.generic_string();

@@ -14,6 +14,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${sbs_gen}/man
   COMMAND sbs generate-docs --man-dir ${sbs_gen}/man --language ${PROJECT_SOURCE_DIR}/docs/language.md
           --bash ${sbs_gen}/sbs.bash --zsh ${sbs_gen}/_sbs --version-text ${PROJECT_VERSION}
+          --data-dir ${CMAKE_INSTALL_FULL_DATADIR}/sbs --doc-dir ${CMAKE_INSTALL_FULL_DOCDIR}  # the places the pages name
   COMMAND gzip -9nf ${sbs_gen}/man/man1/*.1 ${sbs_gen}/man/man5/sbs.5  # Debian ships pages gzipped
   DEPENDS sbs ${PROJECT_SOURCE_DIR}/docs/language.md
   COMMENT "man pages and completions from sbs's help texts")

@@ -10,8 +10,9 @@ set -euo pipefail
 build=$1 src=$2
 work=$(cd "$build" && pwd)/man_pages_test
 rm -rf "$work" && mkdir -p "$work"
-"$build/sbs" generate-docs --man-dir "$work/man" --language "$src/rules/README.md" \
-  --bash "$work/sbs.bash" --zsh "$work/_sbs" --version-text test
+"$build/sbs" generate-docs --man-dir "$work/man" --language "$src/docs/language.md" \
+  --bash "$work/sbs.bash" --zsh "$work/_sbs" --version-text test \
+  --data-dir /usr/share/sbs --doc-dir /usr/share/doc/sbs
 fail=0
 for page in "$work"/man/man1/*.1 "$work"/man/man5/sbs.5; do
   text=$(MANWIDTH=100 man -l "$page" 2>"$work/warnings.txt")
@@ -21,7 +22,10 @@ for page in "$work"/man/man1/*.1 "$work"/man/man5/sbs.5; do
   check '^ *\| *-{3}' 'a Markdown table rule'
   check '^ *\| .* \|$' 'a Markdown table row'
   check '`' 'a backtick'
-  check 'build/sbs' 'build/sbs (an installed user has sbs)'
+  check 'build/' 'build/ (an installed user has sbs)'
+  # The places an installed user has (/usr/share/sbs/rules/...), not the clone's.
+  check '(^|[^[:alnum:]/._-])(rules|sim|docs|robots|lang|runtime|tests|cli|lab|studio|view|editors|script)/' \
+    'a path of the source tree'
   check '[A-Z]+:\{' 'a CLI11 type label'
   check '-h,--help' 'CLI11'"'"'s -h,--help'
 done
@@ -32,6 +36,9 @@ for section in DESCRIPTION EXAMPLES OUTPUT; do
 done
 grep -q 'default and paper: 30' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --trials' default"; fail=1; }
 grep -q 'default: all' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experiment(1) does not give --situation's default"; fail=1; }
+grep -q '/usr/share/doc/sbs/tutorial.md' "$work/sbs.5.txt" || { echo "FAIL: sbs(5) does not name the installed tutorial"; fail=1; }
+grep -q 'lang/grammar.hpp' "$work/sbs.5.txt" && { echo "FAIL: sbs(5) names the source code"; fail=1; }
+grep -q '/usr/share/sbs/rules/' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s FILES does not name the data dir"; fail=1; }
 grep -q 'could not be written' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s exit status lacks the unwritable output"; fail=1; }
 # --help, started by its path as from a build folder: the usage line names sbs, positionals
 # read "FILE (required)", and the top level ends with examples and where the pages are.
