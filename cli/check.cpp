@@ -16,6 +16,15 @@ struct check_args {
 
 const sbs::cli::command_registration check_command{"check", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("check", "parse and compile .sbs files; print diagnostics");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Parses each FILE and compiles its behavior sets, as every command does before it uses a file, and prints nothing when all is well. A problem is a diagnostic on standard error in GCC's form, FILE:LINE:COL: SEVERITY: MESSAGE [code], with the source line and a caret under the column; every error of every file is reported in one run (the codes: sbs(5), \"Diagnostics\"). A proximity threshold written in mm (object-threshold 20 mm) becomes a raw reading through a robot model's curve: without --model each shipped model is tried and a level beyond one's range is a warning; with --model it is an error. sbs lint goes further: dead rules, coverage gaps, ties.\n"
+      "Examples:\n"
+      "Check the paper's rules (the Khepera and the e-puck):\n"
+      "  sbs check rules/yamada-saito.sbs\n"
+      "A file whose thresholds are in mm, on the e-puck (the notes give each one's raw reading):\n"
+      "  sbs check --model e-puck rules/experiments/yamada-saito-portable.sbs\n"
+      "Output:\n"
+      "Nothing on standard output. On standard error the diagnostics, and a note per threshold written in mm with the raw reading it is on the robot model; exit 0 when no file has errors (warnings are allowed), 1 when one has, 2 when one cannot be read.");
   auto a = std::make_shared<check_args>();
   cmd->add_option("FILE", a->files, ".sbs files")->required();
   cmd->add_option("--model", a->model,

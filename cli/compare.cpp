@@ -157,13 +157,30 @@ int run_compare(const compare_options& o) {
 
 const command_registration compare_command{"compare", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("compare", "two rule files on the same worlds: paired difference, interval, p-value");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Runs two rule files on the same worlds (trial i of a situation has the same start for A and for B) and says whether B does better than A, by how much and how sure that is: per situation the paired difference in success rate with its 95% interval (Newcombe's method for paired proportions) and McNemar's exact p-value on the trials where only one file succeeded. Pairing is what makes 30 trials enough to see a difference that unpaired rates would need far more for. A and B may also be sbs experiment --json results of the same seed and trials, so a batch run once is reused. docs/evidence.md.\n"
+      "Examples:\n"
+      "The paper's rules against the steady-push variant on S1, 10 paired trials:\n"
+      "  sbs compare rules/yamada-saito.sbs rules/steady-push.sbs --situation S1 --trials 10\n"
+      "Side by side on S1 to S3, with the figure:\n"
+      "  sbs compare rules/yamada-saito.sbs rules/steady-push.sbs --situation S3 --trials 5 --svg s3.svg\n"
+      "Output:\n"
+      "The files (A, B) and the seed, then one row per situation:\n"
+      "  A successes, B successes   successes of each (rate)\n"
+      "  B - A 95% interval         the difference in points (percentage points) and its interval\n"
+      "  p                          McNemar's exact p-value (1: no evidence of a difference)\n"
+      "  median s A / B             median simulated s to success of each\n"
+      "  verdict                    \"B better\" or \"B worse\" (p below 0.05), else \"no difference found at N trials\"\n"
+      "then the trials by outcome per situation: both / only A / only B / neither succeeded.\n"
+      "Files:\n"
+      "--json: the comparison (every trial of both, the statistics per situation: docs/evidence.md). --csv: one row per trial of A and of B. --svg: A and B side by side per situation, the paired difference and the changes.");
   auto o = std::make_shared<compare_options>();
   cmd->add_option("A", o->a, "the first .sbs file (or its sbs experiment --json results)")->required();
   cmd->add_option("B", o->b, "the second .sbs file (or its results); differences are B - A")->required();
-  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes)")
+  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes; default: all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   add_trials_option(cmd, o->trials, "random initial positions per situation (default 30)");
-  add_seed_option(cmd, "--seed", o->seed, "base seed; trial i of a situation is the same world for A and B");
+  add_seed_option(cmd, "--seed", o->seed, "base seed (default 1); trial i of a situation is the same world for A and B");
   add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count, "K/N: only every N-th run starting at K (0 <= K < N), for both files");
   add_output_option(cmd, "--json", o->json, "write the comparison as JSON");

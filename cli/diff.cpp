@@ -120,11 +120,22 @@ int run_diff(const diff_args& a) {
 const sbs::cli::command_registration diff_command{"diff", [](CLI::App& app, int& result) {
   auto args = std::make_shared<diff_args>();
   auto* cmd = app.add_subcommand("diff", "the states in which two rule files decide differently");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Compares two rule files by what they decide, not by their text: for each behavior set of both, the feasible states (those the recognizer can produce) in which the winning behavior or its action differs, grouped as conjunctions of states (cubes). A reordered or reformatted file shows no difference; a new behavior shows exactly the states it takes over. Sets only one file has, and changed definitions (states, actions, thresholds), are listed too.\n"
+      "Examples:\n"
+      "Reformatting changes no decision (exit 0):\n"
+      "  cp rules/yamada-saito.sbs my.sbs && sbs fmt my.sbs\n"
+      "  sbs diff rules/yamada-saito.sbs my.sbs\n"
+      "What adding B-6 to the paper's rules changes (exit 1: they differ), then for SBS-3 only, as JSON:\n"
+      "  sbs diff rules/yamada-saito.sbs rules/experiments/yamada-saito-b6.sbs || echo \"exit $?: they differ\"\n"
+      "  sbs diff rules/yamada-saito.sbs rules/experiments/yamada-saito-b6.sbs --set SBS-3 --format json > b6.json || true\n"
+      "Output:\n"
+      "text: per set \"SET: N of M feasible states decide differently\", then one line per cube: \"[conditions] (K states): OLD-BEHAVIOR OLD-ACTION -> NEW-BEHAVIOR NEW-ACTION\" (\"default\" where no behavior applies); at most --max-cubes cubes a set, the counts stay exact. json: {\"changed\": bool, \"sets\": [{\"set\", \"feasible\", \"changed\", \"changes\": [{\"cube\", \"states\", \"before\", \"after\"}]}], \"added_sets\", \"removed_sets\", \"definitions\"}. Exit 0 when the files decide alike in every state, 1 when they differ (as diff(1) does).");
   cmd->add_option("old", args->before, "the old .sbs file")->required();
   cmd->add_option("new", args->after, "the new .sbs file")->required();
-  cmd->add_option("--set", args->set, "compare only this set");
-  cmd->add_option("--format", args->format, "text or json (stdout)")->check(CLI::IsMember({"text", "json"}));
-  sbs::cli::add_integer_option(cmd, "--max-cubes", args->max_cubes, 1, 100000000, "most cubes listed per set, at least 1");
+  cmd->add_option("--set", args->set, "compare only this set (default: every set)");
+  cmd->add_option("--format", args->format, "text or json, on stdout (default text)")->check(CLI::IsMember({"text", "json"}));
+  sbs::cli::add_integer_option(cmd, "--max-cubes", args->max_cubes, 1, 100000000, "most cubes listed per set, at least 1 (default 1000; the counts stay exact)");
   cmd->callback([args, &result] { result = run_diff(*args); });
 }};
 

@@ -67,23 +67,23 @@ std::string flag_names(const CLI::Option& op) {
 }
 
 /// A command's footer (its --help ends with it) as man sections: paragraphs are the
-/// DESCRIPTION; a paragraph "Examples:" or "Output:" opens EXAMPLES or OUTPUT, its indented
-/// lines kept as they are.
+/// DESCRIPTION; a line "Examples:", "Output:" or "Files:" opens EXAMPLES, OUTPUT or FILES,
+/// its indented lines (an example's command, a column's meaning) kept as they are.
 std::string man_footer(const std::string& footer) {
   std::string o, section;
   std::istringstream in(footer);
   bool verbatim = false;
   for (std::string line; std::getline(in, line);) {
-    if (line == "Examples:" || line == "Output:") {
+    if (line == "Examples:" || line == "Output:" || line == "Files:") {
       if (verbatim) o += ".fi\n.RE\n";
       verbatim = false;
-      o += line == "Examples:" ? ".SH EXAMPLES\n" : ".SH OUTPUT\n";
+      o += line == "Examples:" ? ".SH EXAMPLES\n" : line == "Output:" ? ".SH OUTPUT\n" : ".SH FILES\n";
     } else if (line.rfind("  ", 0) == 0) {
       if (!verbatim) o += ".RS 4\n.nf\n";
       verbatim = true;
       o += roff(line.substr(2)) + "\n";
     } else {
-      if (verbatim) o += ".fi\n.RE\n";
+      if (verbatim) o += ".fi\n.RE\n" + std::string(line.empty() ? "" : ".PP\n");  // text after an example
       verbatim = false;
       o += line.empty() ? ".PP\n" : roff_inline(line) + "\n";
     }
@@ -103,7 +103,8 @@ std::vector<const CLI::Option*> options_of(const CLI::App& cmd) {
 std::string header(const std::string& name, int section, const std::string& version) {
   std::string up = name;
   for (auto& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n", roff(up), section, version);
+  // .nh: no hyphenation; a name broken at its hyphen ("eight-ro- bots") cannot be copied.
+  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n.nh\n", roff(up), section, version);
 }
 
 // As README.md's "Exit codes" says them.
@@ -138,12 +139,12 @@ std::string man_command(const CLI::App& cmd, const std::string& version, const i
                                              : "\\fB" + roff(flag_names(*op)) + "\\fR";
     if (!op->get_positional() && op->get_expected_max() != 0 && !op->get_type_name().empty())
       label += " \\fI" + roff(metavar(*op)) + "\\fR";
-    opts += fmt::format(".TP\n{}\n{}\n", label, roff_inline(as_installed(op->get_description(), dirs)));
+    const std::string required = op->get_required() && !op->get_positional() ? " (required)" : "";
+    opts += fmt::format(".TP\n{}\n{}{}\n", label, roff_inline(as_installed(op->get_description(), dirs)), required);
   }
   // The footer's description, examples and output; without one, the NAME line said it all.
   const std::string footer = man_footer(as_installed(cmd.get_footer(), dirs));
-  const auto examples = footer.find(".SH EXAMPLES"), output = footer.find(".SH OUTPUT");
-  const auto first = std::min(examples, output);
+  const auto first = std::min({footer.find(".SH EXAMPLES"), footer.find(".SH OUTPUT"), footer.find(".SH FILES")});
   if (first != 0 && !footer.empty()) o += ".SH DESCRIPTION\n" + footer.substr(0, first);
   o += ".SH OPTIONS\n" + opts;
   if (first != std::string::npos) o += footer.substr(first);

@@ -185,6 +185,15 @@ const sbs::cli::command_registration emulate_command{"emulate", [](CLI::App& app
   auto* cmd = app.add_subcommand(
       "emulate",
       "simulate a scenario's robots behind pseudo-terminals speaking the Khepera (or e-puck) serial protocol");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Serves a scenario's robots on the simulator, each behind its own pseudo-terminal that answers the Khepera's serial protocol (or the e-puck's, with --model e-puck) as the real robot would, so sbs run --robot, or any driver of one's own, can be tried without hardware. It prints one device path per robot on standard output, then serves until SIGINT or SIGTERM (so that sbs emulate ... & in a script keeps serving); on standard error it reports when all boxes reach the goal and, at the end, each robot's pose and the wheel speeds its driver left. The world advances with the wall clock times --clock; a driver must then run its cycle that much faster (sbs run --time-scale). The protocols: docs/khepera.md.\n"
+      "Examples:\n"
+      "S1's robot on a pseudo-terminal; a run of the paper's rules on it; then stop both:\n"
+      "  sbs emulate --scenario s1 --clock 10 > ptys.txt &\n"
+      "  sbs run rules/yamada-saito.sbs --robot \"$(head -n 1 ptys.txt)\" --time-scale 10 --time 20\n"
+      "  kill %1\n"
+      "Output:\n"
+      "Standard output: one device path per robot (/dev/pts/N), in the scenario's order, flushed at once. Standard error: \"r1 (S1) on /dev/pts/N\" per robot; at the end \"stopped (signal) at t=30.4 s after 3044 world steps (0 late)\" with the bytes in and out, then each robot's position, heading and last wheel speeds (\"wheels 0 0\" = stopped) and each box's position.");
   auto args = std::make_shared<emulate_args>();
   cmd->add_option("--scenario", args->scenario, "scenario file or name (S1, s2-to-s3, e-puck/s1, ...)")
       ->required();

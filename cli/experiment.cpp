@@ -197,28 +197,28 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
   auto* cmd = app.add_subcommand("experiment",
                                  "the paper's experiments: N random starts per situation, the 12 changes");
   auto o = std::make_shared<experiment_options>();
-  cmd->footer(
-      "Runs FILE's robots from random starts in each situation's scenario (s1.toml .. s4.toml), "
-      "the paper's Table I, and with --situation all also the 12 changes of situation (s1-to-s2.toml "
-      "..). The same seed gives the same results for any --jobs; --shard splits a batch over "
-      "machines (sbs merge joins their JSON). Docs: experiments.md (docs/ in the source, share/doc/sbs/ installed).\n"
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Runs FILE's robots from random starts in each situation's scenario (s1.toml .. s4.toml), the paper's Table I, and with --situation all also the 12 changes of situation (s1-to-s2.toml ..), in which the world changes at 120 s and the robots must notice it. A trial succeeds when every box is at the goal within the time limit. The same seed gives the same results for any --jobs; --shard splits a batch over machines (sbs merge joins their JSON). The whole batch (30 trials each, 132 runs) takes about a minute on two cores. docs/experiments.md.\n"
       "Examples:\n"
+      "S1 only, five trials:\n"
       "  sbs experiment rules/yamada-saito.sbs --situation S1 --trials 5\n"
-      "  sbs experiment rules/yamada-saito.sbs --json all.json --csv all.csv --svg-dir plots\n"
+      "Every situation and change, with the files for analysis and a plot and replay per situation:\n"
+      "  sbs experiment rules/yamada-saito.sbs --trials 10 --json all.json --csv all.csv --svg-dir plots\n"
       "Output:\n"
       "One row per situation:\n"
-      "  trials             trials run\n"
-      "  success, rate      trials that brought every box to the goal in the time limit\n"
-      "  95% interval       the rate's Wilson score interval\n"
-      "  time to success s  median [min - max] over the successful trials, simulated s\n"
-      "  true sit. share    robot-time spent in the scenario's own situation\n"
-      "then the behaviors fired per situation, the lines of robots, the runtime coverage per set, "
-      "and per change the delay until every robot is in the new situation.");
+      "  trials               trials run\n"
+      "  success, rate        trials that brought every box to the goal in the time limit\n"
+      "  95% Wilson           the rate's Wilson score interval\n"
+      "  to success s         median [min - max] simulated s over the successful trials\n"
+      "  in true sit.         share of robot-time spent in the scenario's own situation\n"
+      "then the behaviors fired per situation (and the members never selected, with their line), the lines of robots (a head pushing a box, three or more queued behind it), the runtime coverage per set (robot-cycles, states seen, cycles in which the default ran), and per change of situation the delay until each robot recognized the new one (\"*\": it already was in it).\n"
+      "Files:\n"
+      "--json: the whole batch (docs/experiments.md: per situation its counts, interval, times, behaviors; every trial; the changes; the physics used), which sbs merge, sbs compare, sbs lint --runs and sbs explain --runs read. --csv: one row per static trial (rules_hash, situation, index, seed, world, success, success_s, end_s, robot_s, true_s, true_share, the line counts, then each physics key in effect). --svg-dir DIR: S1.svg .. S4.svg (the first trial's paths), S1.html .. S4.html (its replay) and summary.svg (the batch's figure).");
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes; default: all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   add_trials_option(cmd, o->trials, "random initial positions per situation (default and paper: 30)");
-  add_seed_option(cmd, "--seed", o->seed, "base seed; trial i's seed derives from (seed, situation, i)");
+  add_seed_option(cmd, "--seed", o->seed, "base seed (default 1); trial i's seed derives from (seed, situation, i)");
   add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N: run only every N-th run starting at K (0 <= K < N)");

@@ -166,16 +166,26 @@ int run(const explain_options& o) {
 const sbs::cli::command_registration explain_command{"explain", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand(
       "explain", "rank the applicable behaviors of a set in one state and say why the winner wins; or, with --runs, how each fared in runs");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Answers \"why did the robot do that?\". With --state, the states given are true and all others false: every behavior of the set whose IF part holds is listed in the order the conflict resolution ranks them (more distinct propositions first, then the smaller number), each with why it lost to the one above, and the winner with its action; an infeasible state (one the recognizer never produces, e.g. two light directions at once) says why. With --runs, over recorded runs instead: per behavior of the set, the robot-cycles its IF part held, how many it won and which behaviors beat it.\n"
+      "Examples:\n"
+      "A robot in the swarm set facing a box, the light ahead, another robot behind it:\n"
+      "  sbs explain rules/yamada-saito.sbs --set SBS-3 --state forward-object,forward-light,back-robot\n"
+      "How each behavior of SBS-1 fared in a run of S1:\n"
+      "  sbs run rules/yamada-saito.sbs --scenario s1 --seed 3 --trace s1.csv\n"
+      "  sbs explain rules/yamada-saito.sbs --set SBS-1 --runs s1.csv\n"
+      "Output:\n"
+      "--state: the state line, the applicable behaviors ranked (\"1. B-15  3 prop.  if ... then push-straight: wins\"; the others \"loses to B-15: fewer propositions (2 < 3)\"), and \"winner: B-15 -> push-straight\" (or the default). --runs: a table with the columns behavior; IF held (robot-cycles the set was active and the IF part true); won (those it was the winner of); won/held; held, any set (robot-cycles of any set with the IF part true); beaten by (the winners of the rest, with their robot-cycles); then, from traces, the set's situations that flap. --format json: docs/commands.md, \"Machine-readable outputs\".");
   auto o = std::make_shared<explain_options>();
   cmd->add_option("FILE", o->file, ".sbs file")->required();
   cmd->add_option("--set", o->set, "the behavior set, e.g. SBS-3")->required();
   cmd->add_option("--state", o->state,
-                  "comma-separated true states (the rest false), e.g. forward-object,left-light");
+                  "comma-separated true states (the rest false), e.g. forward-object,left-light (no default: give --state or --runs)");
   cmd->add_option("--runs", o->runs,
                   "instead of --state: per behavior of the set, the robot-cycles of these runs (sbs experiment --json "
                   "results or sbs run --trace CSVs, or folders of them) its IF part held, how many it won and what "
-                  "beat it; from traces, the set's situations that flap and members that oscillate");
-  cmd->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+                  "beat it; from traces, the set's situations that flap and members that oscillate (no default: give --state or --runs)");
+  cmd->add_option("--format", o->format, "text or json (default text)")->check(CLI::IsMember({"text", "json"}));
   cmd->callback([&result, o, cmd] {
     o->state_given = cmd->count("--state") > 0;
     result = run(*o);

@@ -55,6 +55,15 @@ int run_fmt(const fmt_args& a) {
 const sbs::cli::command_registration fmt_command{"fmt", [](CLI::App& app, int& result) {
   auto args = std::make_shared<fmt_args>();
   auto* cmd = app.add_subcommand("fmt", "rewrite .sbs files in the canonical layout, keeping comments");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Rewrites each FILE in place in the one canonical layout (indentation, spacing, one declaration or behavior a line, aligned groups), keeping every comment where it was. Formatting a formatted file changes nothing. A file that does not parse is left as it is, with its diagnostics. The file is replaced whole (a temporary renamed over it), never left half written.\n"
+      "Examples:\n"
+      "Format a copy of the paper's rules, then check that nothing is left to do:\n"
+      "  cp rules/yamada-saito.sbs my.sbs\n"
+      "  sbs fmt my.sbs\n"
+      "  sbs fmt --check my.sbs\n"
+      "Output:\n"
+      "Nothing on standard output, except with --check: the name of each file that would change, one a line, and exit 1 if there is one. Each FILE is rewritten in place (without --check).");
   cmd->add_option("files", args->files, ".sbs files")->required();
   cmd->add_flag("--check", args->check, "write nothing; list the files that would change, exit 1 if any");
   cmd->callback([args, &result] { result = run_fmt(*args); });

@@ -246,12 +246,21 @@ int run_improve_command(const improve_options& o) {
 
 const command_registration improve_command{"improve", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("improve", "search for a better rule file: edits raced on paired trials, then a held-out comparison");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Searches for a better rule file: it makes edits to FILE (numbers of the recognizer and thresholds, actions, new behaviors for coverage gaps), races the candidates against the incumbent on paired trials and keeps an edit only when it wins; when the budget of runs is spent it compares the best file found with FILE on held-out worlds (seeds the search never used), and writes the new file only if that comparison says it is better. The search is deterministic for a seed, for any --jobs; --dispatch runs its batches on other machines. docs/evidence.md.\n"
+      "Examples:\n"
+      "A small search on S1 (40 runs, then 10 held-out trials), writing what it finds:\n"
+      "  sbs improve rules/yamada-saito.sbs --situation S1 --budget 40 --held-out 10 --out better.sbs\n"
+      "Output:\n"
+      "The plan (situations, budget, seed, kinds of edits), a table of the rounds (candidates, blocks and runs used, runs left, the best candidate's and the incumbent's successes, the round's result), the edits of the best file found, the held-out comparison as sbs compare prints it, and the result: the new file kept, or \"nothing to keep: FILE stays as it is\".\n"
+      "Files:\n"
+      "--out: the improved file, FILE's text and comments with each edit marked by a comment (FILE itself when nothing won). --json: the report (rounds, edits, the held-out comparison).");
   auto o = std::make_shared<improve_options>();
   cmd->add_option("FILE", o->file, ".sbs rules to improve");
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all: the situations the search is judged on (default all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   add_integer_option(cmd, "--budget", o->budget, 1, 100000000, "simulated runs the search may use (default 2000; the held-out test comes on top)");
-  add_seed_option(cmd, "--seed", o->seed, "base seed of the search's trials, its mutations and the held-out trials");
+  add_seed_option(cmd, "--seed", o->seed, "base seed of the search's trials, its mutations and the held-out trials (default 1)");
   add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores); the result is the same for any");
   add_output_option(cmd, "--out", o->out, "write the new file here (FILE's comments kept, each edit marked)");
   add_output_option(cmd, "--json", o->json, "write the report as JSON");
@@ -266,11 +275,11 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
   add_integer_option(cmd, "--candidates", o->candidates, 2, 1000, "candidates per round, incumbent included (default: from the budget, 2-8)");
   cmd->add_option("--dispatch", o->dispatch,
                   "run each racing step's batch with this shell command, which must run shards 0..N-1 of {batch} "
-                  "(`sbs improve --run-batch {batch} --shard K/{shards}`) and return when all are done");
-  add_integer_option(cmd, "--shards", o->shards, 1, 100000, "N: the shards the --dispatch command runs");
+                  "(`sbs improve --run-batch {batch} --shard K/{shards}`) and return when all are done (default: every run here)");
+  add_integer_option(cmd, "--shards", o->shards, 1, 100000, "N: the shards the --dispatch command runs (no default: needed with --dispatch)");
   add_output_option(cmd, "--work-dir", o->work_dir, "folder for the batches and outcomes of --dispatch (one every shard sees)", "DIR");
   cmd->add_option("--run-batch", o->run_batch, "worker: run one shard of a batch written by --dispatch; outcomes go to "
-                                               "BATCH's name with .K.json (or --out)")
+                                               "BATCH's name with .K.json (or --out) (default: none, the search itself)")
       ->check(CLI::ExistingFile);
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N, with --run-batch: run only the batch's tasks j with j % N == K", &o->shard_given);

@@ -114,16 +114,28 @@ int run_lint(const lint_args& a) {
 const sbs::cli::command_registration lint_command{"lint", [](CLI::App& app, int& result) {
   auto args = std::make_shared<lint_args>();
   auto* cmd = app.add_subcommand("lint", "check, then find dead rules, coverage gaps, unused names, ties");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Checks each FILE as sbs check does, then analyses each behavior set over every state the recognizer can produce (its feasible states), exactly, with BDDs: behaviors that can never win (dead or unsatisfiable), states in which no behavior applies so the default action runs (coverage gaps, as conjunctions of states, with their share), states, actions and sensor groups never used, ties that only the behaviors' numbers decide, and wheel speeds above the robot's top speed. With --runs, the gaps are ranked by the robot-time recorded runs spent in them, behaviors that never won a cycle are named, and situations that flap (A -> B -> A within t_M) and behaviors that oscillate are reported. The codes: sbs(5), \"Diagnostics\"; how the analyses stay bounded: docs/lint.md.\n"
+      "Examples:\n"
+      "Lint the paper's rules:\n"
+      "  sbs lint rules/yamada-saito.sbs\n"
+      "Rank its coverage gaps by what five S3 trials spent in them:\n"
+      "  sbs experiment rules/yamada-saito.sbs --situation S3 --trials 5 --json s3.json\n"
+      "  sbs lint rules/yamada-saito.sbs --runs s3.json\n"
+      "For a code-scanning tool (SARIF 2.1.0):\n"
+      "  sbs lint --format sarif rules/yamada-saito.sbs > lint.sarif\n"
+      "Output:\n"
+      "text (the default): diagnostics on standard error, as sbs check prints them, each with its code in brackets. json: one object on standard output, {\"diagnostics\": [...], \"coverage\": [...]}: each diagnostic with its file, line, column, severity, code and message, and per set (set, feasible, uncovered, cubes, cube_states) its feasible states, those where the default runs and the cubes that hold them (at most --max-cubes). sarif: the same diagnostics as a SARIF log. Exit 0 without errors (warnings too, with --werror: 1).");
   cmd->add_option("files", args->files, ".sbs files")->required();
-  cmd->add_option("--format", args->format, "text (stderr), json or sarif (stdout)")
+  cmd->add_option("--format", args->format, "text (stderr; the default), json or sarif (stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   cmd->add_flag("--werror", args->werror, "exit 1 when there are warnings");
   sbs::cli::add_integer_option(cmd, "--max-cubes", args->max_cubes, 1, 100000000,
-                               "most cubes listed per set in json, at least 1 (counts stay exact)");
+                               "most cubes listed per set in json, at least 1 (default 1000; counts stay exact)");
   auto* runs = cmd->add_option("--runs", args->runs,
                   "rank coverage gaps by the robot-time of these runs: sbs experiment --json "
                   "results or sbs run --trace CSVs, or folders of them; notes on behaviors that never won a cycle; "
-                  "situations that flap (from traces and results), behaviors that oscillate (from traces)");
+                  "situations that flap (from traces and results), behaviors that oscillate (from traces); default: no runs, gaps ranked by their share of states");
   sbs::cli::add_integer_option(cmd, "--flap-returns", args->flapping.returns, 0, 1000000,
                                "with --runs: report a robot whose situation went A -> B -> A (the stay "
                                "shorter than t_M) more than N times (default 2)")

@@ -120,6 +120,17 @@ int run_merge(const merge_options& o) {
 
 const command_registration merge_command{"merge", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("merge", "join the JSON parts of a sharded experiment (or sweep) into one table");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Joins the JSON parts of a batch split with --shard K/N (sbs experiment or sbs sweep run on several machines, each with the same seed, trials and files) into the one batch an unsplit run would have given: every statistic is computed again from the trials, so the table and the JSON are those of the unsplit run. A part from another batch (other rules, seed, trials, physics or line keys) is refused, naming it; missing shards are named, with the command that runs them.\n"
+      "Examples:\n"
+      "An S1 batch in two halves, joined:\n"
+      "  sbs experiment rules/yamada-saito.sbs --situation S1 --trials 6 --shard 0/2 --json part0.json\n"
+      "  sbs experiment rules/yamada-saito.sbs --situation S1 --trials 6 --shard 1/2 --json part1.json\n"
+      "  sbs merge part0.json part1.json --json s1.json\n"
+      "Output:\n"
+      "The table sbs experiment (or sbs sweep) prints for the whole batch.\n"
+      "Files:\n"
+      "--json: the whole batch's JSON, as the unsplit command writes it. --svg: a sweep's figure, as sbs sweep --svg draws it.");
   auto o = std::make_shared<merge_options>();
   cmd->add_option("PART", o->parts, "JSON files written by sbs experiment (or sbs sweep) --shard K/N --json")
       ->required();

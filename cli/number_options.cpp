@@ -132,7 +132,7 @@ CLI::Option* add_shard_option(CLI::App* cmd, int& index, int& count, const std::
             count = static_cast<int>(n);
             if (given) *given = true;
           },
-          help)
+          help + " (default 0/1: all of it)")
       ->type_name("K/N");
 }
 

@@ -24,7 +24,7 @@ CLI::Option* add_physics_option(CLI::App* cmd, std::vector<sim::physics_override
               throw CLI::ValidationError(e.what());
             }
           },
-          "set a [physics] key in every scenario, e.g. step_s=0.002 (repeatable; docs/simulator.md)")
+          "set a [physics] key in every scenario, e.g. step_s=0.002 (repeatable; default: each scenario's own; docs/simulator.md)")
       ->type_name("KEY=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

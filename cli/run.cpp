@@ -164,14 +164,30 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("run", "run the rules on the simulator (--scenario) or on a Khepera or an e-puck (--robot)");
   auto o = std::make_shared<run_options>();
   // Only when asked for (--help, the man page): listing reads every scenario file.
+  // The page's DESCRIPTION (with the shipped scenarios), EXAMPLES, OUTPUT and FILES (cli/docgen.cpp).
   cmd->footer([] {
     std::string names;
     for (const auto& e : studio::list_scenarios(find_scenario_dir(""))) names += (names.empty() ? "" : " ") + e.name;
-    return "The shipped scenarios (--scenario NAME): " + (names.empty() ? std::string("none found") : names) + ".";
+    return std::string(
+               "Runs FILE's robots once. With --scenario, on the simulator: the scenario (a TOML file or a shipped name) places the robots and boxes (from its seed, or --seed) and the run ends when every box is at the goal wall or the time limit passes; the same seed gives the same run for any --jobs. With --robot, on a real Khepera or e-puck over its serial port (or one sbs emulate serves): the rules decide every 100 ms cycle until --time or Ctrl-C, and the motors are stopped on every way out. --watch reloads FILE when it is saved. How a cycle goes: docs/runtime.md; the world: docs/simulator.md; the robots: docs/khepera.md.") +
+           "\n\nThe shipped scenarios (--scenario NAME): " + (names.empty() ? std::string("none found") : names) + ".\n" +
+           "Examples:\n"
+           "One run of S1 (seed 3: the box reaches the goal), with a replay to open in a browser:\n"
+           "  sbs run rules/yamada-saito.sbs --scenario s1 --seed 3 --html s1.html\n"
+           "Four robots and a heavy box, traced cycle by cycle and plotted:\n"
+           "  sbs run rules/steady-push.sbs --scenario s3 --trace s3.csv --svg s3.svg\n"
+           "On an emulated Khepera, ten times faster than real time, for 20 s of robot time:\n"
+           "  sbs emulate --scenario s1 --clock 10 > ptys.txt &\n"
+           "  sbs run rules/yamada-saito.sbs --robot \"$(head -n 1 ptys.txt)\" --time-scale 10 --time 20\n"
+           "  kill %1\n"
+           "Output:\n"
+           "On the simulator: \"scenario S1 seed 3: 1 of 1 boxes at the goal after 166.1 s (task done)\" (or \"time up\"), then per robot (every robot up to 8, or with --verbose) the situations it recognized and when (\"r1: S4 at 2.5 s -> S1 at 163.1 s\"), its share of time in each, and in a swarm the cycles near another robot, those with its wheels still, and its recognizer's pause cycles. Exit 0 when every box reached the goal (or the run was stopped by Ctrl-C), 1 when the time ran out. On a robot: the connection, then cycles, exchanges, retries and timeouts, and the motors' stop.\n"
+           "Files:\n"
+           "--trace: CSV, one row per robot per cycle: time (s), robot, x, y (mm), heading (deg), situation, behavior (B-n, default or pause), action, M and T (0/1, the recognizer's), one 0/1 column per declared state, selected (1 in the cycle the behavior was chosen), pause, command_left_mm_s and command_right_mm_s (docs/runtime.md). --svg: the robots' paths on the table, boxes and goal, with a timeline of each robot's situation. --html: one self-contained page that replays the run.";
   });
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
-  auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...)");
-  auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck");
+  auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...); no default: give --scenario or --robot");
+  auto* robot = cmd->add_option("--robot", o->robot, "serial device of a Khepera or an e-puck (no default: give --scenario or --robot)");
   register_input(cmd, "FILE", &o->rules_file, "the rule file");
   register_input(cmd, "--scenario", &o->scenario, "the scenario", input_kind::scenario);
   register_input(cmd, "--model", &o->model, "the robot model", input_kind::robot_model);
@@ -204,7 +220,7 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
       ->needs(scen);
   add_physics_option(cmd, o->physics)->needs(scen);
   add_positive_option(cmd, "--time-scale", o->time_scale,
-                      "robot time runs this many times faster than the wall clock (emulated robots)", "X")
+                      "robot time runs this many times faster than the wall clock (emulated robots; default 1)", "X")
       ->needs(robot);
   cmd->callback([&result, o, cmd] {
     if (!refuse_overwriting_inputs(cmd)) {

@@ -114,6 +114,14 @@ int run(const studio_args& a) {
 
 const command_registration studio_command{"studio", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("studio", "the live page: the run as it happens, hot reload, explain per robot");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Serves a page at the address it prints: the scenario's run as it happens, the robots with their situation and behavior, a robot's sensors and the ranking of its set when clicked. Saving FILE reloads the rules into the running robots (a file with errors is refused and the robots keep the old rules; the page says why); the page restarts, pauses, changes speed, scenario and seed. The first run waits at 0 s until a page opens. It listens on loopback only and refuses other hosts and origins. Ctrl-C or SIGTERM stops it (exit 0). docs/studio.md.\n"
+      "Examples:\n"
+      "S3's four robots at real speed (open the address it prints in a browser):\n"
+      "  sbs studio rules/yamada-saito.sbs --scenario s3 --port 0 &\n"
+      "  kill %1\n"
+      "Output:\n"
+      "Standard output: the page's address, http://127.0.0.1:PORT/. Standard error: the rules file and scenario served, then a line per reload (accepted, or refused with its diagnostics) and per save from the page.");
   auto a = std::make_shared<studio_args>();
   cmd->add_option("FILE", a->file, ".sbs rules (watched: saving reloads them)")->required();
   cmd->add_option("--scenario", a->scenario, "scenario TOML file or shipped name (default s3)");

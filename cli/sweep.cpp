@@ -154,6 +154,23 @@ int run_sweep_command(const sweep_options& o) {
 
 const command_registration sweep_command{"sweep", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("sweep", "rule files on a grid of worlds over [physics] keys: success per point, paired");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Runs rule files over a grid of worlds: each --vary KEY=VALUES is a [physics] key of the scenarios (a box's mass, a friction, a sensor's noise: docs/simulator.md) and its values, a list or lo:hi:n; the grid is their product. At every point each file runs the same trials (trial i is the same world at every point and for every file), so the files are compared pairwise at every point, and one point with another. It shows where a rule file stops working as the world changes. docs/experiments.md.\n"
+      "Examples:\n"
+      "The paper's rules and steady-push on S3 with a lighter and a heavier heavy box:\n"
+      "  sbs sweep rules/yamada-saito.sbs rules/steady-push.sbs --vary heavy_box_mass_g=80,120 --situation S3 --trials 4\n"
+      "Success on S1 as the box gets heavier, five points, with its figure:\n"
+      "  sbs sweep rules/yamada-saito.sbs --vary light_box_mass_g=10:50:5 --situation S1 --trials 4 --svg mass.svg\n"
+      "Output:\n"
+      "The files (A is the first, the reference), seed, trials and time limit, the varied keys with their units, then one row per point, situation and file:\n"
+      "  KEY                    the point's value of each varied key\n"
+      "  trials, success, rate  trials run, successful ones, their share\n"
+      "  95% interval           the rate's Wilson interval\n"
+      "  median s               median simulated s to success\n"
+      "  vs A 95% interval      the paired difference from A in points, its Newcombe interval\n"
+      "  p                      McNemar's exact p-value against A\n"
+      "Files:\n"
+      "--json: the grid, the statistics and every run (mergeable with sbs merge). --csv: one row per point, file and situation. --svg: success against the varied key (one key), or heat maps (two keys).");
   auto o = std::make_shared<sweep_options>();
   cmd->add_option("FILE", o->files, ".sbs rules; the first is the reference of the paired differences")->required();
   cmd->add_option_function<std::vector<std::string>>(
@@ -173,10 +190,10 @@ const command_registration sweep_command{"sweep", [](CLI::App& app, int& result)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   add_physics_option(cmd, o->physics);
-  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (the four static situations)")
+  cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (the four static situations; default: all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));
   add_trials_option(cmd, o->trials, "random initial positions per situation and point (default 30)");
-  add_seed_option(cmd, "--seed", o->seed, "base seed; trial i is the same world at every point and for every file");
+  add_seed_option(cmd, "--seed", o->seed, "base seed (default 1); trial i is the same world at every point and for every file");
   add_jobs_option(cmd, o->jobs, "parallel runs (default 0: all cores)");
   add_shard_option(cmd, o->shard_index, o->shard_count,
                    "K/N: run only every N-th world starting at K (0 <= K < N), every file's run of it; join with sbs merge");
@@ -184,7 +201,7 @@ const command_registration sweep_command{"sweep", [](CLI::App& app, int& result)
   add_output_option(cmd, "--csv", o->csv, "write one row per point, file and situation as CSV (docs/experiments.md)");
   add_output_option(cmd, "--svg", o->svg, "draw success against the varied key (one key) or heat maps (two keys) as SVG");
   add_integer_option(cmd, "--max-points", o->max_points, 1, 1000000000,
-                     "run a grid of more than 10000 points (up to N)");
+                     "run a grid of more than 10000 points (up to N; default 10000)");
   add_time_option(cmd, o->time_s, "time limit per trial, simulated s, greater than 0 (default: the scenario's)");
   cmd->add_option("--scenarios", o->scenarios,
                   "folder of s1.toml .. s4.toml, or a shipped one's name (e-puck) (default: the shipped ones)");

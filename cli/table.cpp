@@ -145,14 +145,23 @@ nlohmann::json thresholds_json(const model& m, const std::optional<robot_model>&
 
 const sbs::cli::command_registration table_command{"table", [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("table", "print the compiled decision table of one set or of all");
+  cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
+      "Prints what the compiler made of each behavior set: its members in precedence order (more propositions first, then the smaller number: the paper's conflict resolution) and the decision table as rows, each a conjunction of states with the behavior that wins there and its action. This is exactly what a robot runs: a row is looked up, no rule is evaluated at run time. Thresholds written in mm are shown as a robot's raw readings with --model.\n"
+      "Examples:\n"
+      "The table of the swarm set:\n"
+      "  sbs table rules/yamada-saito.sbs --set SBS-3\n"
+      "Every set as CSV, for a spreadsheet:\n"
+      "  sbs table rules/yamada-saito.sbs --format csv > table.csv\n"
+      "Output:\n"
+      "text (the default): per set, \"sbs SET \"title\" extends BASE\", how it is compiled (a flat table over N states, or cubes), the members ranked (\"1. B-1  3 prop.  if ... then ACTION\"), then the rows \"conditions -> behavior -> action (feasible states in the row)\"; the default action where none applies. csv: one row per member, columns set, behavior, action, conditions. json: {\"file\", \"states\", \"default\", \"sets\": [{\"name\", \"description\", \"extends\", \"form\", \"size\", \"members\", \"rows\"}]}.");
   auto o = std::make_shared<table_options>();
   cmd->add_option("FILE", o->file, ".sbs file")->required();
-  cmd->add_option("--set", o->set, "only this behavior set");
-  cmd->add_option("--format", o->format, "text, csv or json")
+  cmd->add_option("--set", o->set, "only this behavior set (default: every set)");
+  cmd->add_option("--format", o->format, "text, csv or json (default text)")
       ->check(CLI::IsMember({"text", "csv", "json"}));
   cmd->add_option("--model", o->model,
                   "robot model (robots/NAME.toml or a .toml file): show thresholds given in mm "
-                  "as its raw readings");
+                  "as its raw readings (default: in mm, as written)");
   cmd->callback([&result, o] {
     int code = sbs::cli::exit_failure;
     std::optional<robot_model> robot;

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The man pages as a person reads them: `sbs generate-docs` writes them, `man -l` renders each
 # (groff, as man shows it), and the text must read as a page, not as its source: no Markdown
-# table rows or backticks, no CLI11 type labels, no build/sbs; sbs(5)'s tables are boxed
-# tables; sbs-experiment(1) has its description, defaults, EXAMPLES and OUTPUT. And --help:
+# table rows or backticks, no CLI11 type labels, no path of the source tree (build/sbs, rules/:
+# the installed places instead); sbs(5)'s tables are boxed tables; every command's page has a
+# DESCRIPTION that is not its NAME, each option's default, EXAMPLES that run (exit 0) as
+# pasted, and an OUTPUT or FILES section. And --help:
 # "sbs" in its usage line, positionals without CLI11's type, examples and where the pages are;
 # bash and zsh completion of values (choices, shipped scenarios and models, .sbs files).
 #   man_pages_test.sh BUILD_DIR SOURCE_DIR
@@ -39,6 +41,37 @@ grep -q 'default: all' "$work/sbs-experiment.1.txt" || { echo "FAIL: sbs-experim
 grep -q '/usr/share/doc/sbs/tutorial.md' "$work/sbs.5.txt" || { echo "FAIL: sbs(5) does not name the installed tutorial"; fail=1; }
 grep -q 'lang/grammar.hpp' "$work/sbs.5.txt" && { echo "FAIL: sbs(5) names the source code"; fail=1; }
 grep -q '/usr/share/sbs/rules/' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s FILES does not name the data dir"; fail=1; }
+# Every command's page teaches: a DESCRIPTION, EXAMPLES, what it prints or writes; and each
+# example runs as a person pastes it (exit 0), from a scratch folder, the installed data dir's
+# files being the source tree's. `CMD &` is a server: it runs on in the background once it has
+# said something on stderr, and `kill %1` stops it, which must exit 0 too.
+mkdir -p "$work/examples"
+for page in "$work"/man/man1/sbs-*.1; do
+  name=$(basename "$page" .1) txt=$work/$(basename "$page").txt
+  for section in DESCRIPTION EXAMPLES; do
+    grep -q "^$section$" "$txt" || { echo "FAIL: $name(1) has no $section"; fail=1; }
+  done
+  grep -qE '^(OUTPUT|FILES)$' "$txt" || { echo "FAIL: $name(1) says neither what it prints (OUTPUT) nor what it writes (FILES)"; fail=1; }
+  desc=$(sed -n '/^DESCRIPTION$/{n;p;q}' "$txt" | sed 's/^ *//')
+  purpose=$(sed -n '/^NAME$/{n;p;q}' "$txt" | sed 's/^ *[^ ]* *- *//')
+  [[ -n $desc && ${desc:0:30} != "${purpose:0:30}" ]] || { echo "FAIL: $name(1)'s DESCRIPTION repeats its NAME"; fail=1; }
+  # Each option with a value says its default (or that it is required, or has none); an
+  # output file's is to write nothing. From the page's source: .TP, the flag, its text.
+  awk -v page="$name" '/^\.TP$/ { getline flag; getline text
+      if (flag ~ /^\\fB/ && flag ~ /\\fI/ && flag !~ /\\fI(FILE|DIR)\\fR$/ && text !~ /default|required/)
+        print "FAIL: " page "(1): " flag " does not say its default" }' "$page" | sed 's/\\f[BIR]//g; s/\\-/-/g' | grep . && fail=1
+  script=$work/examples/$name.sh
+  # The examples' command lines: indented past the section's text (11 columns).
+  awk '/^EXAMPLES$/ { on = 1; next } /^[A-Z]/ { on = 0 } on && /^           / { print substr($0, 12) }' "$txt" |
+    sed -e "s#/usr/share/sbs/rules/#$src/rules/#g" -e "s#/usr/share/sbs/scenarios/#$src/sim/scenarios/#g" |
+    sed -E -e 's#^(.*) &$#\1 2>bg.err \& until [[ -s bg.err ]] || ! kill -0 $! 2>/dev/null; do sleep 0.1; done#' \
+           -e 's#^kill %1$#kill %1; wait %1#' > "$script"
+  grep -qE '(^|\| )sbs ' "$script" || { echo "FAIL: $name(1)'s EXAMPLES has no sbs command"; fail=1; continue; }
+  rm -rf "$work/examples/$name" && mkdir -p "$work/examples/$name"
+  if ! (cd "$work/examples/$name" && PATH="$(cd "$build" && pwd):$PATH" bash -euo pipefail -x "$script" >log.txt 2>&1); then
+    echo "FAIL: $name(1)'s EXAMPLES do not run: the end of $work/examples/$name/log.txt:"; tail -n 5 "$work/examples/$name/log.txt"; fail=1
+  fi
+done
 grep -q 'could not be written' "$work/sbs.1.txt" || { echo "FAIL: sbs(1)'s exit status lacks the unwritable output"; fail=1; }
 # --help, started by its path as from a build folder: the usage line names sbs, positionals
 # read "FILE (required)", and the top level ends with examples and where the pages are.
@@ -46,9 +79,10 @@ help=$("$build/sbs" experiment --help)
 grep -q '^Usage: sbs experiment \[OPTIONS\] FILE$' <<<"$help" || { echo "FAIL: experiment --help's usage line: $(grep Usage <<<"$help")"; fail=1; }
 grep -q 'TEXT REQUIRED' <<<"$help" && { echo "FAIL: experiment --help shows CLI11's 'TEXT REQUIRED'"; fail=1; }
 grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does not say FILE is required"; fail=1; }
-"$build/sbs" --help | grep -q '^Examples: sbs check' || { echo "FAIL: sbs --help has no examples"; fail=1; }
-"$build/sbs" --help | grep -q 'man sbs-COMMAND' || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
-"$build/sbs" run --help | grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
+top_help=$("$build/sbs" --help) run_help=$("$build/sbs" run --help)  # whole: grep -q would close the pipe early
+grep -q '^Examples: sbs check' <<<"$top_help" || { echo "FAIL: sbs --help has no examples"; fail=1; }
+grep -q 'man sbs-COMMAND' <<<"$top_help" || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
+grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' <<<"$run_help" || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
 grep -q 'Examples: sbs check' "$work/sbs-check.1.txt" && { echo "FAIL: sbs-check(1) took the top level's examples as its description"; fail=1; }
 
 # Bash completion of values, as Tab gives them: choices, shipped scenario and model names,
