@@ -218,7 +218,7 @@ std::vector<std::string> table_cells(const std::string& line) {
 }
 
 /// A path of the clone as installed: rules/X, sim/scenarios/X, robots/X under the data dir,
-/// docs/X.md and README.md under the doc dir; "" for a file only the source tree has.
+/// a page of docs/ and README.md under the doc dir; "" for a file only the source tree has.
 std::string installed_path(const std::string& p, const install_dirs& d) {
   for (auto [from, to] : {std::pair<std::string, std::string>{"rules/", d.data + "/rules/"},
                           {"sim/scenarios/", d.data + "/scenarios/"}, {"robots/", d.data + "/robots/"},
