@@ -165,13 +165,13 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
       "Side by side on S1 to S3, with the figure:\n"
       "  sbs compare rules/yamada-saito.sbs rules/steady-push.sbs --situation S3 --trials 5 --svg s3.svg\n"
       "Output:\n"
-      "The files (A, B) and the seed, then one row per situation:\n"
+      "The files (A, B), the seed, the trials and the time limit used, then one row per situation:\n"
       "  A successes, B successes   successes of each (rate)\n"
       "  B - A 95% interval         the difference in points (percentage points) and its interval\n"
       "  p                          McNemar's exact p-value (1: no evidence of a difference)\n"
       "  median s A / B             median simulated s to success of each\n"
       "  verdict                    \"B better\" or \"B worse\" (p below 0.05), else \"no difference found at N trials\"\n"
-      "then the trials by outcome per situation: both / only A / only B / neither succeeded.\n"
+      "then a line for a situation no run can succeed in (as sbs experiment says it), and the trials by outcome per situation: both / only A / only B / neither succeeded.\n"
       "Files:\n"
       "--json: the comparison (every trial of both, the statistics per situation: docs/evidence.md). --csv: one row per trial of A and of B. --svg: A and B side by side per situation, the paired difference and the changes.");
   auto o = std::make_shared<compare_options>();

@@ -205,13 +205,13 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
       "Every situation and change, with the files for analysis and a plot and replay per situation:\n"
       "  sbs experiment rules/yamada-saito.sbs --trials 10 --json all.json --csv all.csv --svg-dir plots\n"
       "Output:\n"
-      "One row per situation:\n"
+      "The header: the rules file, the seed, the trials and the time limit used (\"time limit 1800 s (the scenario's)\", or \"(--time)\"). Then one row per situation:\n"
       "  trials               trials run\n"
       "  success, rate        trials that brought every box to the goal in the time limit\n"
       "  95% Wilson           the rate's Wilson score interval\n"
       "  to success s         median [min - max] simulated s over the successful trials\n"
       "  in true sit.         share of robot-time spent in the scenario's own situation\n"
-      "then the behaviors fired per situation (and the members never selected, with their line), the lines of robots (a head pushing a box, three or more queued behind it), the runtime coverage per set (robot-cycles, states seen, cycles in which the default ran), and per change of situation the delay until each robot recognized the new one (\"*\": it already was in it).\n"
+      "A situation no run can succeed in, because all its robots together cannot push its box (S4's one robot and heavy box, by the paper's design), gets a line under the table that says so with the forces. Then the behaviors fired per situation (and the members never selected, with their line), the lines of robots (a head pushing a box, three or more queued behind it), the runtime coverage per set (robot-cycles, states seen, cycles in which the default ran), and per change of situation the delay until each robot recognized the new one (\"*\": it already was in it).\n"
       "Files:\n"
       "--json: the whole batch (docs/experiments.md: per situation its counts, interval, times, behaviors; every trial; the changes; the physics used), which sbs merge, sbs compare, sbs lint --runs and sbs explain --runs read. --csv: one row per static trial (rules_hash, situation, index, seed, world, success, success_s, end_s, robot_s, true_s, true_share, the line counts, then each physics key in effect). --svg-dir DIR: S1.svg .. S4.svg (the first trial's paths), S1.html .. S4.html (its replay) and summary.svg (the batch's figure).");
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();

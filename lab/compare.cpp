@@ -49,6 +49,10 @@ comparison compare_batches(const experiment_data& a, const experiment_data& b) {
   c.trials = ca.trials;
   c.shards = a.shards;
   c.shard_count = ca.shard_count;
+  c.time_limit = time_limit_text(ca.time_limit_s, ca.situations, a.time_limits_s);
+  c.time_limit_s = common_limit_s(ca.time_limit_s, a.time_limits_s);
+  c.time_limit_source = ca.time_limit_s > 0 ? "--time" : a.time_limits_s.empty() ? "" : "scenario";
+  c.notes = a.notes;
 
   std::map<std::pair<std::string, int>, const trial_result*> by_key;
   for (const auto& t : b.trials) by_key[{t.situation, t.index}] = &t;
@@ -101,8 +105,8 @@ comparison compare_batches(const experiment_data& a, const experiment_data& b) {
 }
 
 std::string format_comparison(const comparison& c) {
-  std::string o = fmt::format("A {}\nB {}\nseed {}   {} trials per situation, the same worlds for A and B\n",
-                              c.a_file, c.b_file, c.seed, c.trials);
+  std::string o = fmt::format("A {}\nB {}\nseed {}   {} trials per situation, the same worlds for A and B   {}\n",
+                              c.a_file, c.b_file, c.seed, c.trials, c.time_limit);
   if (!c.shards.empty()) {
     std::string list;
     for (int k : c.shards) list += (list.empty() ? "" : ",") + std::to_string(k);
@@ -124,6 +128,8 @@ std::string format_comparison(const comparison& c) {
                        fmt::format("[{}, {}]", signed_pct(s.low), signed_pct(s.high)), s.p_value,
                        med(s.a_median_s) + " / " + med(s.b_median_s), s.verdict);
     }
+    for (const auto& s : c.situations)  // a 0% the scenario's physics decided, not the rules
+      if (c.notes.count(s.name)) o += fmt::format("{}: {}\n", s.name, c.notes.at(s.name));
     o += "\ntrials by outcome (both / only A / only B / neither succeeded):";
     for (const auto& s : c.situations)
       o += fmt::format("  {} {}/{}/{}/{}", s.name, s.counts.both, s.counts.a_only, s.counts.b_only,
@@ -178,6 +184,7 @@ std::string comparison_json(const comparison& c) {
             {"b_rules", c.b_file},
             {"seed", c.seed},
             {"trials_per_situation", c.trials},
+            {"time_limit_s", c.time_limit_s ? json(exact_seconds(*c.time_limit_s)) : json(nullptr)},
             {"situations", sits},
             {"changes", changes},
             {"changes_recognized", {{"a", k.a_successes()}, {"b", k.b_successes()}, {"of", k.n()},
@@ -186,6 +193,9 @@ std::string comparison_json(const comparison& c) {
   if (!c.a_rules_hash.empty()) j["a_rules_hash"] = c.a_rules_hash;
   if (!c.b_rules_hash.empty()) j["b_rules_hash"] = c.b_rules_hash;
   if (!c.physics.empty()) j["physics"] = json::parse(c.physics);
+  if (!c.time_limit_source.empty()) j["time_limit_source"] = c.time_limit_source;
+  for (auto& s : j["situations"])
+    if (c.notes.count(s["name"])) s["note"] = c.notes.at(s["name"]);
   if (!c.shards.empty()) j["shard"] = {{"count", c.shard_count}, {"held", c.shards}};
   return j.dump(2) + "\n";
 }

@@ -42,6 +42,10 @@ struct comparison {
   std::vector<compared_change> changes;
   paired_counts change_counts;  ///< the changes as a paired table (recognized = success)
   std::string physics;          ///< the physics in effect, a JSON object (experiment_data::physics)
+  std::string time_limit;       ///< the header's "time limit 1800 s (the scenario's)" (time_limit_text)
+  std::optional<double> time_limit_s;  ///< the limit every static trial ran with, s, when one
+  std::string time_limit_source;       ///< "--time", "scenario", or "" when not recorded
+  std::map<std::string, std::string> notes;  ///< per situation, why it cannot succeed (experiment_data::notes)
 };
 
 /// Pairs A's and B's trials by (situation, index). Throws experiment_error when the batches

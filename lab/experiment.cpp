@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "batch_stop.hpp"
+#include "scenario_bounds.hpp"
 #include "lang/seconds.hpp"
 #include "sim/rng.hpp"
 
@@ -387,6 +388,13 @@ experiment_data run_experiment(std::shared_ptr<const compiled_rules> rules,
   }
   if (d.physics.empty()) d.physics = physics_json(
         load_task_scenario(c.scenario_dir, c.physics_overrides, c.situations.empty() ? "S1" : c.situations.front()).physics);
+  // Every static situation's limit and what its physics rule out, whichever shard this is.
+  for (const auto& s : c.situations) {
+    const auto it = scenarios.find(s);
+    const scenario scen = it != scenarios.end() ? it->second : load_task_scenario(c.scenario_dir, c.physics_overrides, s);
+    d.time_limits_s[s] = c.time_limit_s > 0 ? c.time_limit_s : scen.time_limit_s;
+    if (auto note = cannot_succeed_note(scen)) d.notes[s] = *note;
+  }
 
   std::vector<trial_result> trials(tasks.size());
   std::vector<transition_result> changes(tasks.size());

@@ -129,6 +129,11 @@ struct experiment_data {
   std::string physics;
   /// The [line] keys the line counts used, a JSON object (sim::line_json); "" when not recorded.
   std::string line;
+  /// Per static situation, the time limit its trials ran with, simulated s: --time, else its
+  /// scenario's time_limit_s (empty in results written before it was recorded).
+  std::map<std::string, double> time_limits_s;
+  /// Per static situation that no run can succeed in, why (lab/scenario_bounds.hpp).
+  std::map<std::string, std::string> notes;
 };
 
 /// The first [physics] key whose values differ between two physics JSON objects (text), as

@@ -87,13 +87,31 @@ std::vector<situation_summary> summarize(const experiment_data& d) {
   return out;
 }
 
+std::optional<double> common_limit_s(double flag_s, const std::map<std::string, double>& limits_s) {
+  if (flag_s > 0) return flag_s;
+  if (limits_s.empty()) return std::nullopt;
+  const double first = limits_s.begin()->second;
+  for (const auto& [s, v] : limits_s)
+    if (v != first) return std::nullopt;
+  return first;
+}
+
+std::string time_limit_text(double flag_s, const std::vector<std::string>& situations,
+                            const std::map<std::string, double>& limits_s) {
+  if (flag_s > 0) return fmt::format("time limit {} s (--time)", seconds_text(flag_s));
+  if (limits_s.empty()) return "time limit of the scenario";
+  if (auto one = common_limit_s(flag_s, limits_s)) return fmt::format("time limit {} s (the scenario's)", seconds_text(*one));
+  std::string list;
+  for (const auto& s : situations)
+    if (limits_s.count(s)) list += fmt::format("{}{} {} s", list.empty() ? "" : ", ", s, seconds_text(limits_s.at(s)));
+  return "time limits " + list + " (the scenarios')";
+}
+
 std::string format_table(const experiment_data& d) {
   const auto& c = d.config;
   std::string o;
-  o += fmt::format("rules {}   seed {}   {} trials per situation   time limit {}\n",
-                   c.rules_file, c.seed, c.trials,
-                   c.time_limit_s > 0 ? fmt::format("{:g} s", c.time_limit_s)
-                                      : std::string("of the scenario"));
+  o += fmt::format("rules {}   seed {}   {} trials per situation   {}\n", c.rules_file, c.seed, c.trials,
+                   time_limit_text(c.time_limit_s, c.situations, d.time_limits_s));
   if (!d.shards.empty()) {
     std::string list;
     for (int k : d.shards) list += (list.empty() ? "" : ",") + std::to_string(k);
@@ -115,6 +133,8 @@ std::string format_table(const experiment_data& d) {
     }
     o += "(to success s: simulated s over the successful trials, median [min - max]; in true sit.: the\n"
          "share of robot-time spent in the scenario's own situation)\n";
+    for (const auto& s : sums)  // a 0% the scenario's physics decided, not the rules
+      if (d.notes.count(s.name)) o += fmt::format("{}: {}\n", s.name, d.notes.at(s.name));
     o += "\nbehaviors fired (selections summed over the trials; 'never' lists the situation's\n"
          "set members that were never selected, with their line in the rules file)\n";
     for (const auto& s : sums) {
@@ -210,7 +230,16 @@ std::string to_json_text(const experiment_data& d) {
   if (!d.line.empty()) j["line"] = json::parse(d.line);
   j["seed"] = c.seed;
   j["trials_per_situation"] = c.trials;
-  j["time_limit_s"] = exact_seconds(c.time_limit_s);
+  // The limit used, with where it came from (results before this wrote 0 for the scenario's).
+  if (const auto one = common_limit_s(c.time_limit_s, d.time_limits_s)) j["time_limit_s"] = exact_seconds(*one);
+  else j["time_limit_s"] = d.time_limits_s.empty() ? json(exact_seconds(c.time_limit_s)) : json(nullptr);
+  if (c.time_limit_s > 0 || !d.time_limits_s.empty()) j["time_limit_source"] = c.time_limit_s > 0 ? "--time" : "scenario";
+  // Per situation, whether or not this part ran its trials (a shard may hold none of them).
+  if (!d.time_limits_s.empty()) {
+    j["time_limits_s"] = json::object();
+    for (const auto& [s, v] : d.time_limits_s) j["time_limits_s"][s] = exact_seconds(v);
+  }
+  if (!d.notes.empty()) j["notes"] = d.notes;
   j["situation_list"] = c.situations;
   j["with_transitions"] = c.transitions;
   json sits = json::array();
@@ -307,7 +336,18 @@ experiment_data parse_json_text(const std::string& text, const std::string& file
   if (j.contains("rules_hash")) c.rules_hash = get<std::string>(j, "rules_hash", file);
   c.seed = get<std::uint64_t>(j, "seed", file);
   c.trials = get<int>(j, "trials_per_situation", file);
-  c.time_limit_s = get<double>(j, "time_limit_s", file);
+  // time_limit_source: "--time" (time_limit_s is the flag's), "scenario" (each scenario's,
+  // listed per situation); without it time_limit_s is the flag's, 0 for the scenario's.
+  if (j.contains("time_limit_source")) {
+    const auto source = get<std::string>(j, "time_limit_source", file);
+    if (source != "--time" && source != "scenario")
+      throw experiment_error(fmt::format("{}: 'time_limit_source' is '{}', not '--time' or 'scenario'", file, source));
+    c.time_limit_s = source == "--time" ? get<double>(j, "time_limit_s", file) : 0;
+  } else {
+    c.time_limit_s = get<double>(j, "time_limit_s", file);
+  }
+  if (j.contains("time_limits_s")) d.time_limits_s = get<std::map<std::string, double>>(j, "time_limits_s", file);
+  if (j.contains("notes")) d.notes = get<std::map<std::string, std::string>>(j, "notes", file);
   c.situations = get<std::vector<std::string>>(j, "situation_list", file);
   c.transitions = get<bool>(j, "with_transitions", file);
   if (j.contains("physics")) {
@@ -368,6 +408,8 @@ experiment_data merge(const std::vector<experiment_data>& parts,
   out.config = parts[0].config;
   out.physics = parts[0].physics;
   out.line = parts[0].line;
+  out.time_limits_s = parts[0].time_limits_s;  // from the same scenarios: the physics agree
+  out.notes = parts[0].notes;
   out.coverage = parts[0].coverage;
   out.set_behaviors = parts[0].set_behaviors;
   out.lines_counted = parts[0].lines_counted;

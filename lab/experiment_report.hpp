@@ -46,6 +46,17 @@ double median(std::vector<double> v);
 /// The text table: situations, behaviors fired / never fired, changes.
 std::string format_table(const experiment_data& d);
 
+/// The one limit every static situation ran with, s: --time's, or the scenarios' when they
+/// agree; nullopt when they differ or none is known (results that did not record it).
+std::optional<double> common_limit_s(double flag_s, const std::map<std::string, double>& limits_s);
+
+/// The time limit a batch's static trials ran with, as its header says it: "time limit
+/// 1800 s (the scenario's)", "time limit 600 s (--time)", "time limits S1 1800 s, S2 600 s
+/// (the scenarios')"; "time limit of the scenario" for results that did not record it.
+/// `flag_s`: the value of --time, 0 when not given; `situations`: the order to list them in.
+std::string time_limit_text(double flag_s, const std::vector<std::string>& situations,
+                            const std::map<std::string, double>& limits_s);
+
 /// The JSON document (docs/experiments.md: {"situations": [...], "transitions": [...], ...}), pretty-printed.
 std::string to_json_text(const experiment_data& d);
 

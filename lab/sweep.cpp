@@ -259,6 +259,7 @@ sweep_data run_sweep(const std::vector<std::shared_ptr<const compiled_rules>>& r
   if (c.shard_count > 1) d.shards = {c.shard_index};
   const auto scenarios = load_sweep_scenarios(c);
   d.point_physics = sweep_point_physics(c, scenarios, d.line);
+  for (const auto& s : c.situations) d.time_limits_s[s] = c.time_limit_s > 0 ? c.time_limit_s : scenarios.at(s).time_limit_s;
   const auto tasks = sweep_shard_tasks(c);
 
   // Per point, its runs in this shard not yet done: a point is done when its count reaches 0.
@@ -368,6 +369,7 @@ sweep_data merge_sweeps(const std::vector<sweep_data>& parts, const std::vector<
   out.config = parts[0].config;
   out.point_physics = parts[0].point_physics;
   out.line = parts[0].line;
+  out.time_limits_s = parts[0].time_limits_s;
   std::set<int> held;
   bool complete = false;
   for (std::size_t i = 0; i < parts.size(); ++i) {

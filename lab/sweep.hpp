@@ -94,6 +94,9 @@ struct sweep_data {
   std::string line;                 ///< the [line] keys of the scenarios (sim::line_json)
   std::vector<sweep_trial> trials;
   std::vector<int> shards;          ///< shards held (sorted); empty when complete
+  /// Per situation, the time limit its trials ran with, simulated s: --time, else its
+  /// scenario's (empty in results written before it was recorded).
+  std::map<std::string, double> time_limits_s;
 };
 
 /// Progress: points whose runs (of this shard) are all done, of all points; runs done, of all.

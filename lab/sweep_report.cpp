@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "lab/experiment_report.hpp"
 #include "lab/trial_json.hpp"
+#include "lang/seconds.hpp"
 #include "sim/physics_keys.hpp"
 
 namespace sbs::sim {
@@ -15,7 +17,7 @@ using nlohmann::json;
 
 std::string pct(double x) { return fmt::format("{:.1f}%", 100 * x); }
 std::string signed_pct(double x) { return fmt::format("{:+.1f}", 100 * x); }
-json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json opt(const std::optional<double>& v) { return v ? json(exact_seconds(*v)) : json(nullptr); }  // a time
 
 /// "heavy_box_mass_g (g)": a key with its unit, as axes and headers show it.
 std::string key_with_unit(const std::string& key) {
@@ -39,9 +41,9 @@ std::string format_sweep(const sweep_data& d) {
   for (std::size_t f = 0; f < c.rules_files.size(); ++f)
     o += fmt::format("{}{} {} (rules_hash {})\n", f ? "         " : " ", file_label(f), c.rules_files[f],
                      f < c.rules_hashes.size() ? c.rules_hashes[f] : "-");
-  o += fmt::format("seed {}   {} trials per situation, point and file: the same worlds at every point{}   time limit {}\n",
+  o += fmt::format("seed {}   {} trials per situation, point and file: the same worlds at every point{}   {}\n",
                    c.seed, c.trials, c.rules_files.size() > 1 ? " and for every file" : "",
-                   c.time_limit_s > 0 ? fmt::format("{:g} s", c.time_limit_s) : std::string("of the scenario"));
+                   time_limit_text(c.time_limit_s, c.situations, d.time_limits_s));
   for (const auto& a : c.axes) {
     std::string values;
     for (const auto& t : a.texts) values += (values.empty() ? "" : ", ") + t;
@@ -109,7 +111,14 @@ std::string sweep_json(const sweep_data& d) {
   }
   j["trial_seeds"] = seeds;
   j["trials_per_situation"] = c.trials;
-  j["time_limit_s"] = c.time_limit_s;
+  // The limit used and where it came from; per situation in time_limits_s (older results: 0 = the scenario's).
+  if (const auto one = common_limit_s(c.time_limit_s, d.time_limits_s)) j["time_limit_s"] = exact_seconds(*one);
+  else j["time_limit_s"] = d.time_limits_s.empty() ? json(c.time_limit_s) : json(nullptr);
+  if (c.time_limit_s > 0 || !d.time_limits_s.empty()) j["time_limit_source"] = c.time_limit_s > 0 ? "--time" : "scenario";
+  if (!d.time_limits_s.empty()) {
+    j["time_limits_s"] = json::object();
+    for (const auto& [s, v] : d.time_limits_s) j["time_limits_s"][s] = exact_seconds(v);
+  }
   j["situation_list"] = c.situations;
   if (!d.line.empty()) j["line"] = json::parse(d.line);
 
@@ -232,7 +241,15 @@ sweep_data parse_sweep_json(const std::string& text, const std::string& file) {
   c.seed = json_key<std::uint64_t>(j, "seed", file);
   c.trials = json_key<int>(j, "trials_per_situation", file);
   if (c.trials < 1) throw experiment_error(file + ": trials_per_situation must be at least 1");
-  c.time_limit_s = json_key<double>(j, "time_limit_s", file);
+  if (j.contains("time_limit_source")) {  // "--time": time_limit_s is the flag's; "scenario": each scenario's
+    const auto source = json_key<std::string>(j, "time_limit_source", file);
+    if (source != "--time" && source != "scenario")
+      throw experiment_error(fmt::format("{}: 'time_limit_source' is '{}', not '--time' or 'scenario'", file, source));
+    c.time_limit_s = source == "--time" ? json_key<double>(j, "time_limit_s", file) : 0;
+  } else {
+    c.time_limit_s = json_key<double>(j, "time_limit_s", file);
+  }
+  if (j.contains("time_limits_s")) d.time_limits_s = json_key<std::map<std::string, double>>(j, "time_limits_s", file);
   c.situations = json_key<std::vector<std::string>>(j, "situation_list", file);
   if (j.contains("line")) d.line = json_key<json>(j, "line", file).dump();
   const std::size_t points = point_count(c);

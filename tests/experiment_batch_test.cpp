@@ -16,6 +16,7 @@
 #include "lab/compare.hpp"
 #include "lab/experiment.hpp"
 #include "lab/experiment_report.hpp"
+#include "lab/scenario_bounds.hpp"
 
 using namespace sbs;
 using namespace sbs::sim;
@@ -268,4 +269,51 @@ TEST_CASE("every trial's record counts its line events; a line that holds is one
   CHECK(sums[0].line_events == 2);
   CHECK(sums[0].trials_with_line == 2);
   CHECK(format_table(fixed).find("S1: 2 line events in 2 of 2 trials, 0 followed by a side-push") != std::string::npos);
+}
+
+TEST_CASE("the header names the time limit used and the JSON records it; S4's 0% says it is the design") {
+  const std::string dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  const double limit = load_task_scenario(dir, {}, "S4").time_limit_s;  // the file's, not a copy here
+  auto c = quick();
+  c.situations = {"S4"};
+  c.trials = 1;
+  c.time_limit_s = 0;  // the scenario's
+  auto d = run_experiment(paper_rules(), c, 2);
+  const auto table = format_table(d);
+  CHECK(table.find(fmt::format("time limit {} s (the scenario's)", seconds_text(limit))) != std::string::npos);
+  CHECK(table.find("S4: cannot succeed by design (1 robot, heavy box): 1 robot pushes at most ") != std::string::npos);
+  const auto j = nlohmann::json::parse(to_json_text(d));
+  CHECK(j["time_limit_s"] == limit);
+  CHECK(j["time_limit_source"] == "scenario");
+  CHECK(j["time_limits_s"]["S4"] == limit);
+  CHECK(j["notes"]["S4"].get<std::string>().starts_with("cannot succeed by design"));
+  // Read back (sbs merge, compare): the same table; the batch still ran with the scenario's limit.
+  const auto back = parse_json_text(to_json_text(d), "s4.json");
+  CHECK(back.config.time_limit_s == 0);
+  CHECK(format_table(back) == table);
+  const auto cmp = format_comparison(compare_batches(back, back));
+  CHECK(cmp.find(fmt::format("time limit {} s (the scenario's)", seconds_text(limit))) != std::string::npos);
+  CHECK(cmp.find("S4: cannot succeed by design") != std::string::npos);
+  // --time is named as such; S1..S3 carry no note.
+  auto flag = quick();
+  flag.trials = 1;
+  const auto timed = run_experiment(paper_rules(), flag, 2);
+  CHECK(format_table(timed).find("time limit 15 s (--time)") != std::string::npos);
+  CHECK(timed.notes.empty());
+  CHECK(nlohmann::json::parse(to_json_text(timed))["time_limit_source"] == "--time");
+}
+
+TEST_CASE("what a scenario's physics rule out comes from its forces, not its name") {
+  const std::string dir = std::string(SBS_SOURCE_DIR) + "/sim/scenarios";
+  const auto s4 = cannot_succeed_note(load_task_scenario(dir, {}, "S4"));
+  REQUIRE(s4);
+  // 0.5 x 70 g x 9.81 = 0.34 N of grip against 0.4 x 100 g x 9.81 = 0.39 N of table friction.
+  CHECK(*s4 == "cannot succeed by design (1 robot, heavy box): 1 robot pushes at most 0.34 N, the heavy box needs 0.39 N to slide");
+  CHECK_FALSE(cannot_succeed_note(load_task_scenario(dir, {}, "S3")));  // four robots: 1.37 N
+  CHECK_FALSE(cannot_succeed_note(load_task_scenario(dir, {}, "S1")));
+  CHECK_FALSE(cannot_succeed_note(load_task_scenario(dir, {{"heavy_box_mass_g", "50"}}, "S4")));  // a lighter box moves
+  const auto heavy_light = cannot_succeed_note(load_task_scenario(dir, {{"light_box_mass_g", "200"}}, "S1"));
+  REQUIRE(heavy_light);
+  CHECK(heavy_light->find("(1 robot, light box)") != std::string::npos);
+  CHECK(cannot_succeed_note(load_task_scenario(dir, {{"tyre_friction", "0.1"}}, "S3")));  // slipping tyres: 4 x 0.07 N
 }

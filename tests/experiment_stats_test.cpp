@@ -327,3 +327,31 @@ TEST_CASE("line counts: per trial and situation; parts written before them merge
     CHECK(std::string(e.what()) == "odd.json: S1 trial 1: line_side_push 5 is not between 0 and line_events (1)");
   }
 }
+
+TEST_CASE("the time limit as the header says it; results that did not record it read as before") {
+  experiment_config c;
+  c.situations = {"S1", "S2"};
+  CHECK(time_limit_text(0, c.situations, {{"S1", 1800}, {"S2", 1800}}) == "time limit 1800 s (the scenario's)");
+  CHECK(time_limit_text(0, c.situations, {{"S2", 600}, {"S1", 1800.5}}) == "time limits S1 1800.5 s, S2 600 s (the scenarios')");
+  CHECK(time_limit_text(90, c.situations, {{"S1", 90}}) == "time limit 90 s (--time)");
+  CHECK(time_limit_text(0, c.situations, {}) == "time limit of the scenario");
+  // Limits that differ: the JSON's time_limit_s is null, each situation has its own.
+  auto d = synthetic(small_config());
+  d.time_limits_s = {{"S1", 1800}, {"S2", 600}, {"S3", 1800}, {"S4", 1800}};
+  auto j = nlohmann::json::parse(to_json_text(d));
+  CHECK(j["time_limit_s"].is_null());
+  CHECK(j["time_limit_source"] == "scenario");
+  CHECK(j["time_limits_s"]["S2"] == 600);
+  CHECK(to_json_text(parse_json_text(to_json_text(d), "d.json")) == to_json_text(d));
+  // Written before: time_limit_s 0 and no source mean the scenario's, its number unknown.
+  j.erase("time_limit_source");
+  j["time_limit_s"] = 0.0;
+  j.erase("time_limits_s");
+  const auto old = parse_json_text(j.dump(), "old.json");
+  CHECK(old.config.time_limit_s == 0);
+  CHECK(old.time_limits_s.empty());
+  CHECK(format_table(old).find("time limit of the scenario") != std::string::npos);
+  j["time_limit_source"] = "guess";
+  CHECK_THROWS_WITH_AS(parse_json_text(j.dump(), "bad.json"), doctest::Contains("bad.json: 'time_limit_source' is 'guess'"),
+                       experiment_error);
+}

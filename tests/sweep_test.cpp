@@ -465,3 +465,28 @@ TEST_CASE("a sharded sweep merged by sbs merge is the unsharded sweep, JSON byte
   CHECK(experiment_svg.code == 2);
   CHECK(experiment_svg.err.find("--svg draws a sweep's figure") != std::string::npos);
 }
+
+TEST_CASE("a sweep's header and JSON give the time limit used; median times are the decimals of their cycles") {
+  auto d = synthetic(1, {parse_vary("heavy_box_mass_g=80")});
+  d.config.time_limit_s = 0;  // the scenarios'
+  d.time_limits_s = {{"S1", 1800}, {"S2", 1800}, {"S3", 1800}};
+  // Two successes in S1 at 100.1 s and 100.3 s: their mean in doubles is 100.19999999999999.
+  int k = 0;
+  for (auto& t : d.trials)
+    if (t.trial.situation == "S1") {
+      t.trial.success = k < 2;
+      t.trial.success_s = t.trial.end_s = k == 0 ? 100.1 : k == 1 ? 100.3 : 1800;
+      ++k;
+    }
+  CHECK(format_sweep(d).find("time limit 1800 s (the scenario's)") != std::string::npos);
+  const std::string text = sweep_json(d);
+  const json j = json::parse(text);
+  CHECK(j["time_limit_s"] == 1800);
+  CHECK(j["time_limit_source"] == "scenario");
+  CHECK(j["time_limits_s"]["S2"] == 1800);
+  CHECK(text.find("\"median_time_to_success_s\": 100.2,") != std::string::npos);
+  CHECK(text.find("100.19999") == std::string::npos);
+  const auto back = parse_sweep_json(text, "s.json");
+  CHECK(back.config.time_limit_s == 0);
+  CHECK(sweep_json(back) == text);
+}
