@@ -14,3 +14,6 @@ sbs_add_test(cli_run_summary_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_run_summ
 add_dependencies(cli_run_summary_test sbs)
 # The man pages rendered by man, as a person reads them (tests/man_pages_test.sh).
 add_test(NAME man_pages_test COMMAND ${CMAKE_CURRENT_LIST_DIR}/man_pages_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# script/demo on the built sbs, 2 trials a situation: its files and its closing comparison.
+add_test(NAME demo_test COMMAND ${CMAKE_CURRENT_LIST_DIR}/demo_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(demo_test PROPERTIES TIMEOUT 600)
