@@ -103,8 +103,9 @@ std::vector<const CLI::Option*> options_of(const CLI::App& cmd) {
 std::string header(const std::string& name, int section, const std::string& version) {
   std::string up = name;
   for (auto& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  // .nh: no hyphenation; a name broken at its hyphen ("eight-ro- bots") cannot be copied.
-  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n.nh\n", roff(up), section, version);
+  // .nh: no hyphenation; a name broken at its hyphen ("eight-ro- bots") cannot be copied. Not
+  // in sbs(5): its narrow table cells need it to break long words.
+  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n{}", roff(up), section, version, section == 1 ? ".nh\n" : "");
 }
 
 // As README.md's "Exit codes" says them.

@@ -30,6 +30,7 @@ for page in "$work"/man/man1/*.1 "$work"/man/man5/sbs.5; do
     'a path of the source tree'
   check '[A-Z]+:\{' 'a CLI11 type label'
   check '-h,--help' 'CLI11'"'"'s -h,--help'
+  [[ -s $work/warnings.txt ]] && { echo "FAIL: man warns on $name: $(head -n 1 "$work/warnings.txt")"; fail=1; }
 done
 grep -q '┌' "$work/sbs.5.txt" || grep -q '^ *+-' "$work/sbs.5.txt" || { echo "FAIL: sbs(5) has no boxed table"; fail=1; }
 grep -qE '│ *drive\(L, R\) *│' "$work/sbs.5.txt" || { echo "FAIL: sbs(5)'s primitive table lacks its drive row"; fail=1; }
