@@ -92,10 +92,27 @@ co = coroutine.create(function()
   press('K')
   local w = wait(function() return floats()[1] end)
   if w then
-    local text = table.concat(vim.api.nvim_buf_get_lines(vim.api.nvim_win_get_buf(w), 0, -1, false), ' ')
+    local lines = vim.api.nvim_buf_get_lines(vim.api.nvim_win_get_buf(w), 0, -1, false)
+    local text = table.concat(lines, ' ')
     local border = vim.api.nvim_win_get_config(w).border
-    say('K', text:find('forward-object', 1, true) ~= nil and border ~= nil,
-        'hover "' .. text:sub(1, 80) .. '", border ' .. vim.inspect(border and border[1]))
+    -- Wrapped between words: 'linebreak' on, and the window tall enough for the rows that
+    -- takes (each line's words laid out greedily at the window's width).
+    local width, rows = vim.api.nvim_win_get_width(w), 0
+    for _, line in ipairs(lines) do
+      local col, n = 0, 1
+      for word in line:gmatch('%S+') do
+        local wd = vim.fn.strdisplaywidth(word)
+        if col > 0 and col + 1 + wd > width then n, col = n + 1, wd else col = col + (col > 0 and 1 or 0) + wd end
+      end
+      rows = rows + n
+    end
+    local at_words = vim.api.nvim_win_get_option(w, 'wrap') and vim.api.nvim_win_get_option(w, 'linebreak')
+    local wide = #text > width  -- the text must need wrapping for this to say anything
+    say('K', text:find('forward-object', 1, true) ~= nil and border ~= nil and at_words and wide and
+        vim.api.nvim_win_get_height(w) >= rows and width <= 80,
+        'hover "' .. text:sub(1, 80) .. '", border ' .. vim.inspect(border and border[1]) ..
+        string.format(', %d columns, %d rows for %d at words, linebreak %s', width, vim.api.nvim_win_get_height(w), rows,
+                      tostring(vim.api.nvim_win_get_option(w, 'linebreak'))))
     shot('K')
     vim.api.nvim_win_close(w, true)
   else

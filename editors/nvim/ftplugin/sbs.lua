@@ -3,7 +3,7 @@
 -- `sbs` on PATH. One server serves every .sbs buffer.
 --
 -- Keys, buffer-local (let g:sbs_no_keys = 1 to set your own):
---   K            hover: what the name under the cursor is (a bordered window)
+--   K            hover: what the name under the cursor is (a bordered window, wrapped at words)
 --   gd           go to its definition        gr   its references (quickfix list)
 --   <leader>rn   rename it everywhere        <leader>ca   quick fixes here
 --   [d  ]d       previous / next diagnostic  <C-x><C-o>   complete (insert mode)
@@ -14,13 +14,45 @@ vim.opt_local.iskeyword:append('-')
 vim.bo.omnifunc = 'v:lua.vim.lsp.omnifunc'
 
 local border = 'rounded'
+
+-- The screen rows `lines` take in a window `width` columns wide that wraps at word ends
+-- ('linebreak'); the float is sized by characters, which a line broken at a word can exceed.
+local function rows_at_words(lines, width)
+  local rows = 0
+  for _, line in ipairs(lines) do
+    local col, n = 0, 1
+    for word in line:gmatch('%S+%s*') do
+      local w = vim.fn.strdisplaywidth(word:gsub('%s+$', ''))
+      if col > 0 and col + w > width then n, col = n + 1, 0 end
+      col = col + vim.fn.strdisplaywidth(word)
+      while col > width do n, col = n + 1, col - width end  -- a word longer than the window
+    end
+    rows = rows + n
+  end
+  return rows
+end
+
+-- The hover window: bordered, at most 80 columns, and wrapped between words, not inside them
+-- (`object-threshold` whole on its line). Neovim 0.7's float wraps at the last column.
+local function hover(err, result, ctx, conf)
+  local buf, win = vim.lsp.handlers.hover(err, result, ctx,
+      vim.tbl_extend('force', conf or {}, { border = border, max_width = 80 }))
+  if win and vim.api.nvim_win_is_valid(win) then
+    vim.api.nvim_win_set_option(win, 'wrap', true)
+    vim.api.nvim_win_set_option(win, 'linebreak', true)
+    local rows = rows_at_words(vim.api.nvim_buf_get_lines(buf, 0, -1, false), vim.api.nvim_win_get_width(win))
+    vim.api.nvim_win_set_height(win, math.max(1, math.min(rows, vim.o.lines - 4)))
+  end
+  return buf, win
+end
+
 local config = {
   name = 'sbs',
   cmd = { vim.g.sbs_path or 'sbs', 'lsp' },
   root_dir = vim.fn.fnamemodify(vim.api.nvim_buf_get_name(0), ':p:h'),
   -- This server's hover only: other servers keep their own look.
   handlers = {
-    ['textDocument/hover'] = vim.lsp.with(vim.lsp.handlers.hover, { border = border }),
+    ['textDocument/hover'] = hover,
   },
 }
 
