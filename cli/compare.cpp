@@ -173,7 +173,9 @@ const command_registration compare_command{"compare", [](CLI::App& app, int& res
       "  verdict                    \"B better\" or \"B worse\" (p below 0.05), else \"no difference found at N trials\"\n"
       "then a line for a situation no run can succeed in (as sbs experiment says it), and the trials by outcome per situation: both / only A / only B / neither succeeded.\n"
       "Files:\n"
-      "--json: the comparison (every trial of both, the statistics per situation: docs/evidence.md). --csv: one row per trial of A and of B. --svg: A and B side by side per situation, the paired difference and the changes.");
+      "--json: the comparison (every trial of both, the statistics per situation: docs/evidence.md).\n"
+      "--csv: one row per trial of A and of B.\n"
+      "--svg: A and B side by side per situation, the paired difference and the changes.");
   auto o = std::make_shared<compare_options>();
   cmd->add_option("A", o->a, "the first .sbs file (or its sbs experiment --json results)")->required();
   cmd->add_option("B", o->b, "the second .sbs file (or its results); differences are B - A")->required();

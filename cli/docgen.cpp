@@ -68,16 +68,22 @@ std::string flag_names(const CLI::Option& op) {
 
 /// A command's footer (its --help ends with it) as man sections: paragraphs are the
 /// DESCRIPTION; a line "Examples:", "Output:" or "Files:" opens EXAMPLES, OUTPUT or FILES,
-/// its indented lines (an example's command, a column's meaning) kept as they are.
+/// its indented lines (an example's command, a column's meaning) kept as they are; in FILES a
+/// line "--flag: what it writes" is an item under the flag's name.
 std::string man_footer(const std::string& footer) {
-  std::string o, section;
+  static const std::regex file_item(R"(^(--[a-z-]+(?: [A-Z]+)?): (.*)$)");
+  std::string o;
   std::istringstream in(footer);
-  bool verbatim = false;
+  bool verbatim = false, files = false;
   for (std::string line; std::getline(in, line);) {
+    std::smatch item;
     if (line == "Examples:" || line == "Output:" || line == "Files:") {
       if (verbatim) o += ".fi\n.RE\n";
       verbatim = false;
+      files = line == "Files:";
       o += line == "Examples:" ? ".SH EXAMPLES\n" : line == "Output:" ? ".SH OUTPUT\n" : ".SH FILES\n";
+    } else if (files && std::regex_match(line, item, file_item)) {
+      o += fmt::format(".TP\n\\fB{}\\fR\n{}\n", roff(item[1]), roff_inline(item[2]));
     } else if (line.rfind("  ", 0) == 0) {
       if (!verbatim) o += ".RS 4\n.nf\n";
       verbatim = true;
@@ -103,9 +109,11 @@ std::vector<const CLI::Option*> options_of(const CLI::App& cmd) {
 std::string header(const std::string& name, int section, const std::string& version) {
   std::string up = name;
   for (auto& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  // .nh: no hyphenation; a name broken at its hyphen ("eight-ro- bots") cannot be copied. Not
-  // in sbs(5): its narrow table cells need it to break long words.
-  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n{}", roff(up), section, version, section == 1 ? ".nh\n" : "");
+  // .nh: no hyphenation, a name broken at its hyphen ("eight-ro- bots") cannot be copied; .ad l:
+  // ragged right, unhyphenated lines justified gape. Not in sbs(5): its narrow table cells need
+  // hyphenation to break long words.
+  return fmt::format(".TH {} {} \"\" \"sbs {}\" \"sbs manual\"\n{}", roff(up), section, version,
+                     section == 1 ? ".nh\n.ad l\n" : "");
 }
 
 // As README.md's "Exit codes" says them.

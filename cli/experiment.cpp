@@ -213,7 +213,9 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
       "  in true sit.         share of robot-time spent in the scenario's own situation\n"
       "A situation no run can succeed in, because all its robots together cannot push its box (S4's one robot and heavy box, by the paper's design), gets a line under the table that says so with the forces. Then the behaviors fired per situation (and the members never selected, with their line), the lines of robots (a head pushing a box, three or more queued behind it), the runtime coverage per set (robot-cycles, states seen, cycles in which the default ran), and per change of situation the delay until each robot recognized the new one (\"*\": it already was in it).\n"
       "Files:\n"
-      "--json: the whole batch (docs/experiments.md: per situation its counts, interval, times, behaviors; every trial; the changes; the physics used), which sbs merge, sbs compare, sbs lint --runs and sbs explain --runs read. --csv: one row per static trial (rules_hash, situation, index, seed, world, success, success_s, end_s, robot_s, true_s, true_share, the line counts, then each physics key in effect). --svg-dir DIR: S1.svg .. S4.svg (the first trial's paths), S1.html .. S4.html (its replay) and summary.svg (the batch's figure).");
+      "--json: the whole batch (docs/experiments.md: per situation its counts, interval, times, behaviors; every trial; the changes; the physics used), which sbs merge, sbs compare, sbs lint --runs and sbs explain --runs read.\n"
+      "--csv: one row per static trial (rules_hash, situation, index, seed, world, success, success_s, end_s, robot_s, true_s, true_share, the line counts, then each physics key in effect).\n"
+      "--svg-dir DIR: S1.svg .. S4.svg (the first trial's paths), S1.html .. S4.html (its replay) and summary.svg (the batch's figure).");
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all (all adds the 12 changes; default: all)")
       ->check(CLI::IsMember({"S1", "S2", "S3", "S4", "all"}));

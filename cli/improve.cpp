@@ -254,7 +254,8 @@ const command_registration improve_command{"improve", [](CLI::App& app, int& res
       "Output:\n"
       "The plan (situations, budget, seed, kinds of edits), a table of the rounds (candidates, blocks and runs used, runs left, the best candidate's and the incumbent's successes, the round's result), the edits of the best file found, the held-out comparison as sbs compare prints it, and the result: the new file kept, or \"nothing to keep: FILE stays as it is\".\n"
       "Files:\n"
-      "--out: the improved file, FILE's text and comments with each edit marked by a comment (FILE itself when nothing won). --json: the report (rounds, edits, the held-out comparison).");
+      "--out: the improved file, FILE's text and comments with each edit marked by a comment (FILE itself when nothing won).\n"
+      "--json: the report (rounds, edits, the held-out comparison).");
   auto o = std::make_shared<improve_options>();
   cmd->add_option("FILE", o->file, ".sbs rules to improve");
   cmd->add_option("--situation", o->situation, "S1, S2, S3, S4 or all: the situations the search is judged on (default all)")

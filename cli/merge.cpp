@@ -130,7 +130,8 @@ const command_registration merge_command{"merge", [](CLI::App& app, int& result)
       "Output:\n"
       "The table sbs experiment (or sbs sweep) prints for the whole batch.\n"
       "Files:\n"
-      "--json: the whole batch's JSON, as the unsplit command writes it. --svg: a sweep's figure, as sbs sweep --svg draws it.");
+      "--json: the whole batch's JSON, as the unsplit command writes it.\n"
+      "--svg: a sweep's figure, as sbs sweep --svg draws it.");
   auto o = std::make_shared<merge_options>();
   cmd->add_option("PART", o->parts, "JSON files written by sbs experiment (or sbs sweep) --shard K/N --json")
       ->required();

@@ -183,7 +183,9 @@ const command_registration run_command{"run", [](CLI::App& app, int& result) {
            "Output:\n"
            "On the simulator: \"scenario S1 seed 3: 1 of 1 boxes at the goal after 166.1 s (task done)\" (or \"time up\"), then per robot (every robot up to 8, or with --verbose) the situations it recognized and when (\"r1: S4 at 2.5 s -> S1 at 163.1 s\"), its share of time in each, and in a swarm the cycles near another robot, those with its wheels still, and its recognizer's pause cycles. Exit 0 when every box reached the goal (or the run was stopped by Ctrl-C), 1 when the time ran out. On a robot: the connection, then cycles, exchanges, retries and timeouts, and the motors' stop.\n"
            "Files:\n"
-           "--trace: CSV, one row per robot per cycle: time (s), robot, x, y (mm), heading (deg), situation, behavior (B-n, default or pause), action, M and T (0/1, the recognizer's), one 0/1 column per declared state, selected (1 in the cycle the behavior was chosen), pause, command_left_mm_s and command_right_mm_s (docs/runtime.md). --svg: the robots' paths on the table, boxes and goal, with a timeline of each robot's situation. --html: one self-contained page that replays the run.";
+           "--trace: CSV, one row per robot per cycle: time (s), robot, x, y (mm), heading (deg), situation, behavior (B-n, default or pause), action, M and T (0/1, the recognizer's), one 0/1 column per declared state, selected (1 in the cycle the behavior was chosen), pause, command_left_mm_s and command_right_mm_s (docs/runtime.md).\n"
+           "--svg: the robots' paths on the table, boxes and goal, with a timeline of each robot's situation.\n"
+           "--html: one self-contained page that replays the run.";
   });
   cmd->add_option("FILE", o->rules_file, ".sbs rules")->required();
   auto* scen = cmd->add_option("--scenario", o->scenario, "scenario TOML file, or a shipped one's name (S1, s2-to-s3, e-puck/s1, ...); no default: give --scenario or --robot");

@@ -170,7 +170,9 @@ const command_registration sweep_command{"sweep", [](CLI::App& app, int& result)
       "  vs A 95% interval      the paired difference from A in points, its Newcombe interval\n"
       "  p                      McNemar's exact p-value against A\n"
       "Files:\n"
-      "--json: the grid, the statistics and every run (mergeable with sbs merge). --csv: one row per point, file and situation. --svg: success against the varied key (one key), or heat maps (two keys).");
+      "--json: the grid, the statistics and every run (mergeable with sbs merge).\n"
+      "--csv: one row per point, file and situation.\n"
+      "--svg: success against the varied key (one key), or heat maps (two keys).");
   auto o = std::make_shared<sweep_options>();
   cmd->add_option("FILE", o->files, ".sbs rules; the first is the reference of the paired differences")->required();
   cmd->add_option_function<std::vector<std::string>>(
