@@ -11,6 +11,7 @@
 
 #include "build_commit.hpp"
 #include "command.hpp"
+#include "help_formatter.hpp"
 #include "sbs_version.hpp"
 
 namespace sbs::cli {
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sbs: situated behavior sets for adaptive multirobot box-pushing "
                "(after Yamada and Saito, 2001)", "sbs"};
   app.require_subcommand(1);
+  app.formatter(std::make_shared<help_formatter>());  // before the commands: they take it
   app.get_formatter()->label("REQUIRED", "(required)");
   app.set_version_flag("--version", fmt::format("sbs {} (commit {})", sbs::version, sbs::build_commit));
   int result = exit_ok;
@@ -40,8 +42,9 @@ int main(int argc, char** argv) {
   std::sort(r.begin(), r.end(), [](auto& a, auto& b) { return a.first < b.first; });
   for (auto& [name, setup] : r) setup(app, result);
   // Set after the commands: a subcommand made later would take it as its own footer.
-  app.footer("Examples: sbs check rules/yamada-saito.sbs; sbs run rules/yamada-saito.sbs --scenario s3 --html run.html;\n"
-             "sbs studio rules/yamada-saito.sbs. Each command: sbs COMMAND --help, man sbs-COMMAND; the language: man 5 sbs.");
+  app.footer("Examples: sbs check rules/yamada-saito.sbs; sbs studio rules/yamada-saito.sbs;\n"
+             "sbs run rules/yamada-saito.sbs --scenario s3 --html run.html.\n"
+             "Each command: sbs COMMAND --help, man sbs-COMMAND; the language: man 5 sbs.");
   // A positional's help line is its name and what it is ("FILE (required)"), not CLI11's TEXT.
   for (auto* cmd : app.get_subcommands({}))
     for (auto* op : cmd->get_options([](const CLI::Option* o) { return o->get_positional(); })) op->type_name("");
