@@ -83,14 +83,15 @@ grep -q '^  FILE (required) ' <<<"$help" || { echo "FAIL: experiment --help does
 top_help=$("$build/sbs" --help) run_help=$("$build/sbs" run --help)  # whole: grep -q would close the pipe early
 grep -q '^Examples: sbs check' <<<"$top_help" || { echo "FAIL: sbs --help has no examples"; fail=1; }
 grep -q 'man sbs-COMMAND' <<<"$top_help" || { echo "FAIL: sbs --help does not say where the pages are"; fail=1; }
-grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' <<<"$run_help" || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
+grep -q 'The shipped scenarios (--scenario NAME): .*swarm-400' <<<"$(tr '\n' ' ' <<<"$run_help")" || { echo "FAIL: sbs run --help does not list the shipped scenarios"; fail=1; }
 # Each command's --help: its footer (what the man page is made of) wrapped at 100 columns, the
 # commands of its examples indented as written (the first line is the command's one-line NAME).
 for page in "$work"/man/man1/sbs-*.1; do
   cmd=$(basename "$page" .1) cmd=${cmd#sbs-}
-  long=$("$build/sbs" "$cmd" --help | tail -n +2 | awk 'length($0) > 100 && !/^ / { print substr($0, 1, 60) "..."; exit }')
+  cmd_help=$("$build/sbs" "$cmd" --help)
+  long=$(tail -n +2 <<<"$cmd_help" | awk 'length($0) > 100 && !/^ / { print substr($0, 1, 60) "..." }' | head -n 1)
   [[ -z $long ]] || { echo "FAIL: sbs $cmd --help has a line over 100 columns: $long"; fail=1; }
-  "$build/sbs" "$cmd" --help | grep -q '^Examples:$' || { echo "FAIL: sbs $cmd --help has no examples"; fail=1; }
+  grep -q '^Examples:$' <<<"$cmd_help" || { echo "FAIL: sbs $cmd --help has no examples"; fail=1; }
 done
 grep -q 'Examples: sbs check' "$work/sbs-check.1.txt" && { echo "FAIL: sbs-check(1) took the top level's examples as its description"; fail=1; }
 
