@@ -410,7 +410,14 @@ void world::impl::for_each_robot(const std::function<void(std::size_t)>& f) {
   for (std::size_t i = 0; i < robots.size(); ++i) f(i);
 }
 
-void world::set_parallel_for(parallel_for run) { impl_->parallel = std::move(run); }
+void world::set_parallel_for(parallel_for run) {
+  auto& m = *impl_;
+  m.parallel = std::move(run);
+#ifdef B2_HAS_TASK_RUNNER
+  m.island_solves.run = &m.parallel;
+  m.w.SetTaskRunner(m.parallel ? &m.island_solves : nullptr);
+#endif
+}
 
 std::size_t world::free_robot_cycles() const { return impl_->free_cycles; }
 std::size_t world::free_robot_cycles_interrupted() const { return impl_->free_interrupted; }

@@ -75,7 +75,8 @@ class world {
   using parallel_for = std::function<void(std::size_t n, const std::function<void(std::size_t)>& f)>;
   /// Lets step() share its per-robot part out with `run` in worlds of parallel_robots_min
   /// robots or more: which robots move outside the solver this cycle and their planned paths
-  /// (each reads the world at the cycle's start and writes only its own plan), so the run is
+  /// (each reads the world at the cycle's start and writes only its own plan), and Box2D's
+  /// island solves of each step (each writes only its own island's bodies), so the run is
   /// the same for any threads. Empty (the default): one thread. `run` must outlive its use.
   void set_parallel_for(parallel_for run);
   /// From this many robots step() uses the parallel_for (a hand-off costs microseconds).

@@ -73,6 +73,17 @@ struct world::impl {
   std::vector<simulated_robot*> free_now;  ///< the robots moving outside the solver this cycle
   std::vector<char> free_pick;               ///< by robot: picked this cycle (filled on any thread)
   world::parallel_for parallel;              ///< world::set_parallel_for's
+#ifdef B2_HAS_TASK_RUNNER
+  /// Box2D's island solves on `parallel`'s threads (b2World::SetTaskRunner): the islands
+  /// share no body that a solve changes, so the run is the same for any thread count. (The
+  /// reference Box2D of the tests has no runner: its islands are solved on one thread.)
+  struct island_runner final : b2TaskRunner {
+    const world::parallel_for* run = nullptr;
+    void ParallelFor(int32 count, void (*task)(void* context, int32 index), void* context) override {
+      (*run)(static_cast<std::size_t>(count), [&](std::size_t i) { task(context, static_cast<int32>(i)); });
+    }
+  } island_solves;
+#endif
   /// Runs f(i) for every robot index, through `parallel` when set and the world is big enough.
   void for_each_robot(const std::function<void(std::size_t)>& f);
   /// Picks this cycle's free robots (physics.robots_outside_solver) and puts them to sleep.

@@ -1,7 +1,8 @@
 // The patched Box2D's own behaviour (third_party/box2d/patches): a friction joint's caps along
 // and across its body's heading, the broad-phase margin as a setting, the profiling clock's
-// off switch, the impulse and transform setters, and the grid pair search that files the
-// tree's pairs in the tree's order.
+// off switch, the impulse and transform setters, the grid pair search that files the tree's
+// pairs in the tree's order, the solve from the awake bodies, and the islands solved on a task
+// runner's threads.
 #include <box2d/box2d.h>
 #include <doctest/doctest.h>
 
@@ -263,4 +264,95 @@ TEST_CASE("the grid pair search files the tree's pairs in the tree's order (the 
   }
   CHECK(first_differing == -1);
   CHECK(most > 100);  // the run had contacts to order
+}
+
+namespace {
+
+/// Runs the tasks on two threads, each from the far end of its share: any order must give
+/// the same numbers.
+struct reversing_runner final : b2TaskRunner {
+  int calls = 0;
+  void ParallelFor(int32 count, void (*task)(void* context, int32 index), void* context) override {
+    ++calls;
+    std::thread other([&] {
+      for (int32 i = count - 1; i >= 0; i -= 2) task(context, i);
+    });
+    for (int32 i = count - 2; i >= 0; i -= 2) task(context, i);
+    other.join();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("islands solved on a task runner's threads give the same numbers as on one") {
+  // The discs among the walls (static, in many islands at once), every other one held by a
+  // friction joint to a static ground body (a joint to a body that every such island shares).
+  bouncing_discs one(600, b2_pairSearchAuto), many(600, b2_pairSearchAuto);
+  for (auto* d : {&one, &many}) {
+    b2BodyDef gd;
+    b2Body* ground = d->world.CreateBody(&gd);
+    for (std::size_t i = 0; i < d->bodies.size(); i += 2) {
+      b2FrictionJointDef jd;
+      jd.Initialize(ground, d->bodies[i], d->bodies[i]->GetPosition());
+      jd.maxForce = 2;
+      jd.maxTorque = 1;
+      d->world.CreateJoint(&jd);
+    }
+  }
+  reversing_runner runner;
+  many.world.SetTaskRunner(&runner);
+  CHECK(many.world.GetTaskRunner() == &runner);
+  int first_differing = -1;
+  for (int step = 0; step < 200 && first_differing < 0; ++step) {
+    one.world.Step(1.0f / 60, 8, 3);
+    many.world.Step(1.0f / 60, 8, 3);
+    for (std::size_t i = 0; i < one.bodies.size() && first_differing < 0; ++i) {
+      const b2Body& a = *one.bodies[i];
+      const b2Body& b = *many.bodies[i];
+      const b2Transform ta = a.GetTransform(), tb = b.GetTransform();
+      const b2Vec2 va = a.GetLinearVelocity(), vb = b.GetLinearVelocity();
+      const float wa = a.GetAngularVelocity(), wb = b.GetAngularVelocity();
+      if (std::memcmp(&ta, &tb, sizeof ta) != 0 || std::memcmp(&va, &vb, sizeof va) != 0 ||
+          std::memcmp(&wa, &wb, sizeof wa) != 0 || a.IsAwake() != b.IsAwake())
+        first_differing = step;
+    }
+    if (one.contacts() != many.contacts()) first_differing = step;
+  }
+  CHECK(first_differing == -1);
+  CHECK(runner.calls > 100);  // the islands did go to the runner
+}
+
+TEST_CASE("the solve from the awake bodies solves every body woken, created or enabled awake") {
+  b2World world(b2Vec2(0, -10));
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.awake = false;
+  b2Body* asleep = world.CreateBody(&bd);
+  bd.awake = true;
+  bd.position.Set(10, 0);  // apart: no contact wakes one body from another
+  b2Body* created = world.CreateBody(&bd);
+  bd.position.Set(20, 0);
+  b2Body* disabled = world.CreateBody(&bd);
+  b2CircleShape disc;
+  disc.m_radius = 1;
+  for (b2Body* b : {asleep, created, disabled}) b->CreateFixture(&disc, 1.0f);
+  disabled->SetEnabled(false);
+  world.Step(0.1f, 4, 2);
+  CHECK(asleep->GetPosition().y == 0.0f);
+  CHECK(created->GetPosition().y < 0.0f);
+  CHECK(disabled->GetPosition().y == 0.0f);
+  asleep->SetAwake(true);
+  disabled->SetEnabled(true);
+  const float was = created->GetPosition().y;
+  world.Step(0.1f, 4, 2);
+  CHECK(asleep->GetPosition().y < 0.0f);
+  CHECK(disabled->GetPosition().y < 0.0f);
+  CHECK(created->GetPosition().y < was);
+  // Put to sleep and destroyed while awake: the next steps neither solve nor touch it.
+  asleep->SetAwake(false);
+  const float slept = asleep->GetPosition().y;
+  world.DestroyBody(created);
+  for (int i = 0; i < 3; ++i) world.Step(0.1f, 4, 2);
+  CHECK(asleep->GetPosition().y == slept);
+  CHECK(disabled->GetPosition().y < 0.0f);
 }
