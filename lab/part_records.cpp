@@ -59,13 +59,14 @@ void check_part_records(const experiment_data& d, const std::string& name) {
                                          it->second % count, count));
     if (!seen.insert(key).second) throw experiment_error(fmt::format("{}: {}: given twice", name, key));
   };
-  const double limit = (c.time_limit_s > 0 ? c.time_limit_s : max_limit_s) + last_step_slack_s;
   for (const auto& t : d.trials) {
     const std::string key = fmt::format("{} trial {}", t.situation, t.index);
     place(key);
     if (const auto why = trial_record_problem(t, c.time_limit_s, d.lines_counted); !why.empty())
       throw experiment_error(fmt::format("{}: {}: {}", name, key, why));
   }
+  // A change run keeps its own scenario's time limit whatever --time says.
+  const double limit = max_limit_s + last_step_slack_s;
   for (const auto& t : d.transitions) {
     const std::string key = t.from + "-to-" + t.to;
     place(key);

@@ -233,6 +233,18 @@ TEST_CASE("a change run does not wait for robots the change removed") {
   CHECK(t.robot_seconds.count("r1") == 1);
 }
 
+TEST_CASE("a batch run with --time reads back although its change runs took longer") {
+  // The change runs keep their scenarios' limits, so their delays may pass --time.
+  auto c = quick_s1();
+  c.transitions = true;
+  const auto d = run_experiment(paper_rules(), c, 2);
+  const bool longer = std::any_of(d.transitions.begin(), d.transitions.end(),
+                                  [&](const transition_result& t) { return t.recognized && t.seconds > c.time_limit_s; });
+  REQUIRE(longer);
+  const auto back = parse_json_text(to_json_text(d), "a.json");
+  CHECK(to_json_text(back) == to_json_text(d));
+}
+
 TEST_CASE("every trial's record counts its line events; a line that holds is one event a trial") {
   // The paper's S3: every trial record and situation has the counts, as numbers.
   auto c = quick();
