@@ -16,6 +16,7 @@
 #include "lang/seconds.hpp"
 #include "lab/compare.hpp"
 #include "lab/experiment.hpp"
+#include "lab/part_records.hpp"
 #include "lab/experiment_report.hpp"
 #include "lab/scenario_bounds.hpp"
 
@@ -246,7 +247,8 @@ TEST_CASE("a batch run with --time reads back although its change runs took long
                                   [&](const transition_result& t) { return t.recognized && t.seconds > c.time_limit_s; });
   REQUIRE(longer);
   const auto back = parse_json_text(to_json_text(d), "a.json");
-  CHECK(to_json_text(back) == to_json_text(d));
+  CHECK_NOTHROW(check_part_records(back, "a.json"));  // as sbs compare and sbs merge check a file
+  CHECK(to_json_text(merge({back}, {})) == to_json_text(d));
 }
 
 TEST_CASE("every trial's record counts its line events; a line that holds is one event a trial") {

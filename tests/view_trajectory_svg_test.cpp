@@ -200,7 +200,7 @@ TEST_CASE("an 1800 s run of four robots stays under 300 KB, drawn to every robot
   CHECK(std::hypot(bp.back()[0] - px(r.box_paths[0].back().where)[0], bp.back()[1] - px(r.box_paths[0].back().where)[1]) <= 0.1);
 
   // --window 120: the last 120 s in full, everything before faint, nothing in between.
-  const std::string windowed = plot(scen, r, {120});
+  const std::string windowed = plot(scen, r, {120, ""});
   for (std::size_t i = 0; i < 4; ++i) {
     std::map<double, int> opacities;
     for (const auto& piece : trail_of(windowed, r.robots[i].name)) ++opacities[piece.opacity];
