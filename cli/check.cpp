@@ -35,7 +35,7 @@ const sbs::cli::command_registration check_command{"check", [](CLI::App& app, in
   cmd->add_option("--model", a->model,
                   "robot model (robots/NAME.toml or a .toml file) for thresholds given in mm; "
                   "default: each shipped model");
-  cmd->add_option("--format", a->format, "text (stderr) or json (stdout)")->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--format", a->format, "text (stderr; the default) or json (stdout)")->check(CLI::IsMember({"text", "json"}));
   cmd->callback([&result, a] {
     // 2 if a file or the model could not be read (usage), else 1 if one has errors.
     result = sbs::cli::exit_ok;
