@@ -168,9 +168,7 @@ int run_experiment_command(const experiment_options& o) {
         }
         auto& [svg, html] = plots.at(s);
         std::string path = svg->path(), replay_path = html->path();
-        // named by the rules' file name: "S3 - yamada-saito.sbs - trial 0, seed 1"
-        const std::string caption = fmt::format("{} - {} - trial {}, seed {}", s, fs::path(o.rules_file).filename().string(),
-                                                first->index, first->seed);
+        const std::string caption = sim::run_caption(s, o.rules_file, first->seed, first->index);
         sim::write_trajectory_svg(svg->stream(), scen, res, {o.svg_window_s, caption});
         if (!commit_output("experiment", *svg)) return exit_failure;
         sim::write_replay_html(html->stream(), scen, res, caption, sim::behavior_actions(rules->model, res));

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -142,9 +141,7 @@ int run_on_simulator(const run_options& o) {
   if (code != exit_ok) return code;
   if (trace_file && !commit_output("run", *trace_file)) return exit_failure;
 
-  // The pictures' caption names the rules by their file name: "S3 - yamada-saito.sbs - seed 1".
-  const std::string caption =
-      fmt::format("{} - {} - seed {}", scen.name, std::filesystem::path(o.rules_file).filename().string(), seed);
+  const std::string caption = sim::run_caption(scen.name, o.rules_file, seed);
   if (svg_file) {
     sim::write_trajectory_svg(svg_file->stream(), scen, res, {o.svg_window_s, caption});
     if (!commit_output("run", *svg_file)) return exit_failure;

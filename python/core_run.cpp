@@ -95,7 +95,7 @@ void register_run(py::module_& m) {
           throw py::value_error("this run kept no paths (sbs.run(..., paths=False)): it has no plot");
         std::ostringstream out;
         sim::write_trajectory_svg(out, h.scenario, h.result,
-                                  {window_s, fmt::format("{} - {} - seed {}", h.scenario.name, h.rules.path, h.seed)});
+                                  {window_s, sim::run_caption(h.scenario.name, h.rules.path, h.seed)});
         return out.str();
       });
   m.def("run", &run, py::arg("rules"), py::arg("scenario"), py::arg("seed"), py::arg("time_s"), py::arg("physics"),

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <string>
@@ -15,6 +16,13 @@
 #include <vector>
 
 namespace sbs::sim {
+
+std::string run_caption(const std::string& scenario, const std::string& rules_file, std::uint64_t seed, int trial) {
+  const std::string file = std::filesystem::path(rules_file).filename().string();
+  if (trial >= 0) return fmt::format("{} - {} - trial {}, seed {}", scenario, file, trial, seed);
+  return fmt::format("{} - {} - seed {}", scenario, file, seed);
+}
+
 namespace {
 
 constexpr double legend_font_px = 12, legend_row_px = 18, legend_gap_px = 18;

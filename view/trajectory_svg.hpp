@@ -4,6 +4,7 @@
 // box's path in bold, start and end marks, and under the table a legend and a situation timeline
 // (view/situation_timeline_svg.hpp). Paths are thinned within the drawing's resolution, so a
 // long run stays small: 1800 s of four robots is under 300 KB.
+#include <cstdint>
 #include <ostream>
 #include <string>
 
@@ -18,10 +19,15 @@ struct trajectory_style {
   /// trail faint; 0: the trail fades with its age (the last 30 s in full, about half as opaque
   /// at each doubling of age, faint past 240 s). Seconds.
   double window_s = 0;
-  /// The rules file, trial and seed ("S3 - rules/yamada-saito.sbs - seed 1"), written under the
+  /// The rules file, trial and seed (run_caption), written under the
   /// table and in the title; empty: the scenario's name in the title only.
   std::string caption;
 };
+
+/// A run's caption, "S3 - yamada-saito.sbs - seed 1" (with `trial` >= 0: "... - trial 2, seed
+/// 1"): the rules by their file name, as the trajectory SVG and the replay show it.
+std::string run_caption(const std::string& scenario, const std::string& rules_file, std::uint64_t seed,
+                        int trial = -1);
 
 /// The plot's resolution: points closer than this to the drawn line are dropped, px.
 inline constexpr double trajectory_tolerance_px = 0.5;
