@@ -16,6 +16,7 @@ struct physics_key { std::string_view name; double physics_params::*m; double lo
 struct robot_key { std::string_view name; double robot_model::*m; double lo, hi; };
 inline constexpr physics_key physics_keys[] = {
     {"step_s", &physics_params::step_s, 1e-5, 10},
+    {"solved_step_s", &physics_params::solved_step_s, 1e-5, 10},
     {"gravity_m_s2", &physics_params::gravity_m_s2, 0.01, 100},
     {"tyre_friction", &physics_params::tyre_friction, 0, 10},
     {"wheel_response_time_s", &physics_params::wheel_response_time_s, 0, 10},

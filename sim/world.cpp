@@ -4,6 +4,7 @@
 #include "sim/world_impl.hpp"
 
 #include <chrono>
+#include <tuple>
 
 #include "runtime/angles.hpp"
 #include "sim/box2d_step_timer.hpp"
@@ -272,8 +273,15 @@ world::world(const scenario& s, std::uint64_t seed) : impl_(std::make_unique<imp
   m.steps_per_cycle = m.p.steps_per_cycle();
   m.box2d_step_s = m.p.robot.control_cycle_s / m.steps_per_cycle;
   const double tau = m.p.wheel_response_time_s;
-  m.scene.lag_end = tau > 0 ? std::exp(-m.box2d_step_s / tau) : 0.0;
-  m.scene.lag_mean = tau > 0 ? tau * (1 - m.scene.lag_end) / m.box2d_step_s : 0.0;
+  m.solved_substeps = m.p.solved_substeps();
+  const auto lag = [tau](double h) {
+    const double end = tau > 0 ? std::exp(-h / tau) : 0.0;
+    return std::pair{end, tau > 0 ? tau * (1 - end) / h : 0.0};
+  };
+  std::tie(m.step_lag_end, m.step_lag_mean) = lag(m.box2d_step_s);
+  std::tie(m.sub_lag_end, m.sub_lag_mean) = lag(m.box2d_step_s / m.solved_substeps);
+  m.scene.lag_end = m.step_lag_end;
+  m.scene.lag_mean = m.step_lag_mean;
   m.build_table();
   m.scene.width_u = units::len(m.sc.arena.width_mm);
   m.scene.height_u = units::len(m.sc.arena.height_mm);
@@ -316,13 +324,29 @@ void world::step() {
   // they take, at 400 and at 10,000 robots.)
   box2d_step_timer* timer = box2d_step_timer::current();
   for (int k = 0; k < m.steps_per_cycle; ++k) {
+    // A robot in the solver (not free, awake) may touch, meet or push at its motors' cap: the
+    // step is cut into sub-steps, each with its own drive and encoder count.
+    bool solved = false;
     for (auto& r : m.robots)
-      if (!r->free()) r->drive(dt);
-    const auto t0 = timer ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
-    m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
-    if (timer) timer->add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    for (auto& r : m.robots)
-      if (!r->free()) r->count_encoders(dt);
+      if (!r->free() && r->body() && r->body()->IsAwake()) {
+        solved = true;
+        break;
+      }
+    const int n = solved ? m.solved_substeps : 1;
+    const double h = dt / n;
+    m.scene.lag_end = n > 1 ? m.sub_lag_end : m.step_lag_end;
+    m.scene.lag_mean = n > 1 ? m.sub_lag_mean : m.step_lag_mean;
+    for (int j = 0; j < n; ++j) {
+      for (auto& r : m.robots)
+        if (!r->free()) r->drive(h);
+      const auto t0 = timer ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+      m.w.Step(static_cast<float>(h), m.p.velocity_iterations, m.p.position_iterations);
+      if (timer) timer->add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      for (auto& r : m.robots)
+        if (!r->free()) r->count_encoders(h);
+    }
+    m.scene.lag_end = m.step_lag_end;  // the free robots' plans read the step's
+    m.scene.lag_mean = m.step_lag_mean;
   }
   for (auto* r : m.free_now) {
     if (!r->finish_free_cycle()) ++m.free_interrupted;

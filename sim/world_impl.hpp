@@ -56,6 +56,10 @@ struct world::impl {
   /// Box2D steps per control cycle (physics_params::steps_per_cycle).
   int steps_per_cycle = 1;
   double box2d_step_s = 0.1;  ///< one Box2D step, s
+  /// Sub-steps of a step while a robot is solved (physics_params::solved_substeps).
+  int solved_substeps = 1;
+  /// The wheels' lag over a step and over a sub-step (robot_scene::lag_end, lag_mean).
+  double step_lag_end = 0, step_lag_mean = 0, sub_lag_end = 0, sub_lag_mean = 0;
   std::vector<std::array<double, 3>> reserved;  ///< fixed poses (x, y, half extent mm) while placing
   /// While the constructor places many bodies: the placed ones by cell (centre mm, half extent
   /// mm), so that a try tests its neighbours, not every body (swarm-10k: 10^8 tests). Empty

@@ -114,6 +114,8 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
                                                               "the Box2D step is physics.step_s") != std::string::npos);
   CHECK(error_of("[[robots]]\n[physics]\nstep_s = 0.03\n") ==
         "bad.toml: key 'physics.step_s': the control cycle (0.1 s) must be a whole multiple of step_s (0.03 s)");
+  CHECK(error_of("[[robots]]\n[physics]\nsolved_step_s = 0.004\n") ==
+        "bad.toml: key 'physics.solved_step_s': step_s (0.0125 s) must be a whole multiple of solved_step_s (0.004 s)");
   CHECK(error_of("[physics]\nstep_s = 0\n") == "bad.toml:2:10: key 'physics.step_s': 0 is out of range [1e-05, 10]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
