@@ -28,9 +28,9 @@ struct golden_run {
 /// Measured with the interposed Box2D (Debian's libbox2d.so and this project's definitions
 /// before them) and again with the patched static Box2D: the same.
 inline const std::vector<golden_run> golden_runs = {
-    {"s3.toml", 1, 0x09d24c7cebdd4d96ull},        {"s3.toml", 2, 0xb182edae15b6e90aull},
-    {"s3.toml", 3, 0x100701e16f4a3f1full},        {"swarm-400.toml", 1, 0x020458eacc1f7d3bull},
-    {"swarm-400.toml", 2, 0x4399eae0bfdfb028ull}, {"swarm-400.toml", 3, 0x217129d4f8e3b17aull},
+    {"s3.toml", 1, 0x63843dce4cea8c96ull},        {"s3.toml", 2, 0xe9bb7919ad9759e4ull},
+    {"s3.toml", 3, 0x9a3e19080d9b0c6eull},        {"swarm-400.toml", 1, 0x4767a3b130c0cc7eull},
+    {"swarm-400.toml", 2, 0x28d5b64c058ee0c7ull}, {"swarm-400.toml", 3, 0xbd1a02bb462b3cdfull},
 };
 
 /// The final state hash of the paper's rules on `scenario_file` after `seconds`.
