@@ -24,10 +24,6 @@ void check_step(const physics_params& p, const std::string& where) {
   if (std::round(n) < 1 || std::abs(n - std::round(n)) > 1e-6 * n)
     throw scenario_error(fmt::format("{}: key 'physics.step_s': the control cycle ({} s) must be a whole "
                                      "multiple of step_s ({} s)", where, p.robot.control_cycle_s, p.step_s));
-  const double k = p.step_s / p.solved_step_s;
-  if (k > 1 && std::abs(k - std::round(k)) > 1e-6 * k)
-    throw scenario_error(fmt::format("{}: key 'physics.solved_step_s': step_s ({} s) must be a whole multiple of "
-                                     "solved_step_s ({} s)", where, p.step_s, p.solved_step_s));
 }
 
 /// An override's key is a [physics] key: a retired one says what replaced it.

@@ -114,8 +114,6 @@ TEST_CASE("bad scenario files: an error naming file, line and key") {
                                                               "the Box2D step is physics.step_s") != std::string::npos);
   CHECK(error_of("[[robots]]\n[physics]\nstep_s = 0.03\n") ==
         "bad.toml: key 'physics.step_s': the control cycle (0.1 s) must be a whole multiple of step_s (0.03 s)");
-  CHECK(error_of("[[robots]]\n[physics]\nsolved_step_s = 0.004\n") ==
-        "bad.toml: key 'physics.solved_step_s': step_s (0.0125 s) must be a whole multiple of solved_step_s (0.004 s)");
   CHECK(error_of("[physics]\nstep_s = 0\n") == "bad.toml:2:10: key 'physics.step_s': 0 is out of range [1e-05, 10]");
   CHECK(error_of("[[boxes]]\nkind = \"medium\"\n") == "bad.toml:2:8: key 'boxes[0].kind': 'medium' is not 'light' or 'heavy'");
   CHECK(error_of("[[events]]\ntime_s = 3\naction = \"remove_robot\"\nrobot = \"ghost\"\n") ==
@@ -418,4 +416,16 @@ TEST_CASE("a body narrower than its wheel base names the key the file wrote") {
     CHECK(std::string(e.what()) == "--physics robot_diameter_mm=40: key 'physics.robot_diameter_mm': 40 mm is narrower "
                                    "than the wheel base, 53 mm (wheels.base_mm of robot model 'e-puck')");
   }
+}
+
+TEST_CASE("the sub-steps while a robot is solved: the fewest of at most solved_step_s") {
+  physics_params p;
+  CHECK(p.solved_substeps() == 5);  // 12.5 ms in 2.5 ms
+  p.step_s = 0.1 / 6;
+  CHECK(p.solved_substeps() == 7);  // 16.7 ms in 2.38 ms
+  p.step_s = 0.002;
+  CHECK(p.solved_substeps() == 1);  // below it: none
+  p.step_s = 0.0125;
+  p.solved_step_s = 0.0125;
+  CHECK(p.solved_substeps() == 1);
 }
