@@ -47,8 +47,9 @@ struct physics_params {
   robot_model robot;
   /// The Box2D step, s. The control cycle must be a whole multiple of it (the scenario is
   /// refused otherwise). Every rule and constant of the model is a rate, a force or a time, so
-  /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default is the
-  /// largest step whose answer stays within the test's tolerances of a 0.5 ms step.
+  /// the answer converges as this shrinks (tests/sim_convergence_test.cpp); the default was the
+  /// largest step whose answer stayed within the test's tolerances of a 0.5 ms step before
+  /// the sub-steps while a robot is solved (solved_step_s), with which longer ones pass too.
   double step_s = 0.0125;
   /// Box2D steps per control cycle: control_cycle_s / step_s, rounded (the loader refuses a
   /// cycle that is not a whole number of steps), at least 1.
