@@ -258,12 +258,14 @@ TEST_CASE("sbs lint --runs: an experiment's JSON names the S2/S3 flapping from i
   CHECK(text.err.find("another robot within 150 mm at") != std::string::npos);
   CHECK(text.err.find("at the heavy box at") != std::string::npos);
   CHECK(text.err.find("need traces (sbs run --trace)") != std::string::npos);
-  // A folder of them reads the same; JSON output has the one finding.
+  // A folder of them reads the same; JSON output has the one S2/S3 finding (these trials also
+  // have a robot that flaps between S1 and S4, its own finding).
   auto json = sbs_test::run_cli("lint " + rules + " --format json --runs " + (dir / "runs").string(), dir);
   REQUIRE(json.code == 0);
   const auto found = nlohmann::json::parse(json.out);
   int flaps = 0;
-  for (const auto& d : found["diagnostics"]) flaps += d["code"] == "flapping";
+  for (const auto& d : found["diagnostics"])
+    flaps += d["code"] == "flapping" && d["message"].get<std::string>().rfind("S2 and S3 flap", 0) == 0;
   CHECK(flaps == 1);
 
   // An S1 batch (one robot alone) does not flap.
