@@ -18,3 +18,5 @@ endif()
 # The batch's summary figure: success, times, changes to scale; sbs experiment writes it.
 sbs_add_test(view_summary_svg_test SOURCES view_summary_svg_test.cpp LIBS sbs_view nlohmann_json::nlohmann_json TIMEOUT 120)
 add_dependencies(view_summary_svg_test sbs)
+# The simulator's scaling figure (bench_sim_bench --curve-svg): points, gaps, legend, from given numbers.
+sbs_add_test(view_scaling_svg_test SOURCES view_scaling_svg_test.cpp LIBS sbs_view TIMEOUT 60)
