@@ -3,8 +3,6 @@
 // third_party/box2d/patches (cmake/box2d.cmake). Scale and unit conversions: sim/units.hpp.
 #include "sim/world_impl.hpp"
 
-#include <chrono>
-
 #include "runtime/angles.hpp"
 #include "sim/box2d_step_timer.hpp"
 #include "sim/simulated_robot.hpp"
@@ -315,15 +313,17 @@ void world::step() {
   // (Each step's drives and encoders stay on this thread: a hand-off each step cost more than
   // they take, at 400 and at 10,000 robots.)
   box2d_step_timer* timer = box2d_step_timer::current();
+  if (timer) timer->start_cycle();
   for (int k = 0; k < m.steps_per_cycle; ++k) {
     for (auto& r : m.robots)
       if (!r->free()) r->drive(dt);
-    const auto t0 = timer ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+    if (timer) timer->start();
     m.w.Step(static_cast<float>(dt), m.p.velocity_iterations, m.p.position_iterations);
-    if (timer) timer->add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (timer) timer->stop();
     for (auto& r : m.robots)
       if (!r->free()) r->count_encoders(dt);
   }
+  if (timer) timer->stop_cycle();
   for (auto* r : m.free_now) {
     if (!r->finish_free_cycle()) ++m.free_interrupted;
     r->set_free(false);

@@ -151,18 +151,24 @@ TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's world
   const auto before = cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
   sim::box2d_step_timer outer;
   CHECK(sim::box2d_step_timer::current() == &outer);
-  double inner_s = 0;
+  double inner_s = 0, inner_cpu_s = 0;
   {
     sim::box2d_step_timer inner;
     // Timed, the run is the same.
     CHECK(cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; }) == before);
     inner_s = inner.seconds();
+    inner_cpu_s = inner.cpu_seconds();
+    CHECK(inner.steps() == 20 * scen.physics.steps_per_cycle());
   }
   CHECK(inner_s > 0);
+  CHECK(inner_cpu_s > 0);  // 10 of the 160 steps sampled
   CHECK(outer.seconds() == 0);
+  CHECK(outer.cpu_seconds() == 0);
+  CHECK(outer.steps() == 0);
   CHECK(sim::box2d_step_timer::current() == &outer);
   cycle_hashes(scen, 3, 5, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
   CHECK(outer.seconds() > 0);
+  CHECK(outer.steps() == 5 * scen.physics.steps_per_cycle());
 }
 
 TEST_CASE("near another robot: within the observing robot's own model's reach (Khepera 50 mm, e-puck 35)") {
