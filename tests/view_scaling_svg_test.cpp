@@ -10,7 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "view/scaling_svg.hpp"
+#include "view/text_extent.hpp"
 
 using namespace sbs;
 
@@ -85,7 +88,8 @@ TEST_CASE("the scaling figure puts each point at its place on log-log axes, with
   CHECK(svg.find("<title>Simulated robot-seconds per CPU second</title>") != std::string::npos);
   CHECK(svg.find(">robot-seconds simulated per CPU second</text>") != std::string::npos);
   CHECK(svg.find(">robots in the world (log scale)</text>") != std::string::npos);
-  // Whole decades: 1 to 100,000 robots; 1,000 to 100,000 robot-s/s.
+  // Whole decades: 1 to 100,000 robots; 100 to 100,000 robot-s/s (a decade under the slowest
+  // point, 1,000, for the gaps' marks).
   const double x1 = tick_x(svg, "1"), x100 = tick_x(svg, "100"), x1000 = tick_x(svg, "1,000");
   CHECK(tick_x(svg, "100,000") - x1 == doctest::Approx(5 * (x100 - x1) / 2));
   const double decade_x = x1000 - x100;
@@ -95,7 +99,12 @@ TEST_CASE("the scaling figure puts each point at its place on log-log axes, with
   CHECK(near(sx4, x1 + std::log10(4.0) * decade_x));
   CHECK(near(sx400, x100 + std::log10(4.0) * decade_x));
   CHECK(near(sx1e5, x1 + 5 * decade_x));
-  // Upward is faster, by the log of the ratio: Enki at 400 (1,000) is the bottom decade line.
+  const auto y_axis = svg.find("<g class=\"y-axis\">"), y_end = svg.find("</g>", y_axis);
+  CHECK(svg.find(">100</text>", y_axis) < y_end);
+  CHECK(svg.find(">100,000</text>", y_axis) < y_end);
+  CHECK(svg.find(">10</text>", y_axis) > y_end);
+  CHECK(svg.find(">1,000,000</text>", y_axis) > y_end);
+  // Upward is faster, by the log of the ratio.
   auto [ex400, ey400] = centre(svg, "Enki &lt;wander&gt;", 400);
   CHECK(near(ex400, sx400));
   const double decade_y = (ey400 - sy400) / std::log10(15.2);
@@ -122,11 +131,11 @@ TEST_CASE("the scaling figure puts each point at its place on log-log axes, with
 TEST_CASE("a size not measured is marked on the axis, explained under the figure, and breaks its line") {
   const std::string svg = draw(figure());
   auto [a, end] = group(svg, "missing", "Enki &lt;wander&gt;", 100000);
-  CHECK(svg.find("not measured (1)</text>", a) < end);
+  CHECK(svg.find(">(1)</text>", a) < end);
   CHECK(svg.find(">(1) Enki &lt;wander&gt; at 100,000 robots: not measured: one cycle took 25.8 s at 10,000</text>") !=
         std::string::npos);
   auto [b, b_end] = group(svg, "missing", "sbs, rules", 400);
-  CHECK(svg.find("not measured (2)</text>", b) < b_end);
+  CHECK(svg.find(">(2)</text>", b) < b_end);
   CHECK(svg.find(">(2) sbs, rules at 400 robots: not measured: skipped</text>") != std::string::npos);
   // The mark (the third line's hollow triangle) sits at its size, no point drawn there.
   const auto triangle = svg.find("<polygon ", b);
@@ -134,6 +143,8 @@ TEST_CASE("a size not measured is marked on the axis, explained under the figure
   CHECK(near(std::stod(attribute(svg, triangle, "points")), centre(svg, "sbs, wander", 400).first));
   CHECK(attribute(svg, triangle, "fill") == "#fff");
   CHECK(svg.find("<g class=\"point\" data-series=\"sbs, rules\" data-robots=\"400\"") == std::string::npos);
+  CHECK(svg.find(">hollow, on the axis: not measured (see below)</text>") != std::string::npos);
+  CHECK(draw(sim::scaling_figure{"t", "y", {{"one", {{4, 10, ""}}}}, {}}).find("not measured") == std::string::npos);
   // Lines: sbs wander whole; Enki ends before its gap; the rules' line is broken in two.
   CHECK(count(svg, "<polyline class=\"line\" data-series=\"sbs, wander\"") == 1);
   CHECK(count(svg, "<polyline class=\"line\" data-series=\"Enki &lt;wander&gt;\"") == 1);
@@ -141,6 +152,29 @@ TEST_CASE("a size not measured is marked on the axis, explained under the figure
   const auto enki_line = svg.find("<polyline class=\"line\" data-series=\"Enki &lt;wander&gt;\"");
   const std::string enki_points = attribute(svg, enki_line, "points");
   CHECK(std::count(enki_points.begin(), enki_points.end(), ',') == 2);
+}
+
+TEST_CASE("long reasons and captions wrap inside the figure, every word kept") {
+  auto f = figure();
+  std::string words;
+  for (int i = 0; i < 60; ++i) words += fmt::format("word{} ", i);
+  f.series[1].points[2].missing = words;
+  f.caption.push_back(words);
+  const std::string svg = draw(f);
+  const double width = number(svg, 0, "width");
+  std::string caption_text;
+  std::size_t caption_lines = 0;
+  for (auto p = svg.find("<text "); p != std::string::npos; p = svg.find("<text ", p + 1)) {
+    const auto open_end = svg.find('>', p), close = svg.find("</text>", p);
+    const std::string text = svg.substr(open_end + 1, close - open_end - 1);
+    CHECK_MESSAGE(number(svg, p, "x") + sim::estimated_text_width_px(text, 11) <= width, text);
+    if (svg.substr(p, open_end - p).find("class=\"caption\"") != std::string::npos && text.rfind("word", 0) == 0) {
+      caption_text += text + " ";
+      ++caption_lines;
+    }
+  }
+  CHECK(caption_lines >= 2);
+  CHECK(caption_text == words);
 }
 
 TEST_CASE("a scaling figure refuses what it cannot draw") {

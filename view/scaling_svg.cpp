@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -63,7 +64,11 @@ void write_scaling_svg(std::ostream& out, const scaling_figure& f) {
   if (v_hi <= 0) throw std::invalid_argument("a scaling figure needs a measured point");
   // Whole decades on both axes, at least one each.
   const double x_lo = std::floor(std::log10(n_lo)), x_hi = std::max(x_lo + 1, std::ceil(std::log10(n_hi)));
-  const double y_lo = std::floor(std::log10(v_lo)), y_hi = std::max(y_lo + 1, std::ceil(std::log10(v_hi)));
+  bool gaps = false;
+  for (const auto& s : f.series)
+    for (const auto& p : s.points) gaps = gaps || p.speed <= 0;
+  // The gaps' marks sit in a strip above the horizontal axis: a decade below the slowest point.
+  const double y_lo = std::floor(std::log10(v_lo)) - (gaps ? 1 : 0), y_hi = std::max(y_lo + 1, std::ceil(std::log10(v_hi)));
   auto X = [&](double n) { return left + (std::log10(n) - x_lo) / (x_hi - x_lo) * plot_w; };
   auto Y = [&](double v) { return top + plot_h - (std::log10(v) - y_lo) / (y_hi - y_lo) * plot_h; };
   const double bottom = top + plot_h, right = left + plot_w;
@@ -95,14 +100,10 @@ void write_scaling_svg(std::ostream& out, const scaling_figure& f) {
   k.text(left + plot_w / 2, bottom + 34, "robots in the world (log scale)", "middle");
   k.put("</g>\n");
 
-  // The lines (broken where a size is missing), the points with their values, the gaps.
-  std::vector<std::string> notes;
-  std::vector<int> missing_at_size;  // robots of each gap drawn so far: gaps at one size stack up
+  // The lines, broken where a size is missing.
   for (std::size_t si = 0; si < f.series.size(); ++si) {
-    const auto& s = f.series[si];
-    const std::string name = xml_escape(s.name);
     std::vector<std::string> runs(1);
-    for (const auto& p : s.points) {
+    for (const auto& p : f.series[si].points) {
       if (p.speed > 0)
         runs.back() += fmt::format("{}{:.1f},{:.1f}", runs.back().empty() ? "" : " ", X(p.robots), Y(p.speed));
       else if (!runs.back().empty())
@@ -111,60 +112,100 @@ void write_scaling_svg(std::ostream& out, const scaling_figure& f) {
     for (const auto& r : runs)
       if (!r.empty())
         k.put("<polyline class=\"line\" data-series=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
-              name, r, colour[si]);
+              xml_escape(f.series[si].name), r, colour[si]);
+  }
+  // Each point's value right of it; the values at one size pushed apart to stay legible.
+  std::map<int, std::vector<std::pair<double, std::size_t>>> at_size;  // robots -> (point's y, line)
+  for (std::size_t si = 0; si < f.series.size(); ++si)
+    for (const auto& p : f.series[si].points)
+      if (p.speed > 0) at_size[p.robots].emplace_back(Y(p.speed), si);
+  std::map<std::pair<int, std::size_t>, double> label_y;
+  for (auto& [n, ys] : at_size) {
+    std::sort(ys.begin(), ys.end());
+    double last = -1e9;
+    for (const auto& [y, si] : ys) last = label_y[{n, si}] = std::max(y + 3, last + 11);
+  }
+  std::vector<std::string> notes;
+  std::map<int, int> missing_at_size;  // gaps drawn at each size so far: they stack up
+  for (std::size_t si = 0; si < f.series.size(); ++si) {
+    const auto& s = f.series[si];
+    const std::string name = xml_escape(s.name);
     for (const auto& p : s.points) {
       const double x = X(p.robots);
       if (p.speed > 0) {
-        const double y = Y(p.speed);
         k.put("<g class=\"point\" data-series=\"{}\" data-robots=\"{}\" data-speed=\"{:.6g}\">\n", name, p.robots, p.speed);
         k.put("<title>{}, {} robots: {} robot-s/s</title>\n", name, grouped(p.robots), readable(p.speed));
-        marker(k, si, x, y, colour[si]);
-        // Values above the even lines' points, below the odd ones', so that close lines stay legible.
-        k.text(x + 6, si % 2 ? y + 15 : y - 8, readable(p.speed), "start", fmt::format(" font-size=\"9\" fill=\"{}\"", colour[si]));
+        marker(k, si, x, Y(p.speed), colour[si]);
+        k.text(x + 7, label_y[{p.robots, si}], readable(p.speed), "start", fmt::format(" font-size=\"9\" fill=\"{}\"", colour[si]));
         k.put("</g>\n");
         continue;
       }
-      const int below = static_cast<int>(std::count(missing_at_size.begin(), missing_at_size.end(), p.robots));
-      missing_at_size.push_back(p.robots);
       notes.push_back(fmt::format("{} at {} robots: not measured{}{}", s.name, grouped(p.robots), p.missing.empty() ? "" : ": ",
                                   p.missing));
-      const double y = bottom - 10 - 14 * below;
+      const double y = bottom - 10 - 14 * missing_at_size[p.robots]++;
       k.put("<g class=\"missing\" data-series=\"{}\" data-robots=\"{}\">\n", name, p.robots);
       k.put("<title>{}</title>\n", xml_escape(notes.back()));
       marker(k, si, x, y, "#fff");
-      k.text(x - 7, y + 4, fmt::format("not measured ({})", notes.size()), "end", fmt::format(" font-size=\"9\" fill=\"{}\"", colour[si]));
+      k.text(x + 7, y + 3, fmt::format("({})", notes.size()), "start", fmt::format(" font-size=\"9\" fill=\"{}\"", colour[si]));
       k.put("</g>\n");
     }
   }
 
-  // The legend, right of the plot.
+  // The legend, right of the plot; a hollow marker on the axis when a size is missing.
   double legend_w = 0;
+  const double lx = right + legend_gap;
+  auto legend_text = [&](double y, const std::string& t) {
+    k.text(lx + 30, y + 4, t);
+    legend_w = std::max(legend_w, 30 + estimated_text_width_px(t, 12));
+  };
   for (std::size_t si = 0; si < f.series.size(); ++si) {
     const double y = top + 10 + line_h * static_cast<double>(si);
-    const double x = right + legend_gap;
     k.put("<g class=\"legend\" data-series=\"{}\">\n", xml_escape(f.series[si].name));
-    k.put("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", x, y, x + 24, y,
-          colour[si]);
-    marker(k, si, x + 12, y, colour[si]);
-    k.text(x + 30, y + 4, f.series[si].name);
+    k.put("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", lx, y, lx + 24,
+          y, colour[si]);
+    marker(k, si, lx + 12, y, colour[si]);
+    legend_text(y, f.series[si].name);
     k.put("</g>\n");
-    legend_w = std::max(legend_w, 30 + estimated_text_width_px(f.series[si].name, 12));
+  }
+  if (!notes.empty()) {
+    const double y = top + 10 + line_h * static_cast<double>(f.series.size());
+    k.put("<g class=\"legend\" data-series=\"\">\n");
+    k.put("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#fff\" stroke=\"#666\"/>\n", lx + 12, y);
+    legend_text(y, "hollow, on the axis: not measured (see below)");
+    k.put("</g>\n");
   }
 
-  // Under the plot: the gaps' reasons, then the caption.
-  double y = bottom + 62, text_w = 0;
-  for (std::size_t i = 0; i < notes.size(); ++i, y += line_h) {
-    const std::string line = fmt::format("({}) {}", i + 1, notes[i]);
-    k.text(10, y, line, "start", " class=\"note\" font-size=\"11\"");
-    text_w = std::max(text_w, estimated_text_width_px(line, 11));
-  }
+  // Under the plot: the gaps' reasons, then the caption, each wrapped to the figure's width.
+  const double wrap_w = std::max(right + legend_gap + legend_w, 700.0) - 10;
+  double y = bottom + 62;
+  auto paragraph = [&](const std::string& t, const std::string& extra) {
+    std::string line, word;
+    auto flush = [&] {
+      k.text(10, y, line, "start", extra);
+      y += line_h - 2;
+      line.clear();
+    };
+    for (std::size_t i = 0; i <= t.size(); ++i) {
+      if (i < t.size() && t[i] != ' ') {
+        word += t[i];
+        continue;
+      }
+      if (word.empty()) continue;
+      const std::string longer = line.empty() ? word : line + " " + word;
+      if (!line.empty() && estimated_text_width_px(longer, 11) > wrap_w) {
+        flush();
+        line = word;
+      } else {
+        line = longer;
+      }
+      word.clear();
+    }
+    if (!line.empty()) flush();
+  };
+  for (std::size_t i = 0; i < notes.size(); ++i) paragraph(fmt::format("({}) {}", i + 1, notes[i]), " class=\"note\" font-size=\"11\"");
   if (!notes.empty()) y += 6;
-  for (const auto& c : f.caption) {
-    k.text(10, y, c, "start", " class=\"caption\" font-size=\"11\" fill=\"#444\"");
-    text_w = std::max(text_w, estimated_text_width_px(c, 11));
-    y += line_h;
-  }
-  const double width = std::max({right + legend_gap + legend_w + 10, 20 + text_w, 20 + estimated_text_width_px(f.title, 12, true)});
+  for (const auto& c : f.caption) paragraph(c, " class=\"caption\" font-size=\"11\" fill=\"#444\"");
+  const double width = std::max({wrap_w + 20, 20 + estimated_text_width_px(f.title, 12, true)});
   out << svg_open(width, y + 4, f.title);
   out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
   out << "</svg>\n";
