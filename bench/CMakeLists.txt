@@ -20,5 +20,10 @@ else()
   target_compile_definitions(bench_sim_bench PRIVATE SBS_HAVE_ENKI=0)
 endif()
 target_compile_definitions(bench_sim_bench PRIVATE SBS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Its scaling figure (--curve-svg, view/scaling_svg.hpp) names the commit it was measured on.
+target_link_libraries(bench_sim_bench PRIVATE sbs_view)
+target_sources(bench_sim_bench PRIVATE ${PROJECT_BINARY_DIR}/generated/sbs_build_commit.cpp)
+add_dependencies(bench_sim_bench sbs_build_commit)
+target_include_directories(bench_sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 # The world-range scans share their scenes with tests/sim_world_ranges_test.cpp.
 target_compile_definitions(bench_world_ranges_bench PRIVATE SBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
