@@ -369,7 +369,7 @@ int run_curve(std::vector<curve_line>& lines, const std::vector<std::pair<int, s
       if (p.missing.empty()) p.f = l.run(s, p.target_s, budget_s);
       if (p.f) {
         const auto& f = *p.f;
-        fmt::print("{:<30} {:>7} {:>8.3g} {:>8.2f} {:>8.2f} {:>14.0f} {:>15.0f}{}\n", l.name, n, f.sim_s, f.cpu_s, f.wall_s,
+        fmt::print("{:<30} {:>7} {:>8g} {:>8.2f} {:>8.2f} {:>14.0f} {:>15.0f}{}\n", l.name, n, std::round(f.sim_s * 10) / 10, f.cpu_s, f.wall_s,
                    n * f.cpu_ratio(), n * f.ratio(),
                    f.sim_s < p.target_s - 1e-9 ? fmt::format("   (of {:g} s: the budget ran out)", p.target_s) : "");
       } else {
@@ -392,7 +392,9 @@ int run_curve(std::vector<curve_line>& lines, const std::vector<std::pair<int, s
     fig.series.push_back(std::move(ser));
   }
   std::string targets;
-  for (const auto& [n, s] : sizes) targets += fmt::format("{}{:g} at {}", targets.empty() ? "" : ", ", target(n), grouped(n));
+  for (const auto& [n, s] : sizes)
+    targets += fmt::format("{}{} at {}", targets.empty() ? "" : ", ", target(n) >= 1000 ? grouped(target(n)) : fmt::format("{:g}", target(n)),
+                           grouped(n));
   fig.caption = {
       fmt::format("Measured by {} (sbs commit {}).", command, sbs::build_commit),
       fmt::format("Simulated seconds per point: {};", targets),

@@ -136,7 +136,9 @@ void write_scaling_svg(std::ostream& out, const scaling_figure& f) {
         k.put("<g class=\"point\" data-series=\"{}\" data-robots=\"{}\" data-speed=\"{:.6g}\">\n", name, p.robots, p.speed);
         k.put("<title>{}, {} robots: {} robot-s/s</title>\n", name, grouped(p.robots), readable(p.speed));
         marker(k, si, x, Y(p.speed), colour[si]);
-        k.text(x + 7, label_y[{p.robots, si}], readable(p.speed), "start", fmt::format(" font-size=\"9\" fill=\"{}\"", colour[si]));
+        // A white halo keeps the value legible where a line crosses it.
+        k.text(x + 7, label_y[{p.robots, si}], readable(p.speed), "start",
+               fmt::format(" font-size=\"9\" fill=\"{}\" stroke=\"#fff\" stroke-width=\"3\" paint-order=\"stroke\"", colour[si]));
         k.put("</g>\n");
         continue;
       }
