@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -354,7 +355,9 @@ std::string too_slow(const curve_line& l, int n, double cycle_s, double budget_s
 /// alike), printed as it goes; drawn into `svg_path` unless empty. Returns the exit code.
 int run_curve(std::vector<curve_line>& lines, const std::vector<std::pair<int, scenario>>& sizes, double seconds, double budget_s,
               int threads, const std::string& command, const std::string& svg_path) {
-  auto target = [&](int n) { return seconds > 0 ? seconds : std::max(1.0, 40000.0 / n); };
+  // 100,000 robot-seconds a point (1 to 3 s of CPU for sbs up to 10,000 robots: a load that
+  // moves by the minute averages out), at least 1 s (10 cycles).
+  auto target = [&](int n) { return seconds > 0 ? seconds : std::max(1.0, 100000.0 / n); };
   fmt::print("\nscaling: robot-seconds simulated per CPU second and per wall second (swarm-400's density, seed 1, one run a point, "
              "{} thread(s) for the rules, a point stops after {:g} s of CPU)\n",
              threads, budget_s);
@@ -375,6 +378,7 @@ int run_curve(std::vector<curve_line>& lines, const std::vector<std::pair<int, s
       } else {
         fmt::print("{:<30} {:>7} not measured: {}\n", l.name, n, p.missing);
       }
+      std::fflush(stdout);  // a row as it is measured: the curve takes minutes
       l.points.push_back(std::move(p));
     }
   if (svg_path.empty()) return 0;
