@@ -37,7 +37,7 @@ list(SORT sbs_box2d_patches)
 set(sbs_box2d_work_saving 0005-grid-pair-search.patch 0006-sincos-free-paths.patch 0007-wheel-short-solve.patch
                           0008-awake-only-solve.patch 0009-islands-on-threads.patch
                           0010-wheel-islands-together.patch 0011-islands-as-parts.patch
-                          0012-wheel-pair-solve.patch)
+                          0012-wheel-pair-solve.patch 0013-stack-allocator-inline.patch)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sbs_box2d_dsc} ${sbs_box2d_patches})
 
 # sbs_box2d_unpack(DIR PATCH...): Debian's source with these patches in DIR (redone when any input changed).
