@@ -16,7 +16,7 @@ endif()
 
 # A static library goes into the shared extension only as position-independent code; the
 # executable is as fast as before (no interposition between the libraries' own functions).
-foreach(lib sbs_lang sbs_runtime sbs_sim sbs_lab sbs_view sbs_box2d)
+foreach(lib sbs_lang sbs_runtime sbs_sim sbs_sim_common sbs_lab sbs_view sbs_box2d)
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
 endforeach()
@@ -30,6 +30,8 @@ pybind11_add_module(sbs_python MODULE NO_EXTRAS  # no LTO: the libraries are not
   ${PROJECT_SOURCE_DIR}/cli/run_summary.cpp ${PROJECT_SOURCE_DIR}/cli/model_option.cpp
   ${PROJECT_SOURCE_DIR}/cli/files.cpp ${PROJECT_SOURCE_DIR}/cli/overwrite_guard.cpp ${PROJECT_SOURCE_DIR}/cli/check_file.cpp)
 target_include_directories(sbs_python PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+# 8 files to a translation unit: pybind11's code (header-only) compiled once a batch, not once a file.
+set_target_properties(sbs_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(sbs_python PRIVATE sbs_lang sbs_runtime sbs_sim sbs_lab sbs_view CLI11::CLI11 fmt::fmt
                                          nlohmann_json::nlohmann_json Threads::Threads)
 # The libraries' symbols stay inside the extension: nothing clashes with another module's.
