@@ -41,6 +41,18 @@ std::vector<int> ranked_members(const model& m, int set) {
   return r;
 }
 
+diagnostic lint_diag(const model& m, source_pos pos, severity sev, std::string code, std::string message,
+                     std::string subject) {
+  diagnostic d;
+  d.file = m.file;
+  d.pos = pos;
+  d.severity = sev;
+  d.code = std::move(code);
+  d.message = std::move(message);
+  d.subject = std::move(subject);
+  return d;
+}
+
 namespace {
 
 std::string join_ids(const model& m, const std::vector<int>& bs) {
@@ -70,18 +82,6 @@ std::string percent(count_t part, count_t whole) {
   if (whole == 0) return "0%";
   long double r = static_cast<long double>(part) * 100.0L / static_cast<long double>(whole);
   return fmt::format("{:.1f}%", static_cast<double>(r));
-}
-
-diagnostic make_diag(const model& m, source_pos pos, severity sev, std::string code,
-                     std::string message, std::string subject) {
-  diagnostic d;
-  d.file = m.file;
-  d.pos = pos;
-  d.severity = sev;
-  d.code = std::move(code);
-  d.message = std::move(message);
-  d.subject = std::move(subject);
-  return d;
 }
 
 // Cubes of the uncovered states: an irredundant sum of products when it fits in max_cubes
@@ -243,7 +243,7 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
   for (int bi : sd.own)
     if (sat[static_cast<std::size_t>(bi)] == 0) {
       auto& bd = m.behaviors[static_cast<std::size_t>(bi)];
-      ds.push_back(make_diag(m, bd.pos, severity::warning, "unsatisfiable",
+      ds.push_back(lint_diag(m, bd.pos, severity::warning, "unsatisfiable",
                              fmt::format("the IF part of {} is false in every feasible state", bd.id), bd.id));
     }
   // Dead rules among the decided members.
@@ -302,7 +302,7 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
                                  : fmt::format("; its states go to {}", join_ids(m, winners));
       msg = fmt::format("{} never wins in {}: {}{}", bd.id, sd.name, reason, taken_by);
     }
-    auto d = make_diag(m, bd.pos, severity::warning, "dead-rule", msg, bd.id);
+    auto d = lint_diag(m, bd.pos, severity::warning, "dead-rule", msg, bd.id);
     for (int w : winners) {
       auto& wd = m.behaviors[static_cast<std::size_t>(w)];
       d.notes.push_back({wd.pos, fmt::format("{} ({} proposition{}) wins some of its states", wd.id,
@@ -330,7 +330,7 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
         if (!opt.every_tie) found.ties.insert({-1, static_cast<int>(bj)});
         auto& ad = m.behaviors[a];
         auto& bd = m.behaviors[bj];
-        auto d = make_diag(m, bd.pos, severity::note, "tie",
+        auto d = lint_diag(m, bd.pos, severity::note, "tie",
                            fmt::format("{} and {} ({} proposition{} each) can both apply in {}; "
                                        "{} wins by its smaller number",
                                        ad.id, bd.id, ad.propositions.size(),
@@ -368,7 +368,7 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
         examples += fmt::format("{}[{}]", k ? ", " : "", cube_text(rep.cubes[k]));
       if (rep.cubes.size() > opt.message_cubes || rep.truncated)
         examples += fmt::format(", ... ({}{} cubes)", rep.truncated ? "more than " : "", rep.cubes.size());
-      ds.push_back(make_diag(m, sd.pos, severity::warning, "coverage-gap",
+      ds.push_back(lint_diag(m, sd.pos, severity::warning, "coverage-gap",
                              fmt::format("in {}, no behavior applies in {} of {} feasible states ({}), "
                                          "so the default runs: {}",
                                          sd.name, count_to_string(rep.uncovered), count_to_string(rep.feasible),
@@ -425,7 +425,7 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
                          undecided.size() == 1 ? "is" : "are", undecided.size() == 1 ? "it" : "them");
     }
     if (!ties_complete) list += std::string(list.empty() ? "" : "; ") + "ties are not all checked";
-    auto d = make_diag(m, sd.pos, severity::note, "dead-rule",
+    auto d = lint_diag(m, sd.pos, severity::note, "dead-rule",
                        fmt::format("dead-rule checks of {} not exact: the analysis gave up {}; {}", sd.name, why, list),
                        sd.name);
     d.exact = false;
@@ -447,17 +447,17 @@ set_findings analyze_set(const model& m, int set, manager& mgr, const allowance&
     std::string head = fmt::format("coverage of {} not exact: the analysis gave up {}", sd.name, why);
     diagnostic d;
     if (drawn == 0) {
-      d = make_diag(m, sd.pos, severity::note, "coverage-gap",
+      d = lint_diag(m, sd.pos, severity::note, "coverage-gap",
                     fmt::format("{}; no feasible state was found to sample", head), sd.name);
     } else if (hits > 0) {
-      d = make_diag(m, sd.pos, severity::warning, "coverage-gap",
+      d = lint_diag(m, sd.pos, severity::warning, "coverage-gap",
                     fmt::format("{}; no behavior applies in about {} {} (95% interval {} to {}, from {} "
                                 "uniform samples of feasible states, {} uncovered), so the default runs there",
                                 head, share_text(est.share), of, share_text(est.low), share_text(est.high),
                                 drawn, hits),
                     sd.name);
     } else {
-      d = make_diag(m, sd.pos, severity::note, "coverage-gap",
+      d = lint_diag(m, sd.pos, severity::note, "coverage-gap",
                     fmt::format("{}; none of {} uniform samples of feasible states is uncovered (95% "
                                 "interval of the uncovered share {} to {})",
                                 head, drawn, share_text(est.low), share_text(est.high)),
@@ -558,7 +558,7 @@ lint_result lint_model(const model& m, const lint_options& opt) {
   // T watches the `push-group` group (default `forward`), named or not
   if (int g = m.find_group(m.params.push_group); g >= 0) group_used[static_cast<std::size_t>(g)] = true;
   auto unused = [&](const std::string& what, const std::string& name, source_pos pos) {
-    ds.push_back(make_diag(m, pos, severity::warning, "unused",
+    ds.push_back(lint_diag(m, pos, severity::warning, "unused",
                            fmt::format("{} '{}' is declared but never used", what, name), name));
   };
   for (std::size_t i = 0; i < m.groups.size(); ++i)

@@ -109,6 +109,11 @@ lint_result lint_model(const model& m, const lint_options& options = {});
 lint_result lint_source(std::string_view text, const std::string& file_name,
                         const lint_options& options = {});
 
+/// A finding of lint (or of lint --runs) about `m`'s file at `pos`: its severity, its code
+/// (docs/lint.md), its message and its subject (the behavior ID or name it is about).
+diagnostic lint_diag(const model& m, source_pos pos, severity sev, std::string code, std::string message,
+                     std::string subject);
+
 /// Decimal digits of an exact count (counts reach 2^64, one past uint64).
 std::string count_to_string(lint_bdd::count_t n);
 

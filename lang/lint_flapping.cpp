@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "lint.hpp"
 #include "run_coverage.hpp"
 #include "trace_csv.hpp"
 
@@ -260,12 +261,6 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
     const auto& A = m.situations[static_cast<std::size_t>(pair.first)];
     const auto& B = m.situations[static_cast<std::size_t>(pair.second)];
     std::sort(rep.stays_s.begin(), rep.stays_s.end());
-    diagnostic d;
-    d.file = m.file;
-    d.pos = A.pos;
-    d.severity = severity::warning;
-    d.code = "flapping";
-    d.subject = A.name;
     // Per direction: the recognizer's input that flipped, robots near, the states that held.
     std::string where;
     for (const auto& [to, c] : rep.into) {
@@ -279,12 +274,13 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
       const std::string states = common_states(m, c.true_count, c.changes);
       if (!states.empty()) where += ", holding " + states;
     }
-    d.message = fmt::format(
+    const std::string message = fmt::format(
         "{0} and {1} flap: {2} robot{3} went {0} -> {1} -> {0} or {1} -> {0} -> {1} more than {4} times, each stay "
         "shorter than t_M ({5:g} s): {6} ({7} in all; stays {8:.1f} to {9:.1f} s, median {10:.1f} s){11}",
         A.name, B.name, rep.robots.size(), rep.robots.size() == 1 ? "" : "s", opt.returns, t_M,
         robots_text(rep.robots, " times"), rep.total, rep.stays_s.front(), rep.stays_s.back(),
         rep.stays_s[rep.stays_s.size() / 2], where);
+    auto d = lint_diag(m, A.pos, severity::warning, "flapping", message, A.name);
     d.notes.push_back({B.pos, fmt::format("{} is declared here", B.name)});
     if (rep.history)
       d.notes.push_back({A.pos, "read from results' situation changes (sbs experiment --json): the inputs from the "
@@ -293,25 +289,20 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
   }
   for (auto& [pair, rep] : oscillations) {
     const std::string a = behavior_label(m, pair.first), b = behavior_label(m, pair.second);
-    diagnostic d;
-    d.file = m.file;
     const int placed = pair.first >= 0 ? pair.first : pair.second;
-    if (placed >= 0) d.pos = m.behaviors[static_cast<std::size_t>(placed)].pos;
-    else d.pos = {1, 1};
-    d.severity = severity::warning;
-    d.code = "oscillation";
-    d.subject = placed >= 0 ? m.behaviors[static_cast<std::size_t>(placed)].id : a;
+    const behavior_def* at = placed >= 0 ? &m.behaviors[static_cast<std::size_t>(placed)] : nullptr;
     std::string in;
     std::vector<std::pair<long, std::string>> sits;
     for (auto& [s, n] : rep.situations) sits.push_back({n, s});
     std::stable_sort(sits.begin(), sits.end(), [](auto& x, auto& y) { return x.first > y.first; });
     for (auto& [n, s] : sits) in += fmt::format("{}{} ({} cycles)", in.empty() ? "" : ", ", s, n);
     const std::string states = common_states(m, rep.true_count, rep.moments);
-    d.message = fmt::format(
+    const std::string message = fmt::format(
         "{} and {} alternate cycle by cycle ({}, {}, {}, {} ...) for more than {} cycles: {} time{} by {} ({} cycles in all), the "
         "longest {} cycles ({}); in {}{}",
         a, b, a, b, a, b, opt.cycles, rep.changes, rep.changes == 1 ? "" : "s", robots_text(rep.robots, " cycles"),
         rep.total, rep.longest, rep.longest_where, in, states.empty() ? "" : "; holding " + states);
+    auto d = lint_diag(m, at ? at->pos : source_pos{1, 1}, severity::warning, "oscillation", message, at ? at->id : a);
     if (pair.first >= 0 && pair.second >= 0)
       d.notes.push_back({m.behaviors[static_cast<std::size_t>(pair.second)].pos, fmt::format("{} is declared here", b)});
     osc_ds.push_back({rep.total, std::move(d)});

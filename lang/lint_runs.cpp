@@ -125,14 +125,9 @@ std::vector<gap_time> rank_by_runs(lint_result& r, const compiled_rules& rules,
       visited += fmt::format("{}{} {} robot-cycles", visited.empty() ? "" : ", ", set.name, n);
     }
     if (visited.empty() || won > 0) continue;
-    diagnostic d;
-    d.file = m.file;
-    d.pos = beh.pos;
-    d.severity = severity::note;
-    d.code = "never-fired";
-    d.subject = beh.id;
-    d.message = fmt::format("{} never won a cycle in the runs (its sets: {})", beh.id, visited);
-    r.diagnostics.push_back(std::move(d));
+    r.diagnostics.push_back(lint_diag(m, beh.pos, severity::note, "never-fired",
+                                      fmt::format("{} never won a cycle in the runs (its sets: {})", beh.id, visited),
+                                      beh.id));
   }
   return times;
 }
