@@ -153,7 +153,9 @@ class reader : public toml_reader {
   }
 
  protected:
-  [[noreturn]] void raise(const std::string& message) const override { throw robot_model_error(message); }
+  std::exception_ptr error(const std::string& message) const override {
+    return std::make_exception_ptr(robot_model_error(message));
+  }
 };
 
 }  // namespace

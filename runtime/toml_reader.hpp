@@ -2,8 +2,9 @@
 // The one reader of checked values out of a parsed TOML file, for robot model files
 // (runtime/robot_model_file.cpp) and scenario files (sim/scenario_reader.cpp): every refusal
 // names the file, the line:col and the dotted key, in the same words in both. A reader of one
-// kind of file derives from it and says which error it throws (raise). Not installed: it
+// kind of file derives from it and says which error it throws (error). Not installed: it
 // includes toml++.
+#include <exception>
 #include <initializer_list>
 #include <optional>
 #include <set>
@@ -83,10 +84,14 @@ class toml_reader {
   const std::string& file() const { return file_; }
 
  protected:
-  /// Throws the file kind's error with `message` (never returns).
-  [[noreturn]] virtual void raise(const std::string& message) const = 0;
+  /// The file kind's error with `message`, to be thrown (never null). Returned, not thrown, so
+  /// that raise is [[noreturn]] to the compiler: it does not see through a virtual call.
+  virtual std::exception_ptr error(const std::string& message) const = 0;
 
  private:
+  /// Throws error(message).
+  [[noreturn]] void raise(const std::string& message) const { std::rethrow_exception(error(message)); }
+
   std::string file_;
   bool lines_ = true;
 };

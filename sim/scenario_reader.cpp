@@ -244,7 +244,9 @@ class scenario_reader : public toml_reader {
   void read(const toml::table& root, int depth, const fs::path& dir);
 
  protected:
-  [[noreturn]] void raise(const std::string& message) const override { throw scenario_error(message); }
+  std::exception_ptr error(const std::string& message) const override {
+    return std::make_exception_ptr(scenario_error(message));
+  }
 
  private:
   scenario& s_;

@@ -19,7 +19,7 @@ class reader : public sbs::toml_reader {
   using toml_reader::toml_reader;
 
  protected:
-  [[noreturn]] void raise(const std::string& message) const override { throw test_error(message); }
+  std::exception_ptr error(const std::string& message) const override { return std::make_exception_ptr(test_error(message)); }
 };
 
 template <class F>
