@@ -99,19 +99,20 @@ void write_comparison_svg(std::ostream& out, const experiment_data& a, const exp
     y += 10;
     for (const auto& c : cmp.changes) {
       const double cy = y + row_h / 2;
-      k.put("<g class=\"change\" data-change=\"{}-to-{}\">\n", xml_escape(c.from), xml_escape(c.to));
-      k.put("<text x=\"10\" y=\"{:.1f}\">{} -&gt; {}</text>\n", cy + 4, xml_escape(c.from), xml_escape(c.to));
       std::string said;
       for (int side = 0; side < 2; ++side) {
         const bool ok = side ? c.b : c.a;
-        const double s = side ? c.b_s : c.a_s;
-        if (ok && s >= 0)
-          k.put("<circle class=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"/>\n", side ? "b" : "a",
-                         label_w + s / hi * plot_w, cy, side_colour[side]);
-        said += fmt::format("{}{} {}", side ? ", " : "", side ? "B" : "A", ok ? fmt::format("{:.1f} s", s) : std::string("not recognized"));
+        said += fmt::format("{}{} {}", side ? ", " : "", side ? "B" : "A",
+                            ok ? fmt::format("{:.1f} s", side ? c.b_s : c.a_s) : std::string("not recognized"));
       }
-      k.put("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n", label_w + plot_w + 8, cy + 4, said);
-      k.put("</g>\n");
+      k.change_row(cy, c.from, c.to, label_w + plot_w + 8, said, [&] {
+        for (int side = 0; side < 2; ++side) {
+          const double s = side ? c.b_s : c.a_s;
+          if ((side ? c.b : c.a) && s >= 0)
+            k.put("<circle class=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"/>\n", side ? "b" : "a",
+                  label_w + s / hi * plot_w, cy, side_colour[side]);
+        }
+      });
       y += row_h;
     }
     axis(k, y, 0, hi, step, " s", 1);

@@ -102,17 +102,16 @@ void write_summary_svg(std::ostream& out, const experiment_data& d, const std::s
     y += 12;
     for (const auto& c : d.transitions) {
       const double cy = y + row_h / 2;
-      k.put("<g class=\"change\" data-change=\"{}-to-{}\">\n", xml_escape(c.from), xml_escape(c.to));
-      k.put("<text x=\"10\" y=\"{:.1f}\">{} -&gt; {}</text>\n", cy + 4, xml_escape(c.from), xml_escape(c.to));
-      if (c.recognized)
-        k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" fill-opacity=\"0.5\"/>\n", x0, y + 6,
-                       std::max(c.seconds, 0.0) / c_hi * plot_w, row_h - 12, bar_colour);
-      for (const auto& [name, s] : c.robot_seconds)
-        if (s >= 0)
-          k.put("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>\n", x0 + s / c_hi * plot_w, cy, dot_colour);
-      k.put("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n", x0 + plot_w + 8, cy + 4,
-                     c.recognized ? fmt::format("{:.1f} s", c.seconds) : std::string("not recognized"));
-      k.put("</g>\n");
+      k.change_row(cy, c.from, c.to, x0 + plot_w + 8,
+                   c.recognized ? fmt::format("{:.1f} s", c.seconds) : std::string("not recognized"), [&] {
+                     if (c.recognized)
+                       k.put("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\" fill-opacity=\"0.5\"/>\n",
+                             x0, y + 6, std::max(c.seconds, 0.0) / c_hi * plot_w, row_h - 12, bar_colour);
+                     for (const auto& [name, s] : c.robot_seconds)
+                       if (s >= 0)
+                         k.put("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>\n", x0 + s / c_hi * plot_w,
+                               cy, dot_colour);
+                   });
       y += row_h;
     }
     axis(k, x0, y + 2, c_hi, " s");

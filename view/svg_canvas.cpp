@@ -19,6 +19,15 @@ void svg_canvas::axis(double y, double x_lo, double x_hi, const std::vector<std:
   }
 }
 
+void svg_canvas::change_row(double cy, const std::string& from, const std::string& to, double said_x,
+                            const std::string& said, const std::function<void()>& marks) {
+  put("<g class=\"change\" data-change=\"{}-to-{}\">\n", xml_escape(from), xml_escape(to));
+  put("<text x=\"10\" y=\"{:.1f}\">{} -&gt; {}</text>\n", cy + 4, xml_escape(from), xml_escape(to));
+  marks();
+  put("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n", said_x, cy + 4, said);
+  put("</g>\n");
+}
+
 double round_step(double raw) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 5.0, 10.0})

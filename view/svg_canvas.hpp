@@ -2,6 +2,7 @@
 // The pieces the SVG figures share (the batch summary, the comparison, the sweep, the run's
 // situation timeline): formatted text into one buffer, escaped <text>, a tick axis, round
 // tick steps and a standalone figure's opening.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,11 @@ struct svg_canvas {
   /// label) a 4 px mark down and the label 15 px below, centred, with attributes `label_extra`.
   void axis(double y, double x_lo, double x_hi, const std::vector<std::pair<double, std::string>>& ticks,
             const std::string& label_extra = "");
+  /// One row of a "situation changes" panel, centred on `cy` px: <g class="change"
+  /// data-change="FROM-to-TO">, the label "FROM -> TO" at x 10 px, what `marks` draws (the
+  /// figure's bars and dots), then `said` at x `said_x` px in 10 px type.
+  void change_row(double cy, const std::string& from, const std::string& to, double said_x, const std::string& said,
+                  const std::function<void()>& marks);
 };
 
 /// The smallest of 1, 2, 5 or 10 times a power of ten that is at least `raw` (> 0): a round
