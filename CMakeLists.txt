@@ -13,8 +13,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SBS_FUZZ "build the libFuzzer targets (needs clang)" OFF)
-# CI's test build turns it off (script/test): no test runs a benchmark program.
-option(SBS_BENCH "build the benchmark programs (bench/)" ON)
+# CI's test build turns it off (script/test): then only the benchmark a test runs is built
+# (bench_sim_bench, whose flags tests/bench_flags_test.sh checks).
+option(SBS_BENCH "build every benchmark program (bench/)" ON)
 # CI's test build turns it off (script/test): -g does not change the code, and a fresh build
 # is then faster.
 option(SBS_DEBUG_INFO "compile with debug information (-g)" ON)
@@ -48,9 +49,7 @@ add_subdirectory(lsp)
 add_subdirectory(studio)
 add_subdirectory(cli)
 add_subdirectory(python)  # the Python module, when pybind11 is found (docs/python.md)
-if(SBS_BENCH)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)
 if(SBS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,5 +1,8 @@
 # Benchmark programs: each bench/*.cpp is one executable that prints figures (medians, ratios).
 file(GLOB sbs_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT SBS_BENCH)  # only the one a test runs (tests/bench.cmake)
+  set(sbs_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cpp)
+endif()
 foreach(src ${sbs_bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
@@ -26,4 +29,6 @@ target_sources(bench_sim_bench PRIVATE ${PROJECT_BINARY_DIR}/generated/sbs_build
 add_dependencies(bench_sim_bench sbs_build_commit)
 target_include_directories(bench_sim_bench PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 # The world-range scans share their scenes with tests/sim_world_ranges_test.cpp.
-target_compile_definitions(bench_world_ranges_bench PRIVATE SBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET bench_world_ranges_bench)
+  target_compile_definitions(bench_world_ranges_bench PRIVATE SBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
