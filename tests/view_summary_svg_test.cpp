@@ -11,21 +11,16 @@
 
 #include "lab/experiment.hpp"
 #include "view/summary_svg.hpp"
+#include "svg_test_util.hpp"
 
 #include <nlohmann/json.hpp>
 
 using namespace sbs;
+using svg_test::attribute;
+using svg_test::number;
 
 namespace {
 
-std::string attribute(const std::string& svg, std::size_t at, const std::string& name) {
-  const auto a = svg.find(" " + name + "=\"", at);
-  REQUIRE(a != std::string::npos);
-  REQUIRE(a < svg.find('>', at));
-  const auto v = a + name.size() + 3;
-  return svg.substr(v, svg.find('"', v) - v);
-}
-double number(const std::string& svg, std::size_t at, const std::string& name) { return std::stod(attribute(svg, at, name)); }
 
 std::size_t count(const std::string& s, const std::string& what, std::size_t from, std::size_t to) {
   std::size_t n = 0;

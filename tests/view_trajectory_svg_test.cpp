@@ -18,8 +18,10 @@
 #include "view/path_simplify.hpp"
 #include "view/text_extent.hpp"
 #include "view/trajectory_svg.hpp"
+#include "svg_test_util.hpp"
 
 using namespace sbs;
+using svg_test::attribute;
 
 namespace {
 
@@ -41,14 +43,6 @@ std::string plot(const sim::scenario& s, const sim::run_result& r, const sim::tr
 std::string scenario_file(const std::string& name) { return std::string(SBS_SOURCE_DIR) + "/sim/scenarios/" + name; }
 
 // The value of attribute `name` in the element that starts at `at`.
-std::string attribute(const std::string& svg, std::size_t at, const std::string& name) {
-  const auto end = svg.find('>', at);
-  const auto a = svg.find(" " + name + "=\"", at);
-  REQUIRE(a != std::string::npos);
-  REQUIRE(a < end);
-  const auto v = a + name.size() + 3;
-  return svg.substr(v, svg.find('"', v) - v);
-}
 
 std::vector<sim::plot_point> parse_points(const std::string& text) {
   std::vector<sim::plot_point> pts;
