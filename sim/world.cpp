@@ -3,7 +3,6 @@
 // third_party/box2d/patches (cmake/box2d.cmake). Scale and unit conversions: sim/units.hpp.
 #include "sim/world_impl.hpp"
 
-#include <chrono>
 #include <tuple>
 
 #include "runtime/angles.hpp"
@@ -323,6 +322,7 @@ void world::step() {
   // (Each step's drives and encoders stay on this thread: a hand-off each step cost more than
   // they take, at 400 and at 10,000 robots.)
   box2d_step_timer* timer = box2d_step_timer::current();
+  if (timer) timer->start_cycle();
   for (int k = 0; k < m.steps_per_cycle; ++k) {
     // A robot in the solver (not free, awake) may touch, meet or push at its motors' cap: the
     // step is cut into sub-steps, each with its own drive and encoder count.
@@ -339,15 +339,16 @@ void world::step() {
     for (int j = 0; j < n; ++j) {
       for (auto& r : m.robots)
         if (!r->free()) r->drive(h);
-      const auto t0 = timer ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+      if (timer) timer->start();
       m.w.Step(static_cast<float>(h), m.p.velocity_iterations, m.p.position_iterations);
-      if (timer) timer->add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (timer) timer->stop();
       for (auto& r : m.robots)
         if (!r->free()) r->count_encoders(h);
     }
     m.scene.lag_end = m.step_lag_end;  // the free robots' plans read the step's
     m.scene.lag_mean = m.step_lag_mean;
   }
+  if (timer) timer->stop_cycle();
   for (auto* r : m.free_now) {
     if (!r->finish_free_cycle()) ++m.free_interrupted;
     r->set_free(false);
