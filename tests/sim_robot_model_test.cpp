@@ -147,7 +147,10 @@ TEST_CASE("the world commands the model's speeds: saturated, then whole speed st
 }
 
 TEST_CASE("a box2d_step_timer counts the time of the steps of its thread's worlds, the innermost only") {
-  auto scen = sim::parse_scenario("[[robots]]\ncount = 4\n[[boxes]]\nkind = \"heavy\"\n", "timed.toml");
+  // One Box2D step a step (no sub-steps while robots are solved), so the count is exact.
+  auto scen = sim::parse_scenario("[physics]\nsolved_step_s = 0.0125\n[[robots]]\ncount = 4\n[[boxes]]\nkind = \"heavy\"\n",
+                                  "timed.toml");
+  REQUIRE(scen.physics.solved_substeps() == 1);
   const auto before = cycle_hashes(scen, 3, 20, [](int, std::size_t) { return std::array<double, 2>{300, 250}; });
   sim::box2d_step_timer outer;
   CHECK(sim::box2d_step_timer::current() == &outer);

@@ -14,6 +14,7 @@ Every wait polls for a condition with a generous bound: nothing depends on timin
 """
 import argparse
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -112,12 +113,17 @@ def seek(d, cycle):
 
 
 def test_progress(args, d, work):
-    """The paper's S2, seed 1: b2 reaches the goal at 15.6 s, b1 at 476 s (the task done)."""
+    """The paper's S2, seed 1: b2 reaches the goal at 15.6 s, b1 at 92.9 s (the task done at 94.7 s)."""
     html = os.path.join(work, "progress-replay.html")
-    subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario", "s2",
-                    "--seed", "1", "--html", html], check=False, stdout=subprocess.DEVNULL)
+    out = subprocess.run([args.sbs, "run", os.path.join(args.source, "rules", "yamada-saito.sbs"), "--scenario", "s2",
+                          "--seed", "1", "--html", html], check=False, stdout=subprocess.PIPE, text=True).stdout
     if not os.path.exists(html):
         fail("sbs run --html wrote no replay")
+    # The run's own word on when the task was done (both boxes at the goal at once).
+    said = re.search(r"2 of 2 boxes at the goal after ([0-9.]+) s", out)
+    if not said:
+        fail("sbs run did not say when the task was done: %s" % out[:200])
+    done_s = float(said.group(1))
     d.get("file://" + html)
     eventually("the replay draws", lambda: clock_s(d) is not None)
     # When each box first touched the goal, in cycles, from the page's data (the world's own test).
@@ -125,14 +131,20 @@ def test_progress(args, d, work):
     if [n for n, _ in first] != ["b1", "b2"] or any(k is None for _, k in first) or not first[1][1] < first[0][1]:
         fail("the replay's boxes do not say when they reached the goal: %s" % first)
     (b1, k1), (b2, k2) = first
-    if abs(k2 * 0.1 - 15.6) > 0.05 or abs(k1 * 0.1 - 476.0) > 0.05:
-        fail("b2 and b1 reached the goal at %.1f and %.1f s, the run says 15.6 and 476.0" % (k2 * 0.1, k1 * 0.1))
+    if abs(k2 * 0.1 - 15.6) > 0.05 or abs(k1 * 0.1 - 92.9) > 0.05:
+        fail("b2 and b1 reached the goal at %.1f and %.1f s, the run says 15.6 and 92.9" % (k2 * 0.1, k1 * 0.1))
+    # b2 was pushed out at 90.9 s and came back when the task was done: both in at once only then.
+    kd = int(round(done_s * 10))
+    if not k1 < kd:
+        fail("the task was done at %.1f s, before b1 reached the goal at %.1f s" % (done_s, k1 * 0.1))
     if progress(d) != "boxes at the goal: 0 of 2":
         fail("at 0 s the replay says '%s'" % progress(d))
     for cycle, want in [(k2 - 1, "boxes at the goal: 0 of 2"),
                         (k2, "boxes at the goal: 1 of 2 (b2 at %.1f s)" % (k2 * 0.1)),
-                        (k1, "boxes at the goal: 2 of 2 (b2 at %.1f s, b1 at %.1f s): task done" % (k2 * 0.1, k1 * 0.1)),
-                        (k1 - 1, "boxes at the goal: 1 of 2 (b2 at %.1f s)" % (k2 * 0.1)),
+                        (k1 - 1, "boxes at the goal: 0 of 2 (b2 at %.1f s)" % (k2 * 0.1)),
+                        (k1, "boxes at the goal: 1 of 2 (b2 at %.1f s, b1 at %.1f s)" % (k2 * 0.1, k1 * 0.1)),
+                        (kd, "boxes at the goal: 2 of 2 (b2 at %.1f s, b1 at %.1f s): task done" % (k2 * 0.1, k1 * 0.1)),
+                        (kd - 1, "boxes at the goal: 1 of 2 (b2 at %.1f s, b1 at %.1f s)" % (k2 * 0.1, k1 * 0.1)),
                         (10, "boxes at the goal: 0 of 2")]:
         seek(d, cycle)
         eventually("the playhead at cycle %d" % cycle, lambda: clock_s(d) is not None and abs(clock_s(d) - cycle * 0.1) < 1e-6)
@@ -146,7 +158,7 @@ def test_progress(args, d, work):
     d.find_element(By.ID, "play").click()
     eventually("the count follows the playing replay", lambda: progress(d).startswith("boxes at the goal: 1 of 2"))
     d.find_element(By.ID, "play").click()
-    seek(d, k1)
+    seek(d, kd)
     eventually("the end", lambda: progress(d).endswith("task done"))
     if js(d, "return document.getElementById('progress').className;") != "done":
         fail("the progress is not marked done at the end")
