@@ -1,6 +1,6 @@
 // The scans behind docs/simulator.md's "What the world's uncertain parameters do": the heavy
 // box's mass ranges for 2, 3 and 4 Kheperas, the AS-2 grid over tyre and wall friction, where
-// AS-2 starts to hold, and the lone robot's wedge at a slant. Prints the tables (about a minute):
+// AS-2 starts to hold, and the lone robot's wedge at a slant. Prints the tables (about 35 s of CPU):
 //   build/bench/bench_world_ranges_bench
 // tests/sim_world_ranges_test.cpp checks the shipped answers in these scenes.
 #include <fmt/format.h>

@@ -14,7 +14,7 @@ using namespace sbs::sim::world_range_scenes;
 TEST_CASE("the shipped heavy box needs exactly two Kheperas; the masses where 3 and 4 are needed") {
   // The ranges "measure:" found at the shipped tyre_friction and box_table_friction
   // (docs/simulator.md): N - 1 robots stall and N move it for heavy_box_mass_g within
-  // 2: 77-152 g, 3: 154-229 g, 4: 231-305 g. Checked here 5 g inside each end.
+  // 2: 77-152 g, 3: 153-228 g, 4: 230-305 g. Checked here 4-6 g inside each end.
   const double shipped_mass = shipped_physics().heavy_box_mass_g;
   CHECK(heavy_push_mm(1, shipped_mass) < stall_mm);
   CHECK(heavy_push_mm(2, shipped_mass) > moved_mm);
@@ -28,7 +28,7 @@ TEST_CASE("the shipped heavy box needs exactly two Kheperas; the masses where 3 
     }
   }
   // The ranges scale with the table's friction: at box_table_friction 0.2 one robot moves the
-  // shipped heavy box (one moves up to 152 g there).
+  // shipped heavy box (one stalls it only from 153 g there).
   CHECK(heavy_push_mm(1, shipped_mass, {{"box_table_friction", "0.2"}}) > moved_mm);
 }
 
@@ -42,7 +42,7 @@ TEST_CASE("one robot at a slant wedges a heavier box than head-on, and with firm
   CHECK(box_mm(0, 80) < stall_mm);
   CHECK(box_mm(30, 80) > stall_mm);
   CHECK(box_mm(30, 91) < stall_mm);
-  // At tyre_friction 1.0, at 70 deg a lone robot moves the shipped 100 g box 19 mm as it turns
+  // At tyre_friction 1.0, at 70 deg a lone robot moves the shipped 100 g box 20 mm as it turns
   // toward the square (then stalls); at the shipped 0.5 it stays.
   const double shipped_mass = shipped_physics().heavy_box_mass_g;
   CHECK(box_mm(70, shipped_mass, "1.0") > 10);
