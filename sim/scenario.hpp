@@ -58,10 +58,11 @@ struct physics_params {
   }
   /// The longest Box2D step while any robot is in Box2D's solver (it touches something, is
   /// about to, or its wheels push at their caps), s: each step_s is then cut into the fewest
-  /// equal sub-steps of at most this (at or above step_s: none). Box2D moves a body by its step's final velocity, so a robot that
-  /// speeds up against its motors' cap, or meets a body, gains half a step's change of speed
-  /// times the step: 1.2 mm for a push from rest at 200 mm/s in 12.5 ms steps. Robots moving
-  /// outside the solver meet no cap and keep step_s (tests/sim_convergence_test.cpp).
+  /// equal sub-steps of at most this (at or above step_s: none). Box2D moves a body by its
+  /// step's final velocity, so a robot that speeds up against its motors' cap, or meets a
+  /// body, gains half a step's change of speed times the step: 1.2 mm for a push from rest at
+  /// 200 mm/s in 12.5 ms steps. Robots moving outside the solver meet no cap and keep step_s
+  /// (tests/sim_convergence_test.cpp).
   double solved_step_s = 0.0025;
   /// Sub-steps of each Box2D step while a robot is solved: step_s / solved_step_s rounded up
   /// (a part in a million of slack for the division's rounding), at least 1.
