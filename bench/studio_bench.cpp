@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <string>
 #include <thread>
 #include <vector>
@@ -53,13 +55,28 @@ double one_run(sbs::studio::session& s, std::uint64_t seed, std::vector<double>&
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_bench(int argc, char** argv) {
   int rounds = 10;
   std::string scenario = "s3", rules = "rules/yamada-saito.sbs";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--scenario") && i + 1 < argc) scenario = argv[++i];
-    else rules = argv[i];
+    std::string arg = argv[i];
+    if (arg == "--rounds" && i + 1 < argc) {
+      char* end = nullptr;
+      long n = std::strtol(argv[++i], &end, 10);
+      if (*end || n < 1 || n > 10000) {
+        fmt::print(stderr, "bench_studio_bench: --rounds: `{}` is not a whole number from 1 to 10000\n", argv[i]);
+        return 2;
+      }
+      rounds = static_cast<int>(n);
+    } else if (arg == "--scenario" && i + 1 < argc) {
+      scenario = argv[++i];
+    } else if (arg.rfind("-", 0) == 0) {
+      fmt::print(stderr, "bench_studio_bench: unknown flag `{}` (or its value is missing); usage: "
+                 "bench_studio_bench [--rounds N] [--scenario NAME] [RULES.sbs]\n", arg);
+      return 2;
+    } else {
+      rules = arg;
+    }
   }
   sbs::studio::session_options o;
   o.rules_file = rules;
@@ -109,4 +126,13 @@ int main(int argc, char** argv) {
   fmt::print("  per CPU second of the process (run + server threads): {:.0f}x and {:.0f}x, ratio {:.3f}\n", ca, cb,
              cb / ca);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bench_studio_bench: {}\n", e.what());
+    return 2;
+  }
 }
