@@ -19,7 +19,8 @@
 // run_options::threads (sensor threads; the same hashes for any count); --hashes prints each
 // seed's final world::state_hash(), to check that a change kept the trajectories bit for bit.
 // --box2d times each b2World::Step of the rules' runs (sim/box2d_step_timer.hpp) and prints
-// its share of the run's wall time and of its CPU time. --only curve runs the curve alone.
+// its share of the run's wall time and of its CPU time, and the share of the robot-cycles moved
+// outside the solver (physics.robots_outside_solver). --only curve runs the curve alone.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -62,6 +63,7 @@ struct figures {
   std::uint64_t hash = 0;
   double box2d_s = -1;      ///< wall time inside b2World::Step (--box2d), else -1
   double box2d_cpu_s = -1;  ///< CPU time of the process inside b2World::Step (--box2d), else -1
+  double free_share = -1;   ///< share of the robot-cycles moved outside Box2D's solver (--box2d)
   double ratio() const { return sim_s / wall_s; }
   double cpu_ratio() const { return sim_s / cpu_s; }
 };
@@ -98,6 +100,7 @@ bool over_budget(double c0, double budget_s, long cycles) {
 figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const scenario& s, double seconds,
                   std::uint64_t seed, int threads, bool time_box2d = false, double budget_s = 0) {
   std::uint64_t hash = 0;
+  std::size_t free_cycles = 0, robots = 0;
   std::optional<sbs::sim::box2d_step_timer> box2d;
   if (time_box2d) box2d.emplace();
   const double c0 = cpu_now();
@@ -106,13 +109,20 @@ figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const
     o.time_limit_s = seconds;
     o.stop_at_success = false;
     o.threads = threads;
-    o.on_step = [&](world& w) { hash = w.state_hash(); };
+    o.on_step = [&](world& w) {
+      hash = w.state_hash();
+      free_cycles = w.free_robot_cycles(), robots = w.robot_count();
+    };
     long cycles = 0;
     if (budget_s > 0) o.after_step = [&](double) { return !over_budget(c0, budget_s, ++cycles); };
     auto r = run_scenario(rules, s, seed, o);
     return std::pair{r.end_s, hash};
   });
-  if (box2d) f.box2d_s = box2d->seconds(), f.box2d_cpu_s = box2d->cpu_seconds();
+  if (box2d) {
+    f.box2d_s = box2d->seconds(), f.box2d_cpu_s = box2d->cpu_seconds();
+    const double cycles = std::round(f.sim_s / s.robot.control_cycle_s) * static_cast<double>(robots);
+    f.free_share = cycles > 0 ? static_cast<double>(free_cycles) / cycles : 0;
+  }
   return f;
 }
 
@@ -253,6 +263,7 @@ struct line_stats {
   double wall_med = 0, cpu_med = 0, lo = 0, hi = 0;
   double box2d_share = -1;      ///< median share of the wall time inside b2World::Step (--box2d)
   double box2d_cpu_share = -1;  ///< median share of the CPU time inside b2World::Step (--box2d)
+  double free_share = -1;       ///< median share of the robot-cycles outside the solver (--box2d)
   double wall_s = 0, cpu_s = 0;  ///< median wall and CPU time of a run, s
   std::size_t n = 0;
 };
@@ -273,13 +284,15 @@ line_stats stats(std::vector<figures> fs) {
   st.cpu_med = cpu[cpu.size() / 2];
   st.lo = wall.front();
   st.hi = wall.back();
-  std::vector<double> wall_s, cpu_s, share, cpu_share;
+  std::vector<double> wall_s, cpu_s, share, cpu_share, free;
   for (auto& f : fs) {
     wall_s.push_back(f.wall_s), cpu_s.push_back(f.cpu_s);
     share.push_back(f.box2d_s / f.wall_s), cpu_share.push_back(f.box2d_cpu_s / f.cpu_s);
+    free.push_back(f.free_share);
   }
   st.wall_s = median(wall_s), st.cpu_s = median(cpu_s);
-  if (fs.front().box2d_s >= 0) st.box2d_share = median(share), st.box2d_cpu_share = median(cpu_share);
+  if (fs.front().box2d_s >= 0)
+    st.box2d_share = median(share), st.box2d_cpu_share = median(cpu_share), st.free_share = median(free);
   return st;
 }
 
@@ -288,9 +301,10 @@ void print_line(const std::string& what, const std::string& scen, std::size_t ro
              robots, secs, st.wall_med, st.cpu_med, st.n, st.lo, st.hi);
   if (st.box2d_share >= 0)
     fmt::print("{:<22} {:<12} in Box2D's b2World::Step: {:.0f}% of the wall time ({:.3g} s of {:.3g} s a run), "
-               "{:.0f}% of the CPU time ({:.3g} s of {:.3g} s; one cycle in {} sampled)\n",
+               "{:.0f}% of the CPU time ({:.3g} s of {:.3g} s; one cycle in {} sampled); "
+               "robot-cycles outside the solver: {:.0f}%\n",
                "", scen, 100 * st.box2d_share, st.box2d_share * st.wall_s, st.wall_s, 100 * st.box2d_cpu_share,
-               st.box2d_cpu_share * st.cpu_s, st.cpu_s, box2d_step_timer::cpu_stride);
+               st.box2d_cpu_share * st.cpu_s, st.cpu_s, box2d_step_timer::cpu_stride, 100 * st.free_share);
 }
 
 std::shared_ptr<const sbs::compiled_rules> load_rules(const std::string& path) {
