@@ -120,7 +120,7 @@ figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const
   });
   if (box2d) {
     f.box2d_s = box2d->seconds(), f.box2d_cpu_s = box2d->cpu_seconds();
-    const double cycles = std::round(f.sim_s / s.robot.control_cycle_s) * static_cast<double>(robots);
+    const double cycles = std::round(f.sim_s / s.physics.robot.control_cycle_s) * static_cast<double>(robots);
     f.free_share = cycles > 0 ? static_cast<double>(free_cycles) / cycles : 0;
   }
   return f;
