@@ -248,10 +248,19 @@ diagnostics flapping_diagnostics(const compiled_rules& rules, const std::vector<
     }
   }
 
-  auto robots_text = [](const std::vector<robot_count>& rs, const char* unit) {
+  // Every robot while they are few; else the most_listed that did it most (a batch of
+  // hundreds of trials would otherwise print one line of thousands of robots).
+  auto robots_text = [](std::vector<robot_count> rs, const char* unit) {
+    constexpr std::size_t most_listed = 6;
+    const std::size_t all = rs.size();
+    if (all > most_listed) {
+      std::stable_sort(rs.begin(), rs.end(), [](const robot_count& a, const robot_count& b) { return a.count > b.count; });
+      rs.resize(most_listed);
+    }
     std::string o;
     for (std::size_t i = 0; i < rs.size(); ++i)
       o += fmt::format("{}{} {}{}", i ? ", " : "", rs[i].robot, rs[i].count, i ? "" : unit);
+    if (all > most_listed) o += fmt::format(" and {} more robots", all - most_listed);
     return o;
   };
 

@@ -118,6 +118,21 @@ TEST_CASE("situations that return within t_M more than N times flap; longer stay
   CHECK(apart[0].message.find("another robot within 150 mm at 0") != std::string::npos);
 }
 
+TEST_CASE("a batch's many flapping robots: the six that returned most are named, the rest counted") {
+  auto flapping = [](double t) { return static_cast<int>(t) % 100 < 60 ? "S3" : "S2"; };
+  auto fewer = [](double t) { return t < 500 && static_cast<int>(t) % 100 < 60 ? "S3" : t < 500 ? "S2" : "S3"; };
+  // Eight robots: those of t0..t2 return 18 times, those of t3 only 4 times.
+  const auto ds = findings({two_robots(1000, flapping), two_robots(1000, flapping), two_robots(1000, flapping),
+                            two_robots(1000, fewer)});
+  REQUIRE(ds.size() == 1);
+  const auto& m = ds[0].message;
+  INFO(m);
+  CHECK(m.find("8 robots") != std::string::npos);
+  CHECK(m.find("r1 (t0.csv) 18 times, r2 (t0.csv) 18, r1 (t1.csv) 18") != std::string::npos);
+  CHECK(m.find("r2 (t2.csv) 18 and 2 more robots (") != std::string::npos);
+  CHECK(m.find("t3.csv") == std::string::npos);
+}
+
 TEST_CASE("behaviors that alternate cycle by cycle for more than k cycles oscillate") {
   // r1 in S3 alternates B-14, B-15 for 12 cycles (more than k = 10) with forward-robot; r2 for
   // exactly 10 (not more); both in S3 for the whole run, so nothing flaps.
