@@ -195,7 +195,7 @@ const command_registration experiment_command{"experiment", [](CLI::App& app, in
                                  "the paper's experiments: N random starts per situation, the 12 changes");
   auto o = std::make_shared<experiment_options>();
   cmd->footer(  // the page's DESCRIPTION, EXAMPLES, OUTPUT and FILES (cli/docgen.cpp)
-      "Runs FILE's robots from random starts in each situation's scenario (s1.toml .. s4.toml), the paper's Table I, and with --situation all also the 12 changes of situation (s1-to-s2.toml ..), in which the world changes at 120 s and the robots must notice it. A trial succeeds when every box is at the goal within the time limit. The same seed gives the same results for any --jobs; --shard splits a batch over machines (sbs merge joins their JSON). The whole batch (30 trials each, 132 runs) takes about a minute on two cores. docs/experiments.md.\n"
+      "Runs FILE's robots from random starts in each situation's scenario (s1.toml .. s4.toml), the paper's Table I, and with --situation all also the 12 changes of situation (s1-to-s2.toml ..), in which the world changes at 120 s and the robots must notice it. A trial succeeds when every box is at the goal within the time limit. The same seed gives the same results for any --jobs; --shard splits a batch over machines (sbs merge joins their JSON). The whole batch (30 trials each, 132 runs) takes about half a minute on two cores. docs/experiments.md.\n"
       "Examples:\n"
       "S1 only, five trials:\n"
       "  sbs experiment rules/yamada-saito.sbs --situation S1 --trials 5\n"
