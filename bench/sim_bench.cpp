@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/number_arg.hpp"
 #include "cli/build_commit.hpp"
 #include "lang/compile.hpp"
 #include "sim/rng.hpp"
@@ -432,22 +433,6 @@ int run_curve(std::vector<curve_line>& lines, const std::vector<std::pair<int, s
   return 0;
 }
 
-/// A flag's value as a number in [lo, hi] (whole when `whole`); usage error (exit 2) otherwise.
-double number_arg(int& i, int argc, char** argv, double lo, double hi, bool whole) {
-  const std::string flag = argv[i];
-  if (i + 1 >= argc) {
-    fmt::print(stderr, "bench_sim_bench: {} needs a value\n", flag);
-    std::exit(2);
-  }
-  const std::string v = argv[++i];
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !(x >= lo && x <= hi) || (whole && x != std::floor(x))) {
-    fmt::print(stderr, "bench_sim_bench: {} '{}': expected {} from {:g} to {:g}\n", flag, v, whole ? "a whole number" : "a number", lo, hi);
-    std::exit(2);
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -462,13 +447,13 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--seconds")
-      seconds = number_arg(i, argc, argv, 0.1, 1e7, false);
+      seconds = sbs::bench::number_arg("bench_sim_bench", i, argc, argv, 0.1, 1e7, false);
     else if (a == "--repeats")
-      repeats = static_cast<int>(number_arg(i, argc, argv, 1, 1000, true));
+      repeats = static_cast<int>(sbs::bench::number_arg("bench_sim_bench", i, argc, argv, 1, 1000, true));
     else if (a == "--threads")
-      threads = static_cast<int>(number_arg(i, argc, argv, 1, 256, true));
+      threads = static_cast<int>(sbs::bench::number_arg("bench_sim_bench", i, argc, argv, 1, 256, true));
     else if (a == "--point-budget")
-      point_budget_s = number_arg(i, argc, argv, 1, 1e5, false);
+      point_budget_s = sbs::bench::number_arg("bench_sim_bench", i, argc, argv, 1, 1e5, false);
     else if (a == "--box2d")
       time_box2d = true;
     else if (a == "--hashes")

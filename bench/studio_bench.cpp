@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <exception>
@@ -21,6 +20,7 @@
 
 #include <httplib.h>
 
+#include "bench/number_arg.hpp"
 #include "studio/server.hpp"
 #include "studio/session.hpp"
 
@@ -60,14 +60,8 @@ int run_bench(int argc, char** argv) {
   std::string scenario = "s3", rules = "rules/yamada-saito.sbs";
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    if (arg == "--rounds" && i + 1 < argc) {
-      char* end = nullptr;
-      long n = std::strtol(argv[++i], &end, 10);
-      if (*end || n < 1 || n > 10000) {
-        fmt::print(stderr, "bench_studio_bench: --rounds: `{}` is not a whole number from 1 to 10000\n", argv[i]);
-        return 2;
-      }
-      rounds = static_cast<int>(n);
+    if (arg == "--rounds") {
+      rounds = static_cast<int>(sbs::bench::number_arg("bench_studio_bench", i, argc, argv, 1, 10000, true));
     } else if (arg == "--scenario" && i + 1 < argc) {
       scenario = argv[++i];
     } else if (arg.rfind("-", 0) == 0) {
