@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# bench_sim_bench's usage errors, found before any work: each bad flag or value named, exit
-# code 2, nothing measured; --curve-svg never replaces an input and needs its directory.
+# bench_sim_bench's and bench_studio_bench's usage errors, found before any work: each bad flag
+# or value named, exit code 2, nothing measured; --curve-svg never replaces an input and needs
+# its directory.
 #   bench_flags_test.sh BUILD_DIR SOURCE_DIR
 set -uo pipefail
 build=$1 src=$2
@@ -39,4 +40,12 @@ expect "$work/mine.toml --curve-svg $work/mine.toml" "--curve-svg '$work/mine.to
 after=$(sha256sum "$src/rules/yamada-saito.sbs" "$src/sim/scenarios/swarm-10k.toml")
 [[ "$before" == "$after" ]] || { echo "FAIL: an input changed"; fail=1; }
 cmp -s "$work/mine.copy" "$work/mine.toml" || { echo "FAIL: the given scenario changed"; fail=1; }
+# The studio's bench reads its numbers with the same reader, and a rule file it cannot read is
+# a message, not an abort.
+bench="$build/bench/bench_studio_bench"
+expect "--rounds x" "--rounds 'x': expected a whole number from 1 to 10000"
+expect "--rounds 0" "--rounds '0': expected a whole number from 1 to 10000"
+expect "--rounds" "--rounds needs a value"
+expect "--frobnicate" "unknown flag \`--frobnicate\`"
+expect "$work/no-such.sbs --rounds 1" "cannot read"
 exit $fail
