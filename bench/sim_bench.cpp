@@ -101,7 +101,7 @@ bool over_budget(double c0, double budget_s, long cycles) {
 figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const scenario& s, double seconds,
                   std::uint64_t seed, int threads, bool time_box2d = false, double budget_s = 0) {
   std::uint64_t hash = 0;
-  std::size_t free_cycles = 0, robots = 0;
+  std::size_t free_cycles = 0, robot_cycles = 0;
   std::optional<sbs::sim::box2d_step_timer> box2d;
   if (time_box2d) box2d.emplace();
   const double c0 = cpu_now();
@@ -112,7 +112,7 @@ figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const
     o.threads = threads;
     o.on_step = [&](world& w) {
       hash = w.state_hash();
-      free_cycles = w.free_robot_cycles(), robots = w.robot_count();
+      free_cycles = w.free_robot_cycles(), robot_cycles += w.robot_count();
     };
     long cycles = 0;
     if (budget_s > 0) o.after_step = [&](double) { return !over_budget(c0, budget_s, ++cycles); };
@@ -121,8 +121,7 @@ figures run_rules(const std::shared_ptr<const sbs::compiled_rules>& rules, const
   });
   if (box2d) {
     f.box2d_s = box2d->seconds(), f.box2d_cpu_s = box2d->cpu_seconds();
-    const double cycles = std::round(f.sim_s / s.physics.robot.control_cycle_s) * static_cast<double>(robots);
-    f.free_share = cycles > 0 ? static_cast<double>(free_cycles) / cycles : 0;
+    f.free_share = robot_cycles > 0 ? static_cast<double>(free_cycles) / static_cast<double>(robot_cycles) : 0;
   }
   return f;
 }
