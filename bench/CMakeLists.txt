@@ -1,7 +1,7 @@
 # Benchmark programs: each bench/*.cpp is one executable that prints figures (medians, ratios).
 file(GLOB sbs_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT SBS_BENCH)  # only the one a test runs (tests/bench.cmake)
-  set(sbs_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cpp)
+if(NOT SBS_BENCH)  # only the ones a test runs (tests/bench.cmake)
+  set(sbs_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/sim_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio_bench.cpp)
 endif()
 foreach(src ${sbs_bench_sources})
   get_filename_component(name ${src} NAME_WE)
